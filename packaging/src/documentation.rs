@@ -1,0 +1,75 @@
+//! documentation/index.html of an FMU: the hand-written page of `packaging/docs/<Model>.html`
+//! followed by the variable table generated from the model's table.
+
+use eps_fmu::fmi2::{Causality, ModelInfo, Variable};
+use eps_fmu::model_description::{escape, start_text};
+
+fn prose(model_identifier: &str) -> &'static str {
+    match model_identifier {
+        "EpsPlant" => include_str!("../docs/EpsPlant.html"),
+        "RackForceObserver" => include_str!("../docs/RackForceObserver.html"),
+        other => panic!("no documentation page for {other}"),
+    }
+}
+
+fn causality(v: &Variable) -> &'static str {
+    match v.causality {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculated parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+fn bounds(v: &Variable) -> String {
+    match (v.min.is_nan(), v.max.is_nan()) {
+        (true, true) => String::new(),
+        (false, true) => format!("&ge; {}", v.min),
+        (true, false) => format!("&le; {}", v.max),
+        (false, false) => format!("{} &hellip; {}", v.min, v.max),
+    }
+}
+
+pub fn page(info: &ModelInfo) -> String {
+    let mut rows = String::new();
+    for (vr, v) in info.variables.iter().enumerate() {
+        let start = if v.is_calculated() { "computed".to_string() } else { start_text(v) };
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{vr}</td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            v.name,
+            causality(v),
+            v.ty,
+            escape(v.unit),
+            start,
+            bounds(v),
+            escape(v.description)
+        ));
+    }
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{name}</title>
+<style>body{{font-family:sans-serif;max-width:60em;margin:2em auto;line-height:1.45}}
+table{{border-collapse:collapse;font-size:90%}}td,th{{border:1px solid #bbb;padding:2px 6px;vertical-align:top}}
+code,pre{{background:#f4f4f4}}</style></head><body>
+<h1>{name}</h1>
+<p>{description}</p>
+<p>FMI 2.0 Co-Simulation, linux64. GUID <code>{guid}</code>. Default experiment: {start} s to {stop} s,
+communication step {step} s.</p>
+{prose}
+<h2>Variables</h2>
+<p>Value reference = position in this table. Units are SI; angles display in degrees.
+Parameters are fixed: they can be set before <code>fmi2ExitInitializationMode</code> only.</p>
+<table><tr><th>name</th><th>vr</th><th>causality</th><th>type</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>
+{rows}</table>
+</body></html>
+"#,
+        name = info.model_name,
+        description = escape(info.description),
+        guid = info.guid,
+        start = info.default_experiment.0,
+        stop = info.default_experiment.1,
+        step = info.default_experiment.3,
+        prose = prose(info.model_identifier),
+    )
+}

@@ -1,0 +1,205 @@
+//! modelDescription.xml written from a model's [`ModelInfo`]: the variable table is the single
+//! source of truth, so the XML and the binary cannot disagree on names, value references,
+//! types, causality, variability or start values. The committed files under
+//! `modelDescription/` are checked against this output by packaging and by a test.
+
+use std::fmt::Write;
+
+use crate::fmi2::logger::LAYER_CATEGORIES;
+use crate::fmi2::{Causality, ModelInfo, VarType, Variability, Variable};
+
+/// SI base-unit exponents (kg, m, s, rad) and the display unit of each unit the models use.
+fn unit_definition(unit: &str) -> (&'static [(&'static str, i32)], Option<(&'static str, f64)>) {
+    const DEG: f64 = 180.0 / std::f64::consts::PI;
+    match unit {
+        "N.m" | "J" => (&[("kg", 1), ("m", 2), ("s", -2)], None),
+        "W" => (&[("kg", 1), ("m", 2), ("s", -3)], None),
+        "N" => (&[("kg", 1), ("m", 1), ("s", -2)], None),
+        "N/rad" => (&[("kg", 1), ("m", 1), ("s", -2), ("rad", -1)], None),
+        "N.s/rad" => (&[("kg", 1), ("m", 1), ("s", -1), ("rad", -1)], None),
+        "rad" => (&[("rad", 1)], Some(("deg", DEG))),
+        "rad/s" => (&[("rad", 1), ("s", -1)], Some(("deg/s", DEG))),
+        "m" => (&[("m", 1)], Some(("mm", 1000.0))),
+        "m/s" => (&[("m", 1), ("s", -1)], Some(("mm/s", 1000.0))),
+        "kg" => (&[("kg", 1)], None),
+        "kg.m2" => (&[("kg", 1), ("m", 2)], None),
+        "N.m/rad" => (&[("kg", 1), ("m", 2), ("s", -2), ("rad", -1)], None),
+        "N.m.s/rad" => (&[("kg", 1), ("m", 2), ("s", -1), ("rad", -1)], None),
+        "rad/m" => (&[("rad", 1), ("m", -1)], None),
+        "rad/m3" => (&[("rad", 1), ("m", -3)], None),
+        "N/m" => (&[("kg", 1), ("s", -2)], None),
+        "N.s/m" => (&[("kg", 1), ("s", -1)], None),
+        "s" => (&[("s", 1)], Some(("ms", 1000.0))),
+        "1/s" => (&[("s", -1)], None),
+        "Hz" => (&[("s", -1)], None),
+        "1" => (&[], None),
+        other => panic!("unit {other} has no definition in model_description.rs"),
+    }
+}
+
+/// Escapes text for an XML attribute.
+pub fn escape(text: &str) -> String {
+    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+fn causality(v: &Variable) -> &'static str {
+    match v.causality {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+fn variability(v: &Variable) -> &'static str {
+    match v.variability {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Continuous => "continuous",
+        Variability::Discrete => "discrete",
+    }
+}
+
+/// A start value as the XML writes it.
+pub fn start_text(v: &Variable) -> String {
+    match v.ty {
+        VarType::Real => format!("{}", v.start),
+        VarType::Integer => format!("{}", v.start as i64),
+        VarType::Boolean => (if v.start != 0.0 { "true" } else { "false" }).to_string(),
+        VarType::String => String::new(),
+    }
+}
+
+fn type_element(v: &Variable) -> String {
+    let mut attrs = String::new();
+    if !v.is_calculated() {
+        write!(attrs, " start=\"{}\"", start_text(v)).unwrap();
+    }
+    match v.ty {
+        VarType::Real => {
+            if !v.unit.is_empty() {
+                write!(attrs, " unit=\"{}\"", v.unit).unwrap();
+                if let (_, Some((display, _))) = unit_definition(v.unit) {
+                    write!(attrs, " displayUnit=\"{display}\"").unwrap();
+                }
+            }
+            if !v.min.is_nan() {
+                write!(attrs, " min=\"{}\"", v.min).unwrap();
+            }
+            if !v.max.is_nan() {
+                write!(attrs, " max=\"{}\"", v.max).unwrap();
+            }
+            format!("<Real{attrs}/>")
+        }
+        VarType::Integer => {
+            if !v.min.is_nan() {
+                write!(attrs, " min=\"{}\"", v.min as i64).unwrap();
+            }
+            if !v.max.is_nan() {
+                write!(attrs, " max=\"{}\"", v.max as i64).unwrap();
+            }
+            format!("<Integer{attrs}/>")
+        }
+        VarType::Boolean => format!("<Boolean{attrs}/>"),
+        VarType::String => format!("<String{attrs}/>"),
+    }
+}
+
+/// The complete modelDescription.xml of a model.
+pub fn model_description_xml(info: &ModelInfo) -> String {
+    let mut x = String::new();
+    let (start, stop, tolerance, step) = info.default_experiment;
+    writeln!(x, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>").unwrap();
+    writeln!(x, "<!-- Generated from the variable table in src/models by the packaging crate (make model-descriptions); do not edit. -->").unwrap();
+    writeln!(
+        x,
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\" description=\"{}\" author=\"eps-fmu developers\" version=\"{}\" generationTool=\"eps-fmu packaging\" variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">",
+        info.model_name,
+        info.guid,
+        escape(info.description),
+        env!("CARGO_PKG_VERSION")
+    )
+    .unwrap();
+    writeln!(
+        x,
+        "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>",
+        info.model_identifier
+    )
+    .unwrap();
+
+    let mut units: Vec<&str> = info.variables.iter().map(|v| v.unit).filter(|u| !u.is_empty()).collect();
+    units.sort_unstable();
+    units.dedup();
+    writeln!(x, "  <UnitDefinitions>").unwrap();
+    for unit in units {
+        let (base, display) = unit_definition(unit);
+        let exps: String = base.iter().map(|(b, e)| format!(" {b}=\"{e}\"")).collect();
+        match display {
+            Some((name, factor)) => writeln!(
+                x,
+                "    <Unit name=\"{unit}\"><BaseUnit{exps}/><DisplayUnit name=\"{name}\" factor=\"{factor}\"/></Unit>"
+            ),
+            None => writeln!(x, "    <Unit name=\"{unit}\"><BaseUnit{exps}/></Unit>"),
+        }
+        .unwrap();
+    }
+    writeln!(x, "  </UnitDefinitions>").unwrap();
+
+    writeln!(x, "  <LogCategories>").unwrap();
+    for (name, description) in LAYER_CATEGORIES.iter().chain(info.log_categories) {
+        writeln!(x, "    <Category name=\"{name}\" description=\"{}\"/>", escape(description)).unwrap();
+    }
+    writeln!(x, "  </LogCategories>").unwrap();
+    writeln!(
+        x,
+        "  <DefaultExperiment startTime=\"{start}\" stopTime=\"{stop}\" tolerance=\"{tolerance}\" stepSize=\"{step}\"/>"
+    )
+    .unwrap();
+
+    writeln!(x, "  <ModelVariables>").unwrap();
+    for (vr, v) in info.variables.iter().enumerate() {
+        let initial = if v.is_calculated() { " initial=\"calculated\"" } else { "" };
+        writeln!(
+            x,
+            "    <!-- index {} -->\n    <ScalarVariable name=\"{}\" valueReference=\"{vr}\" causality=\"{}\" variability=\"{}\"{initial} description=\"{}\">\n      {}\n    </ScalarVariable>",
+            vr + 1,
+            v.name,
+            causality(v),
+            variability(v),
+            escape(v.description),
+            type_element(v)
+        )
+        .unwrap();
+    }
+    writeln!(x, "  </ModelVariables>").unwrap();
+
+    // Outputs depend on the state only (no direct feedthrough): empty dependency lists.
+    // Initial unknowns: every output and calculated parameter, depending on the parameters and
+    // the inputs (the 1-mass plant's T_sen includes T_ha).
+    writeln!(x, "  <ModelStructure>").unwrap();
+    writeln!(x, "    <Outputs>").unwrap();
+    for (vr, v) in info.variables.iter().enumerate() {
+        if v.causality == Causality::Output {
+            writeln!(x, "      <Unknown index=\"{}\" dependencies=\"\"/>", vr + 1).unwrap();
+        }
+    }
+    writeln!(x, "    </Outputs>").unwrap();
+    let knowns: Vec<String> = info
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| matches!(v.causality, Causality::Parameter | Causality::Input))
+        .map(|(vr, _)| (vr + 1).to_string())
+        .collect();
+    writeln!(x, "    <InitialUnknowns>").unwrap();
+    for (vr, v) in info.variables.iter().enumerate() {
+        if v.is_calculated() {
+            writeln!(x, "      <Unknown index=\"{}\" dependencies=\"{}\"/>", vr + 1, knowns.join(" ")).unwrap();
+        }
+    }
+    writeln!(x, "    </InitialUnknowns>").unwrap();
+    writeln!(x, "  </ModelStructure>").unwrap();
+    writeln!(x, "</fmiModelDescription>").unwrap();
+    x
+}

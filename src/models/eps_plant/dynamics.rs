@@ -1,0 +1,139 @@
+//! Forces on the four bodies of the rack-assist EPS (eq. 2a-2d with eq. 4-5), in body
+//! coordinates p = [phi_1, x_2, phi_3, phi_4] (rad, m, rad, rad), and the power terms of the
+//! energy balance. The reduced models project these onto their coordinates (see `reduced`).
+
+use nalgebra::{Matrix4, Vector4};
+
+use super::params::Params;
+
+/// The plant's inputs during one integration segment (held constant by the master).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Inputs {
+    /// T_ha, N m
+    pub t_ha: f64,
+    /// F_r, N
+    pub f_r: f64,
+    /// T_em,r(t - T_t) after the torque limit, N m (eq. 2e)
+    pub t_em_ref_delayed: f64,
+}
+
+/// Which couplings are rigid in the selected model (their elongation is zero by construction).
+pub type RigidCouplings = [bool; 3];
+
+/// Generalised forces on the bodies and, when asked, their derivatives
+/// K = df/dp and D = df/dw (N/m, N m/rad and N s/m, N m s/rad mixed by body).
+pub struct BodyForces {
+    pub f: Vector4<f64>,
+    pub k: Matrix4<f64>,
+    pub d: Matrix4<f64>,
+}
+
+/// End-stop contact force along the rack (N, pushing back toward the centre, never pulling)
+/// and whether the stop is in contact; eq. 2b extended by a spring-damper beyond x_r_max.
+fn end_stop(p: &Params, x: f64, v: f64) -> Option<(f64, f64)> {
+    let depth = x.abs() - p.x_r_max;
+    if depth <= 0.0 {
+        return None;
+    }
+    let s = x.signum();
+    let push = p.c_stop * depth + p.b_stop * v * s;
+    Some((s, push.max(0.0)))
+}
+
+/// f = sum of the forces of eq. 2a-2d on each body, including the Lagrange term
+/// -1/2 m_2'(x_2) v_2^2 of the position-dependent rack mass (eq. 1e).
+pub fn body_forces(
+    p: &Params,
+    rigid: &RigidCouplings,
+    pos: &Vector4<f64>,
+    vel: &Vector4<f64>,
+    t_em: f64,
+    u: &Inputs,
+    with_jacobian: bool,
+) -> BodyForces {
+    let mut f = Vector4::new(u.t_ha, -u.f_r, 0.0, t_em);
+    let mut k = Matrix4::zeros();
+    let mut d = Matrix4::zeros();
+    // Torsion bar, ball screw, belt (eq. 2a-2d).
+    for (cp, rigid) in p.couplings.iter().zip(rigid) {
+        if *rigid {
+            continue;
+        }
+        let e = cp.alpha_a * pos[cp.a] + cp.alpha_b * pos[cp.b];
+        let de = cp.alpha_a * vel[cp.a] + cp.alpha_b * vel[cp.b];
+        let force = cp.c * e + cp.d * de;
+        f[cp.a] -= cp.alpha_a * force;
+        f[cp.b] -= cp.alpha_b * force;
+        if with_jacobian {
+            let alpha = [(cp.a, cp.alpha_a), (cp.b, cp.alpha_b)];
+            for (i, ai) in alpha {
+                for (j, aj) in alpha {
+                    k[(i, j)] -= cp.c * ai * aj;
+                    d[(i, j)] -= cp.d * ai * aj;
+                }
+            }
+        }
+    }
+    // Friction on every body (eq. 4, 5).
+    for (b, fr) in p.friction.iter().enumerate() {
+        let (force, slope) = fr.eval(vel[b]);
+        f[b] -= force;
+        d[(b, b)] -= slope;
+    }
+    // End stop.
+    let (x, v) = (pos[1], vel[1]);
+    if let Some((s, push)) = end_stop(p, x, v) {
+        f[1] -= s * push;
+        if push > 0.0 {
+            k[(1, 1)] -= p.c_stop;
+            d[(1, 1)] -= p.b_stop;
+        }
+    }
+    // Lagrange term of m_2(x_2): m_2 v' + 1/2 m_2' v^2 = sum of forces.
+    let (_, dm, ddm) = p.rack_mass(x);
+    f[1] -= 0.5 * dm * v * v;
+    k[(1, 1)] -= 0.5 * ddm * v * v;
+    d[(1, 1)] -= dm * v;
+    BodyForces { f, k, d }
+}
+
+/// Stored energy (J): kinetic energy of the bodies plus the potential energy of the
+/// elastic couplings and of the end stop.
+pub fn stored_energy(p: &Params, rigid: &RigidCouplings, pos: &Vector4<f64>, vel: &Vector4<f64>) -> f64 {
+    let masses = [p.inertia[0], p.rack_mass(pos[1]).0, p.inertia[2], p.inertia[3]];
+    let kinetic: f64 = (0..4).map(|b| 0.5 * masses[b] * vel[b] * vel[b]).sum();
+    let elastic: f64 = p
+        .couplings
+        .iter()
+        .zip(rigid)
+        .filter(|(_, r)| !**r)
+        .map(|(cp, _)| {
+            let e = cp.alpha_a * pos[cp.a] + cp.alpha_b * pos[cp.b];
+            0.5 * cp.c * e * e
+        })
+        .sum();
+    let depth = (pos[1].abs() - p.x_r_max).max(0.0);
+    kinetic + elastic + 0.5 * p.c_stop * depth * depth
+}
+
+/// Power fed in by the inputs and power dissipated (W), at one state.
+pub fn powers(p: &Params, rigid: &RigidCouplings, pos: &Vector4<f64>, vel: &Vector4<f64>, t_em: f64, u: &Inputs) -> (f64, f64) {
+    let input = u.t_ha * vel[0] - u.f_r * vel[1] + t_em * vel[3];
+    let friction: f64 = (0..4).map(|b| p.friction[b].eval(vel[b]).0 * vel[b]).sum();
+    let damping: f64 = p
+        .couplings
+        .iter()
+        .zip(rigid)
+        .filter(|(_, r)| !**r)
+        .map(|(cp, _)| {
+            let de = cp.alpha_a * vel[cp.a] + cp.alpha_b * vel[cp.b];
+            cp.d * de * de
+        })
+        .sum();
+    // The stop's force times the speed into it, less what its spring stores.
+    let stop = match end_stop(p, pos[1], vel[1]) {
+        Some((s, push)) => (push - p.c_stop * (pos[1].abs() - p.x_r_max)) * vel[1] * s,
+        None => 0.0,
+    };
+    (input, friction + damping + stop)
+}

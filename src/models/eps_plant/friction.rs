@@ -1,0 +1,72 @@
+//! Friction of one body: Coulomb, static (Stribeck) and viscous parts (eq. 4 and 5).
+
+/// T_f(w) = (T_c + (T_s - T_c) exp(-|w| / w_s)) tanh(2 w / w_96) + b w.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Friction {
+    /// T_c or F_c (N m or N)
+    pub coulomb: f64,
+    /// T_s or F_s, breakaway (N m or N)
+    pub stiction: f64,
+    /// w_s: speed at which stiction - Coulomb has fallen by 63 % (rad/s or m/s)
+    pub stribeck_speed: f64,
+    /// w_96: speed at which tanh reaches 96 % (rad/s or m/s)
+    pub speed_96: f64,
+    /// b: viscous coefficient (N m s/rad or N s/m)
+    pub viscous: f64,
+}
+
+impl Friction {
+    /// Friction torque or force at speed `w` and its derivative d/dw (eq. 4, 5).
+    pub fn eval(&self, w: f64) -> (f64, f64) {
+        let stribeck = (self.stiction - self.coulomb) * (-w.abs() / self.stribeck_speed).exp();
+        let level = self.coulomb + stribeck;
+        let k = 2.0 / self.speed_96;
+        let th = (k * w).tanh();
+        let force = level * th + self.viscous * w;
+        let d_level = -stribeck * w.signum() / self.stribeck_speed;
+        let slope = level * k * (1.0 - th * th) + d_level * th + self.viscous;
+        (force, slope)
+    }
+
+    /// The same law without the viscous part (the 1-mass model's T_f,1m, sec. 3.1).
+    pub fn dry(&self) -> Friction {
+        Friction { viscous: 0.0, ..*self }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn column() -> Friction {
+        Friction { coulomb: 0.15, stiction: 0.25, stribeck_speed: 0.05, speed_96: 0.005, viscous: 0.02 }
+    }
+
+    #[test]
+    fn levels_of_the_law() {
+        let f = column();
+        assert_eq!(f.eval(0.0).0, 0.0);
+        // At w_96 the dry part is tanh(2) = 96.4 % of its level.
+        let dry = f.dry();
+        let level = 0.15 + 0.10 * (-0.005f64 / 0.05).exp();
+        assert!((dry.eval(0.005).0 / level - 2f64.tanh()).abs() < 1e-12);
+        // Far above the Stribeck speed only Coulomb + viscous remain.
+        assert!((f.eval(10.0).0 - (0.15 + 0.2)).abs() < 1e-9);
+        // Odd and dissipative.
+        for w in [-3.0, -0.01, 0.001, 0.2] {
+            assert_eq!(f.eval(-w).0, -f.eval(w).0);
+            assert!(f.eval(w).0 * w > 0.0);
+        }
+    }
+
+    #[test]
+    fn slope_matches_finite_differences() {
+        let f = column();
+        for w in [-0.3f64, -0.004, -1e-4, 2e-4, 0.003, 0.04, 1.5] {
+            let h = 1e-7 * w.abs().max(1e-4);
+            let fd = (f.eval(w + h).0 - f.eval(w - h).0) / (2.0 * h);
+            let (_, slope) = f.eval(w);
+            assert!((fd - slope).abs() <= 1e-5 * slope.abs().max(1.0), "w {w}: {fd} vs {slope}");
+        }
+    }
+}

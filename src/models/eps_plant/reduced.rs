@@ -1,0 +1,266 @@
+//! The 4-, 3-, 2- and 1-mass models of sec. 2.2 as one chain in reduced coordinates.
+//!
+//! Each body is rigidly tied to one generalised coordinate, p_b = rho_b q_g(b):
+//!
+//! | model | coordinates q | rigid links |
+//! |---|---|---|
+//! | 4-mass | phi_1, x_2, phi_3, phi_4 | none |
+//! | 3-mass | phi_1, x_2, phi_4 | ball screw (phi_3 = i_sc x_2) |
+//! | 2-mass | phi_1, x_2 | and belt (phi_4 = i_APA x_2) |
+//! | 1-mass | x_2 | and column (phi_1 = i_pi x_2) |
+//!
+//! Lagrange's equations in q give M_k(q) q_k'' = sum over the bodies of group k of
+//! rho_b f_b with M_k = sum rho_b^2 m_b, the exact reduction of eq. 2 (the forces of a rigid
+//! link cancel). State y = [q, q', T_em] of dimension S = 2 N + 1; eq. 2e closes it.
+
+use nalgebra::{SMatrix, SVector, Vector4};
+
+use super::dynamics::{body_forces, powers, stored_energy, Inputs, RigidCouplings};
+use super::params::{Params, TORSION_BAR};
+use crate::numerics::rosenbrock::{self, StiffOde, Tolerances};
+
+/// Rack-equivalent resolution of positions (m) and speeds (m/s) for the error control,
+/// scaled to each coordinate by its ratio to the rack.
+const ATOL_RACK_POSITION: f64 = 1e-8;
+const ATOL_RACK_SPEED: f64 = 1e-6;
+/// T_em is set to its exact value after every step (see `advance`), so its own error does not
+/// limit the step; the mechanical states carry the effect of its approximation within a step.
+const ATOL_MOTOR_TORQUE: f64 = 1e3;
+/// Largest internal step (s).
+const H_MAX: f64 = 5e-3;
+
+/// Body-to-coordinate map of one model order.
+#[derive(Clone, Copy, Debug)]
+pub struct Lumping<const N: usize> {
+    pub group: [usize; 4],
+    pub ratio: [f64; 4],
+    pub rigid: RigidCouplings,
+}
+
+impl<const N: usize> Lumping<N> {
+    pub fn new(p: &Params) -> Self {
+        let (i_pi, i_sc, i_apa) = (p.i_pi, p.i_sc, p.i_apa());
+        let (group, ratio) = match N {
+            4 => ([0, 1, 2, 3], [1.0, 1.0, 1.0, 1.0]),
+            3 => ([0, 1, 1, 2], [1.0, 1.0, i_sc, 1.0]),
+            2 => ([0, 1, 1, 1], [1.0, 1.0, i_sc, i_apa]),
+            1 => ([0, 0, 0, 0], [i_pi, 1.0, i_sc, i_apa]),
+            _ => unreachable!("model order {N}"),
+        };
+        let rigid = p.couplings.map(|cp| group[cp.a] == group[cp.b]);
+        Lumping { group, ratio, rigid }
+    }
+
+    /// Index of the rack's coordinate.
+    pub fn rack(&self) -> usize {
+        self.group[1]
+    }
+
+    pub fn bodies(&self, q: &SVector<f64, N>) -> Vector4<f64> {
+        Vector4::from_fn(|b, _| self.ratio[b] * q[self.group[b]])
+    }
+
+    /// M_k(x_2) = sum rho_b^2 m_b and dM_rack/dx_2.
+    pub fn masses(&self, p: &Params, x: f64) -> (SVector<f64, N>, f64) {
+        let (m2, dm2, _) = p.rack_mass(x);
+        let m = [p.inertia[0], m2, p.inertia[2], p.inertia[3]];
+        let mut out = SVector::<f64, N>::zeros();
+        for b in 0..4 {
+            out[self.group[b]] += self.ratio[b] * self.ratio[b] * m[b];
+        }
+        (out, dm2)
+    }
+}
+
+/// The ODE of one integration segment.
+struct ChainOde<'a, const N: usize> {
+    p: &'a Params,
+    lump: &'a Lumping<N>,
+    u: Inputs,
+}
+
+impl<const N: usize> ChainOde<'_, N> {
+    fn eval<const S: usize>(&self, y: &SVector<f64, S>, jac: Option<&mut SMatrix<f64, S, S>>) -> SVector<f64, S> {
+        let q = y.fixed_rows::<N>(0).into_owned();
+        let qd = y.fixed_rows::<N>(N).into_owned();
+        let t_em = y[2 * N];
+        let l = self.lump;
+        let pos = l.bodies(&q);
+        let vel = l.bodies(&qd);
+        let bf = body_forces(self.p, &l.rigid, &pos, &vel, t_em, &self.u, jac.is_some());
+        let mut gen_force = SVector::<f64, N>::zeros();
+        for b in 0..4 {
+            gen_force[l.group[b]] += l.ratio[b] * bf.f[b];
+        }
+        let (mass, dm_rack) = l.masses(self.p, pos[1]);
+        let mut dy = SVector::<f64, S>::zeros();
+        for k in 0..N {
+            dy[k] = qd[k];
+            dy[N + k] = gen_force[k] / mass[k];
+        }
+        dy[2 * N] = (self.u.t_em_ref_delayed - t_em) / self.p.tau_em;
+        if let Some(j) = jac {
+            j.fill(0.0);
+            for k in 0..N {
+                j[(k, N + k)] = 1.0;
+            }
+            for a in 0..4 {
+                for b in 0..4 {
+                    let (ga, gb) = (l.group[a], l.group[b]);
+                    let w = l.ratio[a] * l.ratio[b] / mass[ga];
+                    j[(N + ga, gb)] += w * bf.k[(a, b)];
+                    j[(N + ga, N + gb)] += w * bf.d[(a, b)];
+                }
+            }
+            let r = l.rack();
+            j[(N + r, r)] -= gen_force[r] * dm_rack / (mass[r] * mass[r]);
+            let g4 = l.group[3];
+            j[(N + g4, 2 * N)] = l.ratio[3] / mass[g4];
+            j[(2 * N, 2 * N)] = -1.0 / self.p.tau_em;
+        }
+        dy
+    }
+}
+
+impl<const N: usize, const S: usize> StiffOde<S> for ChainOde<'_, N> {
+    fn rhs(&self, y: &SVector<f64, S>) -> SVector<f64, S> {
+        self.eval(y, None)
+    }
+
+    fn rhs_and_jacobian(&self, y: &SVector<f64, S>) -> (SVector<f64, S>, SMatrix<f64, S, S>) {
+        let mut j = SMatrix::<f64, S, S>::zeros();
+        let f = self.eval(y, Some(&mut j));
+        (f, j)
+    }
+}
+
+/// What the plant reports at a communication point.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct BodyOutputs {
+    pub pos: [f64; 4],
+    pub vel: [f64; 4],
+    pub t_em: f64,
+    pub t_sen: f64,
+    pub energy: f64,
+}
+
+/// State and integrator of one model order: N coordinates, S = 2 N + 1 states.
+#[derive(Clone, Debug)]
+pub struct Chain<const N: usize, const S: usize> {
+    lump: Lumping<N>,
+    y: SVector<f64, S>,
+    tol: Tolerances<S>,
+    h_next: f64,
+    /// Integrals of input and dissipated power (J), trapezoidal over internal steps.
+    pub w_in: f64,
+    pub w_diss: f64,
+    pub steps: u64,
+}
+
+impl<const N: usize, const S: usize> Chain<N, S> {
+    const SIZE_OK: () = assert!(S == 2 * N + 1, "state size must be 2 N + 1");
+
+    /// At rest with relaxed springs at x_r = x_r_start.
+    pub fn new(p: &Params) -> Self {
+        #[allow(clippy::let_unit_value)]
+        let _ = Self::SIZE_OK;
+        let lump = Lumping::<N>::new(p);
+        let to_rack = p.rigid_ratios();
+        // With every link relaxed, p_b = to_rack_b x_2 and p_b = rho_b q_k: q_k / x_2 follows.
+        let mut lead_ratio = [1.0; N];
+        for b in 0..4 {
+            lead_ratio[lump.group[b]] = to_rack[b] / lump.ratio[b];
+        }
+        let mut y = SVector::<f64, S>::zeros();
+        let mut atol = SVector::<f64, S>::zeros();
+        for k in 0..N {
+            y[k] = p.x_r_start * lead_ratio[k];
+            atol[k] = ATOL_RACK_POSITION * lead_ratio[k];
+            atol[N + k] = ATOL_RACK_SPEED * lead_ratio[k];
+        }
+        atol[2 * N] = ATOL_MOTOR_TORQUE;
+        Chain {
+            lump,
+            y,
+            tol: Tolerances { rtol: p.rel_tol, atol, h_max: H_MAX },
+            h_next: 1e-4,
+            w_in: 0.0,
+            w_diss: 0.0,
+            steps: 0,
+        }
+    }
+
+    fn split(&self, y: &SVector<f64, S>) -> (Vector4<f64>, Vector4<f64>, f64) {
+        let q = y.fixed_rows::<N>(0).into_owned();
+        let qd = y.fixed_rows::<N>(N).into_owned();
+        (self.lump.bodies(&q), self.lump.bodies(&qd), y[2 * N])
+    }
+
+    /// Integrates one segment of constant inputs.
+    pub fn advance(&mut self, p: &Params, u: Inputs, span: f64) -> Result<(), String> {
+        let ode = ChainOde { p, lump: &self.lump, u };
+        let lump = self.lump;
+        let (mut w_in, mut w_diss) = (self.w_in, self.w_diss);
+        let power = |y: &SVector<f64, S>| {
+            let q = y.fixed_rows::<N>(0).into_owned();
+            let qd = y.fixed_rows::<N>(N).into_owned();
+            powers(p, &lump.rigid, &lump.bodies(&q), &lump.bodies(&qd), y[2 * N], &u)
+        };
+        let tau = p.tau_em;
+        let stats = rosenbrock::integrate(&ode, &mut self.y, span, &mut self.h_next, &self.tol, |y0, y1, dt| {
+            // eq. 2e solved exactly for the constant delayed reference of the segment.
+            y1[2 * N] = u.t_em_ref_delayed + (y0[2 * N] - u.t_em_ref_delayed) * (-dt / tau).exp();
+            let (i0, d0) = power(y0);
+            let (i1, d1) = power(y1);
+            w_in += 0.5 * dt * (i0 + i1);
+            w_diss += 0.5 * dt * (d0 + d1);
+        })?;
+        self.w_in = w_in;
+        self.w_diss = w_diss;
+        self.steps += stats.accepted as u64;
+        Ok(())
+    }
+
+    pub fn outputs(&self, p: &Params, u: &Inputs) -> BodyOutputs {
+        let (pos, vel, t_em) = self.split(&self.y);
+        let t_sen = if self.lump.rigid[TORSION_BAR] {
+            // 1-mass model: what the rigid column passes on, T_ha - T_f,1 - J_1 phi_1''.
+            let ode = ChainOde { p, lump: &self.lump, u: *u };
+            let dy = ode.eval::<S>(&self.y, None);
+            let phi1_acc = self.lump.ratio[0] * dy[N];
+            u.t_ha - p.friction[0].eval(vel[0]).0 - p.inertia[0] * phi1_acc
+        } else {
+            let cp = &p.couplings[TORSION_BAR];
+            cp.c * (cp.alpha_a * pos[cp.a] + cp.alpha_b * pos[cp.b]) // eq. 6
+        };
+        BodyOutputs {
+            pos: pos.into(),
+            vel: vel.into(),
+            t_em,
+            t_sen,
+            energy: stored_energy(p, &self.lump.rigid, &pos, &vel),
+        }
+    }
+
+    pub fn save(&self, out: &mut Vec<f64>) {
+        out.extend(self.y.iter());
+        out.extend([self.h_next, self.w_in, self.w_diss, self.steps as f64]);
+    }
+
+    /// Reads what `save` wrote; returns the number of words used.
+    pub fn load(&mut self, data: &[f64]) -> Result<usize, String> {
+        let n = S + 4;
+        if data.len() < n {
+            return Err(format!("plant state: {} words, expected at least {n}", data.len()));
+        }
+        self.y.copy_from_slice(&data[..S]);
+        self.h_next = data[S];
+        self.w_in = data[S + 1];
+        self.w_diss = data[S + 2];
+        self.steps = data[S + 3] as u64;
+        if !(self.h_next > 0.0) || !self.y.iter().all(|x| x.is_finite()) {
+            return Err("plant state: non-finite state or step size".into());
+        }
+        Ok(n)
+    }
+}

@@ -1,0 +1,143 @@
+//! The linear disturbance observer of sec. 3.3 on the compensated 1-mass model (eq. 9b-15),
+//! discretised exactly (zero-order hold) at the sample period, with its gain from LQE.
+
+use nalgebra::{Matrix1x3, Matrix2x3, Matrix3, Matrix3x2, SMatrix, Vector3};
+
+use crate::numerics::dare::{diag, filter_gain, solve_filter_dare};
+
+/// Continuous model of eq. 13 with the state x = [phi_4, omega_4, F_r]:
+/// phi' = omega, J omega' = u - b omega - F_r / i_APA, F_r' = 0 (eq. 12).
+#[derive(Clone, Copy, Debug)]
+pub struct OneMass {
+    /// J_1m, kg m^2 (eq. 8a)
+    pub inertia: f64,
+    /// b_1m, N m s/rad
+    pub damping: f64,
+    /// i_APA, rad/m
+    pub i_apa: f64,
+}
+
+/// Zero-order-hold discretisation x+ = A_d x + B_d u of [`OneMass`] over `ts` seconds, exact:
+/// with a = b/J, e = exp(-a T), g1 = (1 - e)/a and g2 = (T - g1)/a,
+/// A_d = [[1, g1, -g2/(i J)], [0, e, -g1/(i J)], [0, 0, 1]], B_d = [g2, g1, 0] / J.
+pub fn discretise(m: &OneMass, ts: f64) -> (Matrix3<f64>, Vector3<f64>) {
+    let a = m.damping / m.inertia;
+    let at = a * ts;
+    let (e, g1, g2) = if at.abs() < 1e-5 {
+        // Series of the same expressions, exact to rounding for small a T.
+        let e = 1.0 - at + at * at / 2.0;
+        (e, ts * (1.0 - at / 2.0 + at * at / 6.0), ts * ts * (0.5 - at / 6.0 + at * at / 24.0))
+    } else {
+        let e = (-at).exp();
+        let g1 = (1.0 - e) / a;
+        (e, g1, (ts - g1) / a)
+    };
+    let ij = m.i_apa * m.inertia;
+    let ad = Matrix3::new(1.0, g1, -g2 / ij, 0.0, e, -g1 / ij, 0.0, 0.0, 1.0);
+    let bd = Vector3::new(g2, g1, 0.0) / m.inertia;
+    (ad, bd)
+}
+
+/// Measurement model: angle and speed, or angle only.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Sensors {
+    AngleAndSpeed,
+    AngleOnly,
+}
+
+/// The observer's matrices and gain. The gain has two columns; with the angle only the speed
+/// column is zero.
+#[derive(Clone, Copy, Debug)]
+pub struct Ldo {
+    pub ad: Matrix3<f64>,
+    pub bd: Vector3<f64>,
+    /// Filter (measurement-update) gain, columns: angle, speed.
+    pub gain: Matrix3x2<f64>,
+    pub sensors: Sensors,
+}
+
+/// LQE weights: standard deviations of process noise per sample and of measurement noise.
+#[derive(Clone, Copy, Debug)]
+pub struct Weights {
+    pub process: Vector3<f64>,
+    pub measurement: [f64; 2],
+}
+
+impl Ldo {
+    pub fn design(m: &OneMass, ts: f64, w: &Weights, sensors: Sensors) -> Result<Ldo, String> {
+        let (ad, bd) = discretise(m, ts);
+        let q = diag(&w.process.map(|s| s * s));
+        let gain = match sensors {
+            Sensors::AngleAndSpeed => {
+                let c = Matrix2x3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+                let r = SMatrix::<f64, 2, 2>::new(w.measurement[0].powi(2), 0.0, 0.0, w.measurement[1].powi(2));
+                let p = solve_filter_dare(&ad, &c, &q, &r)?;
+                filter_gain(&c, &r, &p).ok_or("C P C' + R is singular")?
+            }
+            Sensors::AngleOnly => {
+                let c = Matrix1x3::new(1.0, 0.0, 0.0);
+                let r = SMatrix::<f64, 1, 1>::new(w.measurement[0].powi(2));
+                let p = solve_filter_dare(&ad, &c, &q, &r)?;
+                let l = filter_gain(&c, &r, &p).ok_or("C P C' + R is singular")?;
+                Matrix3x2::from_columns(&[l.column(0).into_owned(), Vector3::zeros()])
+            }
+        };
+        Ok(Ldo { ad, bd, gain, sensors })
+    }
+
+    /// Measurement matrix as 2 x 3 (the speed row is zero with the angle only).
+    pub fn c(&self) -> Matrix2x3<f64> {
+        let speed = if self.sensors == Sensors::AngleAndSpeed { 1.0 } else { 0.0 };
+        Matrix2x3::new(1.0, 0.0, 0.0, 0.0, speed, 0.0)
+    }
+
+    /// Error dynamics of the predictor, e+ = (A_d - A_d L C) e: its poles as
+    /// frequencies |ln z| / (2 pi T_s) in Hz, ascending.
+    pub fn pole_frequencies(&self, ts: f64) -> [f64; 3] {
+        let m = self.ad - self.ad * self.gain * self.c();
+        let mut f: Vec<f64> = m
+            .complex_eigenvalues()
+            .iter()
+            .map(|z| (z.norm().ln().powi(2) + z.arg().powi(2)).sqrt() / (2.0 * std::f64::consts::PI * ts))
+            .collect();
+        f.sort_by(|a, b| a.total_cmp(b));
+        [f[0], f[1], f[2]]
+    }
+
+    /// One sample: measurement update with y, then time update with u (eq. 15 in discrete form).
+    /// `x` is the prediction for this sample on entry and for the next sample on return.
+    pub fn sample(&self, x: &mut Vector3<f64>, y: [f64; 2], u: f64) {
+        let speed = if self.sensors == Sensors::AngleAndSpeed { y[1] - x[1] } else { 0.0 };
+        let innovation = nalgebra::Vector2::new(y[0] - x[0], speed);
+        let filtered = *x + self.gain * innovation;
+        *x = self.ad * filtered + self.bd * u;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn discretisation_matches_the_matrix_exponential() {
+        let m = OneMass { inertia: 2.68e-4, damping: 1.12e-4, i_apa: 2468.4 };
+        let ts = 1e-3;
+        let mut a = SMatrix::<f64, 4, 4>::zeros();
+        a[(0, 1)] = 1.0;
+        a[(1, 1)] = -m.damping / m.inertia;
+        a[(1, 2)] = -1.0 / (m.i_apa * m.inertia);
+        a[(1, 3)] = 1.0 / m.inertia;
+        let e = (a * ts).exp();
+        let (ad, bd) = discretise(&m, ts);
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!((ad[(i, j)] - e[(i, j)]).abs() <= 1e-12 * e[(i, j)].abs().max(1.0), "A_d[{i},{j}]");
+            }
+            assert!((bd[i] - e[(i, 3)]).abs() <= 1e-10 * e[(i, 3)].abs().max(1e-12), "B_d[{i}]");
+        }
+        // a T tiny: the series branch.
+        let slow = OneMass { damping: 1e-12, ..m };
+        let (ad2, _) = discretise(&slow, ts);
+        assert!((ad2[(0, 1)] - ts).abs() < 1e-15);
+    }
+}

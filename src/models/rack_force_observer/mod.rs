@@ -1,0 +1,224 @@
+//! RackForceObserver: the rack force estimator of sec. 3 of the seed paper.
+//!
+//! Per sample (period T_s, an ECU task):
+//! 1. T_1m = T_em + (i_pi / i_APA) T_sen (eq. 7);
+//! 2. friction compensation (sec. 3.2): T_f_est = T_f,1m(dz(omega_ro)), the 1-mass friction law
+//!    (eq. 4 without the viscous part) at the measured speed behind a dead zone, and
+//!    T_1m,c = T_1m - T_f_est. Sign convention: T_f_est has the sign of the speed, as a friction
+//!    torque; subtracting it cancels the friction in eq. 9b (the paper's eq. 9a adds it with the
+//!    opposite sign convention);
+//! 3. the linear disturbance observer (sec. 3.3, eq. 10-15) on J_1m omega' = T_1m,c - b_1m omega
+//!    - F_r / i_APA with F_r' = 0, discretised exactly, gain by LQE from the weights.
+//!
+//! * [`variables`]: the variable table; [`ldo`]: discretisation, gain, update.
+
+pub mod ldo;
+pub mod variables;
+
+use nalgebra::Vector3;
+
+use crate::fmi2::model::ModelLog;
+use crate::fmi2::{Model, ModelInfo, Values};
+use crate::models::eps_plant::friction::Friction;
+use ldo::{Ldo, OneMass, Sensors, Weights};
+use variables::{V, VARIABLES};
+
+pub static INFO: ModelInfo = ModelInfo {
+    model_identifier: "RackForceObserver",
+    model_name: "RackForceObserver",
+    guid: "{3f6c1a52-8e0b-4d1e-9a57-eb5f0c4a2002}",
+    description: "Rack force observer for rack-assist EPS: friction compensation with dead zone and a linear disturbance observer on the 1-mass model, gain by LQE (Fankem, Weiskircher, Mueller, sec. 3)",
+    variables: VARIABLES,
+    log_categories: &[],
+    default_experiment: (0.0, 10.0, 1e-6, 1e-3),
+    create: || Box::new(RackForceObserver::default()),
+};
+
+/// Parameters after checking, and what is derived from them.
+#[derive(Clone, Debug)]
+struct Design {
+    one_mass: OneMass,
+    /// i_pi / i_APA (eq. 7)
+    sensor_ratio: f64,
+    friction: Friction,
+    compensate: bool,
+    dead_zone: f64,
+    ts: f64,
+    ldo: Ldo,
+}
+
+/// Observer state between samples.
+#[derive(Clone, Debug, Default)]
+struct Estimate {
+    /// Prediction [phi_ro, omega_ro, F_r] for the next sample.
+    x: Vector3<f64>,
+    t_f: f64,
+    /// Time of sample 0 and the index of the next sample.
+    t0: f64,
+    next: u64,
+    started: bool,
+}
+
+#[derive(Default)]
+pub struct RackForceObserver {
+    design: Option<Design>,
+    est: Estimate,
+}
+
+/// The standard dead zone: zero inside +-width, shifted by the width outside.
+pub fn dead_zone(w: f64, width: f64) -> f64 {
+    if w > width {
+        w - width
+    } else if w < -width {
+        w + width
+    } else {
+        0.0
+    }
+}
+
+fn design(v: &Values) -> Result<Design, String> {
+    let positive = [
+        V::m_r, V::J_wh, V::i_li0, V::J_ba, V::i_sc, V::J_ro, V::i_be, V::i_pi, V::omega_s_1m,
+        V::omega_96_1m, V::T_s, V::sigma_w_phi, V::sigma_w_omega, V::sigma_w_F, V::sigma_v_phi,
+        V::sigma_v_omega,
+    ];
+    for vr in positive {
+        if !(v.get(vr) > 0.0) {
+            return Err(format!("parameter {vr:?} = {} must be positive", v.get(vr)));
+        }
+    }
+    for vr in [V::T_c_1m, V::T_s_1m, V::b_1m, V::omega_dz] {
+        if !(v.get(vr) >= 0.0) {
+            return Err(format!("parameter {vr:?} = {} must not be negative", v.get(vr)));
+        }
+    }
+    if v.get(V::T_s_1m) < v.get(V::T_c_1m) {
+        return Err(format!(
+            "static friction T_s_1m = {} is below the Coulomb friction T_c_1m = {}",
+            v.get(V::T_s_1m),
+            v.get(V::T_c_1m)
+        ));
+    }
+    let i_apa = v.get(V::i_be) * v.get(V::i_sc); // eq. 1g
+    let inertia = v.get(V::m_r) / (i_apa * i_apa)
+        + (v.get(V::i_li0) / i_apa).powi(2) * v.get(V::J_wh)
+        + v.get(V::J_ro)
+        + v.get(V::J_ba) / v.get(V::i_be).powi(2); // eq. 8a
+    let one_mass = OneMass { inertia, damping: v.get(V::b_1m), i_apa };
+    let sensors = if v.get(V::angle_only) != 0.0 { Sensors::AngleOnly } else { Sensors::AngleAndSpeed };
+    let weights = Weights {
+        process: Vector3::new(v.get(V::sigma_w_phi), v.get(V::sigma_w_omega), v.get(V::sigma_w_F)),
+        measurement: [v.get(V::sigma_v_phi), v.get(V::sigma_v_omega)],
+    };
+    let ts = v.get(V::T_s);
+    let ldo = Ldo::design(&one_mass, ts, &weights, sensors).map_err(|e| format!("LQE gain: {e}"))?;
+    Ok(Design {
+        one_mass,
+        sensor_ratio: v.get(V::i_pi) / i_apa,
+        friction: Friction {
+            coulomb: v.get(V::T_c_1m),
+            stiction: v.get(V::T_s_1m),
+            stribeck_speed: v.get(V::omega_s_1m),
+            speed_96: v.get(V::omega_96_1m),
+            viscous: 0.0,
+        },
+        compensate: v.get(V::friction_compensation) != 0.0,
+        dead_zone: v.get(V::omega_dz),
+        ts,
+        ldo,
+    })
+}
+
+impl RackForceObserver {
+    fn write_outputs(&self, v: &mut Values) {
+        v.set(V::phi_ro_est, self.est.x[0]);
+        v.set(V::omega_ro_est, self.est.x[1]);
+        v.set(V::F_r_est, self.est.x[2]);
+        v.set(V::T_f_est, self.est.t_f);
+    }
+}
+
+impl Model for RackForceObserver {
+    fn configure(&mut self, values: &Values, _log: &dyn ModelLog) -> Result<(), String> {
+        self.design = Some(design(values)?);
+        Ok(())
+    }
+
+    fn initialize(&mut self, v: &mut Values) {
+        let Some(d) = &self.design else { return };
+        self.est = Estimate { x: Vector3::new(v.get(V::phi_ro), v.get(V::omega_ro), 0.0), ..Default::default() };
+        v.set(V::J_1m, d.one_mass.inertia);
+        v.set(V::i_APA, d.one_mass.i_apa);
+        let g = d.ldo.gain;
+        let gains = [(V::L_phi_phi, g[(0, 0)]), (V::L_omega_phi, g[(1, 0)]), (V::L_F_phi, g[(2, 0)]),
+            (V::L_phi_omega, g[(0, 1)]), (V::L_omega_omega, g[(1, 1)]), (V::L_F_omega, g[(2, 1)])];
+        for (vr, x) in gains {
+            v.set(vr, x);
+        }
+        let poles = d.ldo.pole_frequencies(d.ts);
+        v.set(V::pole_1, poles[0]);
+        v.set(V::pole_2, poles[1]);
+        v.set(V::pole_3, poles[2]);
+        self.write_outputs(v);
+    }
+
+    /// Processes every sample instant t0 + k T_s in [t, t + h) with the inputs held over the
+    /// step; the outputs hold the latest estimate (predicted to the next sample instant).
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64) -> Result<(), String> {
+        let d = self.design.as_ref().ok_or("not initialised")?;
+        let est = &mut self.est;
+        if !est.started {
+            // Sample 0 is at the first step; the estimate starts at the measured angle and speed.
+            est.started = true;
+            est.t0 = t;
+            est.next = 0;
+            est.x[0] = v.get(V::phi_ro);
+            est.x[1] = v.get(V::omega_ro);
+        }
+        let end = t + h;
+        let eps = 1e-9 * d.ts;
+        let (t_em, t_sen, phi, omega) = (v.get(V::T_em), v.get(V::T_sen), v.get(V::phi_ro), v.get(V::omega_ro));
+        let t_1m = t_em + d.sensor_ratio * t_sen; // eq. 7
+        // The inputs are constant over the step, so is the compensation (eq. 9a).
+        est.t_f = if d.compensate { d.friction.eval(dead_zone(omega, d.dead_zone)).0 } else { 0.0 };
+        let u = t_1m - est.t_f;
+        while est.t0 + est.next as f64 * d.ts < end - eps {
+            d.ldo.sample(&mut est.x, [phi, omega], u);
+            est.next += 1;
+        }
+        if !est.x.iter().all(|x| x.is_finite()) {
+            return Err("the estimate is no longer finite".into());
+        }
+        self.write_outputs(v);
+        Ok(())
+    }
+
+    fn save_state(&self, out: &mut Vec<f64>) {
+        let e = &self.est;
+        out.extend([e.x[0], e.x[1], e.x[2], e.t_f, e.t0, e.next as f64, e.started as u8 as f64]);
+    }
+
+    fn load_state(&mut self, data: &[f64]) -> Result<(), String> {
+        let [x0, x1, x2, t_f, t0, next, started] = data else {
+            return Err(format!("observer state: {} words, expected 7", data.len()));
+        };
+        if !(next.fract() == 0.0 && *next >= 0.0) || ![x0, x1, x2, t_f, t0].iter().all(|x| x.is_finite()) {
+            return Err("observer state: invalid values".into());
+        }
+        self.est = Estimate { x: Vector3::new(*x0, *x1, *x2), t_f: *t_f, t0: *t0, next: *next as u64, started: *started != 0.0 };
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dead_zone_shifts_outside_and_zeroes_inside() {
+        assert_eq!(dead_zone(0.05, 0.1), 0.0);
+        assert_eq!(dead_zone(-0.1, 0.1), 0.0);
+        assert!((dead_zone(0.3, 0.1) - 0.2).abs() < 1e-15);
+        assert!((dead_zone(-0.3, 0.1) + 0.2).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,54 @@
+//! The RackForceObserver's variables (contract: shared/spec/fmu-interface.md). The
+//! discriminant of `V` is the value reference.
+
+use crate::model_variables;
+
+model_variables! {
+    // Inputs: the ECU's signals
+    T_em: Real Input Continuous = 0.0, "N.m", "Motor torque known to the ECU (normally the plant's T_em_ref)";
+    T_sen: Real Input Continuous = 0.0, "N.m", "Torque sensor signal";
+    phi_ro: Real Input Continuous = 0.0, "rad", "Rotor angle sensor";
+    omega_ro: Real Input Continuous = 0.0, "rad/s", "Rotor speed sensor";
+    // Outputs
+    F_r_est: Real Output Continuous = 0.0, "N", "Estimated rack force: the disturbance state of the observer (eq. 12)";
+    phi_ro_est: Real Output Continuous = 0.0, "rad", "Estimated rotor angle";
+    omega_ro_est: Real Output Continuous = 0.0, "rad/s", "Estimated rotor speed";
+    T_f_est: Real Output Continuous = 0.0, "N.m", "Friction torque removed by the compensation, same sign as the speed (eq. 9a with T_1m,c = T_1m - T_f_est)";
+    // Calculated parameters
+    J_1m: Real CalculatedParameter Fixed = 0.0, "kg.m2", "Inertia of the 1-mass model referred to the rotor (eq. 8a)";
+    i_APA: Real CalculatedParameter Fixed = 0.0, "rad/m", "Overall ratio rotor angle per rack travel i_be i_sc (eq. 1g)";
+    L_phi_phi: Real CalculatedParameter Fixed = 0.0, "1", "Kalman gain (LQE): rotor angle row, angle measurement";
+    L_omega_phi: Real CalculatedParameter Fixed = 0.0, "1/s", "Kalman gain (LQE): rotor speed row, angle measurement";
+    L_F_phi: Real CalculatedParameter Fixed = 0.0, "N/rad", "Kalman gain (LQE): rack force row, angle measurement";
+    L_phi_omega: Real CalculatedParameter Fixed = 0.0, "s", "Kalman gain (LQE): rotor angle row, speed measurement";
+    L_omega_omega: Real CalculatedParameter Fixed = 0.0, "1", "Kalman gain (LQE): rotor speed row, speed measurement";
+    L_F_omega: Real CalculatedParameter Fixed = 0.0, "N.s/rad", "Kalman gain (LQE): rack force row, speed measurement";
+    pole_1: Real CalculatedParameter Fixed = 0.0, "Hz", "Observer error dynamics: slowest pole, |ln z| / (2 pi T_s)";
+    pole_2: Real CalculatedParameter Fixed = 0.0, "Hz", "Observer error dynamics: middle pole, |ln z| / (2 pi T_s)";
+    pole_3: Real CalculatedParameter Fixed = 0.0, "Hz", "Observer error dynamics: fastest pole, |ln z| / (2 pi T_s)";
+    // Physical parameters, same names and defaults as EpsPlant
+    m_r: Real Parameter Fixed = 5.0, "kg", "Rack and tie rod mass", min = 0.0;
+    J_wh: Real Parameter Fixed = 2.0, "kg.m2", "Road wheels and moving suspension about the kingpins", min = 0.0;
+    i_li0: Real Parameter Fixed = 8.6, "rad/m", "Linkage ratio wheel angle per rack travel at centre", min = 0.0;
+    J_ba: Real Parameter Fixed = 7.0e-4, "kg.m2", "Ball nut and driven pulley inertia", min = 0.0;
+    i_sc: Real Parameter Fixed = 897.6, "rad/m", "Ball-screw ratio phi_ba'/v_r", min = 0.0;
+    J_ro: Real Parameter Fixed = 1.5e-4, "kg.m2", "Rotor and drive pulley inertia", min = 0.0;
+    i_be: Real Parameter Fixed = 2.75, "1", "Belt ratio phi_ro'/phi_ba'", min = 0.0;
+    i_pi: Real Parameter Fixed = 125.66, "rad/m", "Pinion ratio phi_sw'/v_r (eq. 7)", min = 0.0;
+    // 1-mass friction and damping referred to the rotor (sec. 3.1-3.2)
+    T_c_1m: Real Parameter Fixed = 0.119206, "N.m", "Coulomb friction of the 1-mass model: F_c_r / i_APA + T_c_ba / i_be + T_c_ro", min = 0.0;
+    T_s_1m: Real Parameter Fixed = 0.176991, "N.m", "Static friction of the 1-mass model: F_s_r / i_APA + T_s_ba / i_be + T_s_ro", min = 0.0;
+    omega_s_1m: Real Parameter Fixed = 12.34, "rad/s", "Stribeck speed of the 1-mass model at the rotor (plant: 12.34, 12.38, 12.0)", min = 0.0;
+    omega_96_1m: Real Parameter Fixed = 1.234, "rad/s", "Speed at 96 % of dry friction at the rotor (plant: 1.234, 1.238, 1.2)", min = 0.0;
+    b_1m: Real Parameter Fixed = 1.1246e-4, "N.m.s/rad", "Viscous damping of the 1-mass model: b_r / i_APA^2 + b_ba / i_be^2 + b_ro", min = 0.0;
+    omega_dz: Real Parameter Fixed = 0.1, "rad/s", "Dead zone on the speed used by the friction compensation (sec. 3.2)", min = 0.0;
+    friction_compensation: Boolean Parameter Fixed = 1.0, "", "Friction compensation on (sec. 3.2); off: the LDO sees the raw T_1m";
+    // Linear disturbance observer (sec. 3.3)
+    T_s: Real Parameter Fixed = 1e-3, "s", "Sample period of the observer (ECU task)", min = 0.0;
+    angle_only: Boolean Parameter Fixed = 0.0, "", "Measure the rotor angle only (no speed sensor in the LDO)";
+    sigma_w_phi: Real Parameter Fixed = 1e-6, "rad", "LQE weight: process noise (standard deviation per sample) of the rotor angle", min = 0.0;
+    sigma_w_omega: Real Parameter Fixed = 1e-3, "rad/s", "LQE weight: process noise (standard deviation per sample) of the rotor speed", min = 0.0;
+    sigma_w_F: Real Parameter Fixed = 1.0, "N", "LQE weight: process noise (standard deviation per sample) of the rack force", min = 0.0;
+    sigma_v_phi: Real Parameter Fixed = 5e-5, "rad", "LQE weight: measurement noise (standard deviation) of the angle sensor", min = 0.0;
+    sigma_v_omega: Real Parameter Fixed = 0.05, "rad/s", "LQE weight: measurement noise (standard deviation) of the speed sensor", min = 0.0;
+}

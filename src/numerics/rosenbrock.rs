@@ -1,0 +1,169 @@
+//! ROS2, the two-stage L-stable Rosenbrock method of order 2 (Verwer, Spee, Blom and
+//! Hundsdorfer 1999), with an embedded first-order solution for step-size control.
+//!
+//! ```text
+//! (I - g h J) k1 = f(y)
+//! (I - g h J) k2 = f(y + h k1) - 2 k1           g = 1 + 1/sqrt(2)
+//! y+ = y + 3/2 h k1 + 1/2 h k2,   error estimate  (I - g h J)^-1 h (k1 + k2) / 2
+//! ```
+//!
+//! The raw estimate y+ - (y + h k1) is filtered through the same matrix, so that a stiff
+//! component that the method damps correctly does not force tiny steps.
+//!
+//! One LU of a fixed-size matrix and two right-hand sides per step, no Newton iteration:
+//! linearly implicit, so stiff modes (belt, ball screw, friction regularisation) are damped
+//! instead of limiting the step. Everything lives on the stack (nalgebra fixed-size types).
+
+use nalgebra::{SMatrix, SVector};
+
+use super::lu::Lu;
+
+const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
+
+/// An autonomous ODE y' = f(y) with its Jacobian.
+pub trait StiffOde<const S: usize> {
+    fn rhs(&self, y: &SVector<f64, S>) -> SVector<f64, S>;
+    /// f(y) and df/dy together (they share most of the work).
+    fn rhs_and_jacobian(&self, y: &SVector<f64, S>) -> (SVector<f64, S>, SMatrix<f64, S, S>);
+}
+
+/// Error-control settings: a step is accepted when
+/// `rms(err_i / (atol_i + rtol |y_i|)) <= 1`.
+#[derive(Clone, Copy, Debug)]
+pub struct Tolerances<const S: usize> {
+    pub rtol: f64,
+    pub atol: SVector<f64, S>,
+    /// Largest internal step (s).
+    pub h_max: f64,
+}
+
+/// Counters of one call of [`integrate`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Stats {
+    pub accepted: u32,
+    pub rejected: u32,
+}
+
+/// Integrates `y` over `span` seconds. `h` is the step to try first and, on return, the step
+/// the controller proposes next. `on_step(y_old, y_new, dt)` runs after each accepted step and
+/// may replace components of `y_new` that the caller knows exactly.
+pub fn integrate<const S: usize, O: StiffOde<S>>(
+    ode: &O,
+    y: &mut SVector<f64, S>,
+    span: f64,
+    h: &mut f64,
+    tol: &Tolerances<S>,
+    mut on_step: impl FnMut(&SVector<f64, S>, &mut SVector<f64, S>, f64),
+) -> Result<Stats, String> {
+    let mut stats = Stats::default();
+    let mut done = 0.0;
+    let h_min = 1e-14 * span.max(1e-9);
+    *h = h.clamp(h_min, tol.h_max);
+    while done < span {
+        let remaining = span - done;
+        // Take the rest in one step when it is close, instead of leaving a sliver.
+        let last = *h >= remaining * (1.0 - 1e-12);
+        let dt = if last { remaining } else { h.min(remaining) };
+        let (f0, jac) = ode.rhs_and_jacobian(y);
+        let w = SMatrix::<f64, S, S>::identity() - jac * (GAMMA * dt);
+        let step = Lu::new(w).map(|lu| {
+            let k1 = lu.solve(&f0);
+            let f1 = ode.rhs(&(*y + k1 * dt));
+            let k2 = lu.solve(&(f1 - k1 * 2.0));
+            // Error estimate filtered by (I - g h J)^-1 (Shampine): stiff components of the
+            // raw estimate are damped as the method damps them.
+            let est = lu.solve(&((k1 + k2) * (0.5 * dt)));
+            (k1, k2, est)
+        });
+        let (err, y_new): (f64, _) = match step {
+            Some((k1, k2, est)) => {
+                let y_new = *y + (k1 * 1.5 + k2 * 0.5) * dt;
+                let mut sum = 0.0;
+                for i in 0..S {
+                    let e = est[i];
+                    let scale = tol.atol[i] + tol.rtol * y[i].abs().max(y_new[i].abs());
+                    sum += (e / scale) * (e / scale);
+                }
+                ((sum / S as f64).sqrt(), y_new)
+            }
+            None => (f64::INFINITY, *y),
+        };
+        if err.is_finite() && err <= 1.0 {
+            let mut y_new = y_new;
+            on_step(y, &mut y_new, dt);
+            *y = y_new;
+            done = if last { span } else { done + dt };
+            stats.accepted += 1;
+            let grow: f64 = if err > 0.0 { (0.9 / err.sqrt()).clamp(0.2, 5.0) } else { 5.0 };
+            // Keep the proposal of the last full step: truncating to hit `span` says nothing
+            // about what the dynamics allow.
+            if !last || dt >= *h {
+                *h = (dt * grow).min(tol.h_max);
+            }
+        } else {
+            stats.rejected += 1;
+            let shrink: f64 = if err.is_finite() { (0.9 / err.sqrt()).clamp(0.1, 0.9) } else { 0.1 };
+            *h = dt * shrink;
+            if *h < h_min {
+                return Err(format!("step size fell below {h_min:e} s (error estimate {err:e})"));
+            }
+        }
+        if !y.iter().all(|v| v.is_finite()) {
+            return Err("the state is no longer finite".into());
+        }
+    }
+    Ok(stats)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix2, Vector2};
+
+    /// Undamped oscillator with a stiff, heavily damped second mode: y = [x, v].
+    struct Oscillator {
+        omega: f64,
+        damping: f64,
+    }
+
+    impl StiffOde<2> for Oscillator {
+        fn rhs(&self, y: &Vector2<f64>) -> Vector2<f64> {
+            Vector2::new(y[1], -self.omega * self.omega * y[0] - self.damping * y[1])
+        }
+        fn rhs_and_jacobian(&self, y: &Vector2<f64>) -> (Vector2<f64>, Matrix2<f64>) {
+            (self.rhs(y), Matrix2::new(0.0, 1.0, -self.omega * self.omega, -self.damping))
+        }
+    }
+
+    fn run(rtol: f64) -> f64 {
+        let ode = Oscillator { omega: 2.0 * std::f64::consts::PI, damping: 0.0 };
+        let mut y = Vector2::new(1.0, 0.0);
+        let mut h = 1e-3;
+        let tol = Tolerances { rtol, atol: Vector2::new(rtol, rtol), h_max: 0.1 };
+        integrate(&ode, &mut y, 1.0, &mut h, &tol, |_, _, _| {}).unwrap();
+        (y[0] - 1.0).abs() + y[1].abs()
+    }
+
+    #[test]
+    fn error_follows_the_tolerance() {
+        let coarse = run(1e-4);
+        let fine = run(1e-8);
+        assert!(coarse < 1e-2, "coarse error {coarse}");
+        assert!(fine < 1e-5, "fine error {fine}");
+        assert!(fine < coarse / 50.0, "tighter tolerance did not help: {coarse} -> {fine}");
+    }
+
+    #[test]
+    fn stiff_decay_is_damped_in_few_steps() {
+        // An overdamped mode with time constant 1e-7 s: an explicit method needs 1e7 steps.
+        let ode = Oscillator { omega: 1.0, damping: 1e7 };
+        // On the slow manifold (v = -x / 1e7) the fast mode needs no resolving.
+        let mut y = Vector2::new(1.0, -1e-7);
+        let mut h = 1e-6;
+        let tol = Tolerances { rtol: 1e-6, atol: Vector2::new(1e-8, 1e-8), h_max: 0.1 };
+        let stats = integrate(&ode, &mut y, 1.0, &mut h, &tol, |_, _, _| {}).unwrap();
+        // Slow mode: x' = -x / 1e7 (time constant 1e7 s) barely moves.
+        assert!((y[0] - 1.0).abs() < 1e-5, "x = {}", y[0]);
+        assert!(stats.accepted < 100, "{stats:?}");
+    }
+}
