@@ -16,7 +16,8 @@ fn main() {
     let h = 1e-3;
     let mut last = 0.0;
     let mut out = Vec::new();
-    for k in 0..2000 {
+    let n = (args.get(2).copied().unwrap_or(2.0) / h) as usize;
+    for k in 0..n {
         let t = k as f64 * h;
         let u = 0.4 * (2.0 * std::f64::consts::PI * t).sin();
         i.set("set", VarType::Real, &[V::T_em_ref as u32], &|_| u);
@@ -27,7 +28,7 @@ fn main() {
         if false { println!("{:.3} steps/ms {:5} v_r {:+.3e} w_sw {:+.3e} w_ba {:+.3e} w_ro {:+.3e}", t, (s - last)/20.0, i.values().get(V::v_r), i.values().get(V::omega_sw), i.values().get(V::omega_ba), i.values().get(V::omega_ro)); last = s; }
     }
     let el = clock.elapsed().as_secs_f64();
-    println!("order {order} tol {tol:e}: {} steps, {:.2} ms for 2 s, RTF {:.0}", i.values().get(V::solver_steps), el*1e3, 2.0/el);
+    println!("order {order} tol {tol:e}: {} steps, {:.2} ms for {} s, RTF {:.0}, {:.0} ns/step", i.values().get(V::solver_steps), el*1e3, n as f64 * h, n as f64 * h / el, el * 1e9 / i.values().get(V::solver_steps));
     let name = format!("/tmp/trace_{order}_{tol:e}.txt");
     std::fs::write(name, out.iter().map(|(a,b,c)| format!("{a:e} {b:e} {c:e}\n")).collect::<String>()).unwrap();
 }

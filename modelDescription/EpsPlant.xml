@@ -107,7 +107,7 @@
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="rel_tol" valueReference="19" causality="parameter" variability="fixed" description="Relative tolerance of the integrator's error control">
-      <Real start="0.000001" unit="1" min="0.000000000001" max="0.1"/>
+      <Real start="0.00001" unit="1" min="0.000000000001" max="0.1"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="J_sw" valueReference="20" causality="parameter" variability="fixed" description="Steering wheel and upper column inertia J_1">

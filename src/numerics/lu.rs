@@ -1,70 +1,76 @@
-//! LU factorisation with partial pivoting of a fixed-size nalgebra matrix, in place and on the
-//! stack, for any const size (nalgebra's own `lu()` needs typenum bounds that do not carry
-//! through const generics).
+//! LU factorisation with partial pivoting of a fixed-size nalgebra matrix, on the stack, for
+//! any const size (nalgebra's own `lu()` needs typenum bounds that do not carry through const
+//! generics). The factors are kept row-major in plain arrays, which keeps the hot loops of the
+//! integrator free of index checks.
 
 use nalgebra::{SMatrix, SVector};
 
-/// L (unit lower, below the diagonal) and U (on and above it) of P A, with the row pivots.
+/// L (unit lower, below the diagonal) and U (on and above it) of P A, with the row order.
 pub struct Lu<const S: usize> {
-    lu: SMatrix<f64, S, S>,
-    pivot: [usize; S],
+    rows: [[f64; S]; S],
+    order: [usize; S],
 }
 
 impl<const S: usize> Lu<S> {
     /// Factorises `a`; `None` when a pivot is zero or not finite.
-    pub fn new(mut a: SMatrix<f64, S, S>) -> Option<Self> {
-        let mut pivot = [0usize; S];
+    pub fn new(a: &SMatrix<f64, S, S>) -> Option<Self> {
+        let mut rows = [[0.0; S]; S];
+        for (i, row) in rows.iter_mut().enumerate() {
+            for (j, x) in row.iter_mut().enumerate() {
+                *x = a[(i, j)];
+            }
+        }
+        let mut order = [0usize; S];
+        for (i, o) in order.iter_mut().enumerate() {
+            *o = i;
+        }
         for k in 0..S {
             let mut p = k;
-            let mut best = a[(k, k)].abs();
-            for i in k + 1..S {
-                if a[(i, k)].abs() > best {
-                    best = a[(i, k)].abs();
+            let mut best = rows[k][k].abs();
+            for (i, row) in rows.iter().enumerate().skip(k + 1) {
+                if row[k].abs() > best {
+                    best = row[k].abs();
                     p = i;
                 }
             }
             if !(best > 0.0 && best.is_finite()) {
                 return None;
             }
-            pivot[k] = p;
-            if p != k {
-                a.swap_rows(p, k);
-            }
-            let inv = 1.0 / a[(k, k)];
-            for i in k + 1..S {
-                let l = a[(i, k)] * inv;
-                a[(i, k)] = l;
+            rows.swap(p, k);
+            order.swap(p, k);
+            let pivot_row = rows[k];
+            let inv = 1.0 / pivot_row[k];
+            for row in rows.iter_mut().skip(k + 1) {
+                let l = row[k] * inv;
+                row[k] = l;
                 if l != 0.0 {
                     for j in k + 1..S {
-                        a[(i, j)] -= l * a[(k, j)];
+                        row[j] -= l * pivot_row[j];
                     }
                 }
             }
         }
-        Some(Lu { lu: a, pivot })
+        Some(Lu { rows, order })
     }
 
     /// Solves A x = b.
     pub fn solve(&self, b: &SVector<f64, S>) -> SVector<f64, S> {
-        let mut x = *b;
-        for k in 0..S {
-            x.swap_rows(k, self.pivot[k]);
-        }
+        let mut x = [0.0; S];
         for i in 0..S {
-            let mut s = x[i];
+            let mut s = b[self.order[i]];
             for j in 0..i {
-                s -= self.lu[(i, j)] * x[j];
+                s -= self.rows[i][j] * x[j];
             }
             x[i] = s;
         }
         for i in (0..S).rev() {
             let mut s = x[i];
             for j in i + 1..S {
-                s -= self.lu[(i, j)] * x[j];
+                s -= self.rows[i][j] * x[j];
             }
-            x[i] = s / self.lu[(i, i)];
+            x[i] = s / self.rows[i][i];
         }
-        x
+        SVector::from(x)
     }
 }
 
@@ -77,8 +83,8 @@ mod tests {
     fn solves_a_system_that_needs_pivoting() {
         let a = Matrix4::new(0.0, 2.0, 1.0, 0.0, 1.0, 1.0, 0.0, 3.0, 4.0, 0.0, 1.0, 1.0, 0.0, 5.0, 2.0, 1.0);
         let x = Vector4::new(1.0, -2.0, 0.5, 3.0);
-        let got = Lu::new(a).unwrap().solve(&(a * x));
+        let got = Lu::new(&a).unwrap().solve(&(a * x));
         assert!((got - x).norm() < 1e-12, "{got}");
-        assert!(Lu::new(Matrix4::<f64>::zeros()).is_none());
+        assert!(Lu::new(&Matrix4::<f64>::zeros()).is_none());
     }
 }

@@ -4,13 +4,13 @@
 //! ```text
 //! (I - g h J) k1 = f(y)
 //! (I - g h J) k2 = f(y + h k1) - 2 k1           g = 1 + 1/sqrt(2)
-//! y+ = y + 3/2 h k1 + 1/2 h k2,   error estimate  (I - g h J)^-1 h (k1 + k2) / 2
+//! y+ = y + 3/2 h k1 + 1/2 h k2,   error estimate  y+ - (y + h k1) = h (k1 + k2) / 2
 //! ```
 //!
-//! The raw estimate y+ - (y + h k1) is filtered through the same matrix, so that a stiff
-//! component that the method damps correctly does not force tiny steps.
+//! (Filtering the estimate through (I - g h J)^-1, as Shampine suggests for stiff problems,
+//! changed neither the step count nor the accuracy on the EPS plant, so it is left out.)
 //!
-//! One LU of a fixed-size matrix and two right-hand sides per step, no Newton iteration:
+//! One factorisation of I - g h J and two right-hand sides per step, no Newton iteration:
 //! linearly implicit, so stiff modes (belt, ball screw, friction regularisation) are damped
 //! instead of limiting the step. Everything lives on the stack (nalgebra fixed-size types).
 
@@ -20,11 +20,33 @@ use super::lu::Lu;
 
 const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
 
-/// An autonomous ODE y' = f(y) with its Jacobian.
+/// Solves (I - g h J) x = b for the Jacobian J at the start of a step.
+pub trait LinearSolve<const S: usize> {
+    fn solve(&self, b: &SVector<f64, S>) -> SVector<f64, S>;
+}
+
+/// An autonomous ODE y' = f(y) with the linear algebra of its Jacobian.
 pub trait StiffOde<const S: usize> {
+    type Linear: LinearSolve<S>;
     fn rhs(&self, y: &SVector<f64, S>) -> SVector<f64, S>;
-    /// f(y) and df/dy together (they share most of the work).
-    fn rhs_and_jacobian(&self, y: &SVector<f64, S>) -> (SVector<f64, S>, SMatrix<f64, S, S>);
+    /// f(y) and a solver for (I - gh J(y)) x = b (`None` when singular). An ODE with structure
+    /// in J factorises a smaller matrix; [`Dense`] is the general case.
+    fn linearize(&self, y: &SVector<f64, S>, gh: f64) -> (SVector<f64, S>, Option<Self::Linear>);
+}
+
+/// (I - g h J) factorised as a dense matrix.
+pub struct Dense<const S: usize>(Lu<S>);
+
+impl<const S: usize> Dense<S> {
+    pub fn new(jacobian: &SMatrix<f64, S, S>, gh: f64) -> Option<Self> {
+        Lu::new(&(SMatrix::<f64, S, S>::identity() - jacobian * gh)).map(Dense)
+    }
+}
+
+impl<const S: usize> LinearSolve<S> for Dense<S> {
+    fn solve(&self, b: &SVector<f64, S>) -> SVector<f64, S> {
+        self.0.solve(b)
+    }
 }
 
 /// Error-control settings: a step is accepted when
@@ -64,16 +86,12 @@ pub fn integrate<const S: usize, O: StiffOde<S>>(
         // Take the rest in one step when it is close, instead of leaving a sliver.
         let last = *h >= remaining * (1.0 - 1e-12);
         let dt = if last { remaining } else { h.min(remaining) };
-        let (f0, jac) = ode.rhs_and_jacobian(y);
-        let w = SMatrix::<f64, S, S>::identity() - jac * (GAMMA * dt);
-        let step = Lu::new(w).map(|lu| {
+        let (f0, linear) = ode.linearize(y, GAMMA * dt);
+        let step = linear.map(|lu| {
             let k1 = lu.solve(&f0);
             let f1 = ode.rhs(&(*y + k1 * dt));
             let k2 = lu.solve(&(f1 - k1 * 2.0));
-            // Error estimate filtered by (I - g h J)^-1 (Shampine): stiff components of the
-            // raw estimate are damped as the method damps them.
-            let est = lu.solve(&((k1 + k2) * (0.5 * dt)));
-            (k1, k2, est)
+            (k1, k2, (k1 + k2) * (0.5 * dt))
         });
         let (err, y_new): (f64, _) = match step {
             Some((k1, k2, est)) => {
@@ -127,11 +145,13 @@ mod tests {
     }
 
     impl StiffOde<2> for Oscillator {
+        type Linear = Dense<2>;
         fn rhs(&self, y: &Vector2<f64>) -> Vector2<f64> {
             Vector2::new(y[1], -self.omega * self.omega * y[0] - self.damping * y[1])
         }
-        fn rhs_and_jacobian(&self, y: &Vector2<f64>) -> (Vector2<f64>, Matrix2<f64>) {
-            (self.rhs(y), Matrix2::new(0.0, 1.0, -self.omega * self.omega, -self.damping))
+        fn linearize(&self, y: &Vector2<f64>, gh: f64) -> (Vector2<f64>, Option<Dense<2>>) {
+            let j = Matrix2::new(0.0, 1.0, -self.omega * self.omega, -self.damping);
+            (self.rhs(y), Dense::new(&j, gh))
         }
     }
 

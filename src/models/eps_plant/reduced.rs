@@ -17,12 +17,13 @@ use nalgebra::{SMatrix, SVector, Vector4};
 
 use super::dynamics::{body_forces, powers, stored_energy, Inputs, RigidCouplings};
 use super::params::{Params, TORSION_BAR};
-use crate::numerics::rosenbrock::{self, StiffOde, Tolerances};
+use crate::numerics::lu::Lu;
+use crate::numerics::rosenbrock::{self, LinearSolve, StiffOde, Tolerances};
 
-/// Rack-equivalent resolution of positions (m) and speeds (m/s) for the error control,
-/// scaled to each coordinate by its ratio to the rack.
-const ATOL_RACK_POSITION: f64 = 1e-8;
-const ATOL_RACK_SPEED: f64 = 1e-6;
+/// Absolute tolerances are rel_tol times these rack-equivalent scales of position (m) and
+/// speed (m/s), referred to each coordinate by its ratio to the rack.
+const RACK_POSITION_SCALE: f64 = 0.01;
+const RACK_SPEED_SCALE: f64 = 0.1;
 /// T_em is set to its exact value after every step (see `advance`), so its own error does not
 /// limit the step; the mechanical states carry the effect of its approximation within a step.
 const ATOL_MOTOR_TORQUE: f64 = 1e3;
@@ -79,8 +80,16 @@ struct ChainOde<'a, const N: usize> {
     u: Inputs,
 }
 
+/// The Jacobian of the chain has the block form
+/// `[[0, I, 0], [A21, A22, a], [0, 0, -1/tau]]` (positions, speeds, T_em).
+struct Blocks<const N: usize> {
+    a21: SMatrix<f64, N, N>,
+    a22: SMatrix<f64, N, N>,
+    a: SVector<f64, N>,
+}
+
 impl<const N: usize> ChainOde<'_, N> {
-    fn eval<const S: usize>(&self, y: &SVector<f64, S>, jac: Option<&mut SMatrix<f64, S, S>>) -> SVector<f64, S> {
+    fn eval<const S: usize>(&self, y: &SVector<f64, S>, jac: Option<&mut Blocks<N>>) -> SVector<f64, S> {
         let q = y.fixed_rows::<N>(0).into_owned();
         let qd = y.fixed_rows::<N>(N).into_owned();
         let t_em = y[2 * N];
@@ -100,37 +109,71 @@ impl<const N: usize> ChainOde<'_, N> {
         }
         dy[2 * N] = (self.u.t_em_ref_delayed - t_em) / self.p.tau_em;
         if let Some(j) = jac {
-            j.fill(0.0);
-            for k in 0..N {
-                j[(k, N + k)] = 1.0;
-            }
+            j.a21.fill(0.0);
+            j.a22.fill(0.0);
             for a in 0..4 {
                 for b in 0..4 {
                     let (ga, gb) = (l.group[a], l.group[b]);
                     let w = l.ratio[a] * l.ratio[b] / mass[ga];
-                    j[(N + ga, gb)] += w * bf.k[(a, b)];
-                    j[(N + ga, N + gb)] += w * bf.d[(a, b)];
+                    j.a21[(ga, gb)] += w * bf.k[(a, b)];
+                    j.a22[(ga, gb)] += w * bf.d[(a, b)];
                 }
             }
             let r = l.rack();
-            j[(N + r, r)] -= gen_force[r] * dm_rack / (mass[r] * mass[r]);
+            j.a21[(r, r)] -= gen_force[r] * dm_rack / (mass[r] * mass[r]);
+            j.a.fill(0.0);
             let g4 = l.group[3];
-            j[(N + g4, 2 * N)] = l.ratio[3] / mass[g4];
-            j[(2 * N, 2 * N)] = -1.0 / self.p.tau_em;
+            j.a[g4] = l.ratio[3] / mass[g4];
         }
         dy
     }
 }
 
+/// (I - g h J) x = b by block elimination: with x = [x1, x2, x3],
+/// x3 = b3 / (1 + gh / tau), x2 from (I - gh A22 - (gh)^2 A21) x2 = b2 + gh A21 b1 + gh a x3,
+/// x1 = b1 + gh x2. One N x N factorisation instead of (2N+1) x (2N+1).
+pub struct ChainLinear<const N: usize> {
+    lu: Lu<N>,
+    a21: SMatrix<f64, N, N>,
+    a: SVector<f64, N>,
+    gh: f64,
+    t_em_factor: f64,
+}
+
+impl<const N: usize, const S: usize> LinearSolve<S> for ChainLinear<N> {
+    fn solve(&self, b: &SVector<f64, S>) -> SVector<f64, S> {
+        let b1 = b.fixed_rows::<N>(0).into_owned();
+        let b2 = b.fixed_rows::<N>(N).into_owned();
+        let x3 = b[2 * N] * self.t_em_factor;
+        let x2 = self.lu.solve(&(b2 + self.a21 * b1 * self.gh + self.a * (self.gh * x3)));
+        let x1 = b1 + x2 * self.gh;
+        let mut x = SVector::<f64, S>::zeros();
+        x.fixed_rows_mut::<N>(0).copy_from(&x1);
+        x.fixed_rows_mut::<N>(N).copy_from(&x2);
+        x[2 * N] = x3;
+        x
+    }
+}
+
 impl<const N: usize, const S: usize> StiffOde<S> for ChainOde<'_, N> {
+    type Linear = ChainLinear<N>;
+
     fn rhs(&self, y: &SVector<f64, S>) -> SVector<f64, S> {
         self.eval(y, None)
     }
 
-    fn rhs_and_jacobian(&self, y: &SVector<f64, S>) -> (SVector<f64, S>, SMatrix<f64, S, S>) {
-        let mut j = SMatrix::<f64, S, S>::zeros();
+    fn linearize(&self, y: &SVector<f64, S>, gh: f64) -> (SVector<f64, S>, Option<ChainLinear<N>>) {
+        let mut j = Blocks { a21: SMatrix::zeros(), a22: SMatrix::zeros(), a: SVector::zeros() };
         let f = self.eval(y, Some(&mut j));
-        (f, j)
+        let schur = SMatrix::<f64, N, N>::identity() - j.a22 * gh - j.a21 * (gh * gh);
+        let linear = Lu::new(&schur).map(|lu| ChainLinear {
+            lu,
+            a21: j.a21,
+            a: j.a,
+            gh,
+            t_em_factor: 1.0 / (1.0 + gh / self.p.tau_em),
+        });
+        (f, linear)
     }
 }
 
@@ -175,8 +218,8 @@ impl<const N: usize, const S: usize> Chain<N, S> {
         let mut atol = SVector::<f64, S>::zeros();
         for k in 0..N {
             y[k] = p.x_r_start * lead_ratio[k];
-            atol[k] = ATOL_RACK_POSITION * lead_ratio[k];
-            atol[N + k] = ATOL_RACK_SPEED * lead_ratio[k];
+            atol[k] = p.rel_tol * RACK_POSITION_SCALE * lead_ratio[k];
+            atol[N + k] = p.rel_tol * RACK_SPEED_SCALE * lead_ratio[k];
         }
         atol[2 * N] = ATOL_MOTOR_TORQUE;
         Chain {
@@ -207,13 +250,15 @@ impl<const N: usize, const S: usize> Chain<N, S> {
             powers(p, &lump.rigid, &lump.bodies(&q), &lump.bodies(&qd), y[2 * N], &u)
         };
         let tau = p.tau_em;
+        // Trapezoidal quadrature of the powers; the end of one step is the start of the next.
+        let mut p_start = power(&self.y);
         let stats = rosenbrock::integrate(&ode, &mut self.y, span, &mut self.h_next, &self.tol, |y0, y1, dt| {
             // eq. 2e solved exactly for the constant delayed reference of the segment.
             y1[2 * N] = u.t_em_ref_delayed + (y0[2 * N] - u.t_em_ref_delayed) * (-dt / tau).exp();
-            let (i0, d0) = power(y0);
-            let (i1, d1) = power(y1);
-            w_in += 0.5 * dt * (i0 + i1);
-            w_diss += 0.5 * dt * (d0 + d1);
+            let p_end = power(y1);
+            w_in += 0.5 * dt * (p_start.0 + p_end.0);
+            w_diss += 0.5 * dt * (p_start.1 + p_end.1);
+            p_start = p_end;
         })?;
         self.w_in = w_in;
         self.w_diss = w_diss;

@@ -26,7 +26,7 @@ model_variables! {
     // Structure and initial state
     model_order: Integer Parameter Fixed = 4.0, "", "Number of bodies: 4 (eq. 2), 3 (rigid ball screw), 2 (and rigid belt), 1 (and rigid column) as in sec. 2.2", min = 1.0, max = 4.0;
     x_r_start: Real Parameter Fixed = 0.0, "m", "Initial rack position; all springs relaxed, all bodies at rest";
-    rel_tol: Real Parameter Fixed = 1e-6, "1", "Relative tolerance of the integrator's error control", min = 1e-12, max = 0.1;
+    rel_tol: Real Parameter Fixed = 1e-5, "1", "Relative tolerance of the integrator's error control", min = 1e-12, max = 0.1;
     // Column, body 1
     J_sw: Real Parameter Fixed = 0.04, "kg.m2", "Steering wheel and upper column inertia J_1", min = 0.0;
     c_sen: Real Parameter Fixed = 143.0, "N.m/rad", "Torsion bar (torque sensor) stiffness", min = 0.0;

@@ -1,0 +1,46 @@
+# eps-fmu: the README's two commands are `make demo` and `make test`; each does all set-up first.
+SHELL := /bin/bash
+VENV := .venv
+PY := $(VENV)/bin/python
+CARGO ?= cargo
+
+.PHONY: all setup system-deps fmus demo test test-rust test-python bench model-descriptions clean
+
+all: demo
+
+system-deps:
+	@tools/ensure-system-deps.sh
+
+$(VENV)/.installed: requirements.txt | system-deps
+	python3 -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements.txt
+	touch $@
+
+setup: system-deps $(VENV)/.installed
+
+# Builds the shared library in release mode and writes target/fmu/*.fmu.
+fmus: setup
+	$(CARGO) run --release --quiet -p packaging
+
+# The coupled validation: every scenario, its table and plots under results/.
+demo: fmus
+	$(PY) validation/run.py all
+
+test: fmus test-rust test-python
+
+test-rust: setup
+	$(CARGO) test --workspace
+
+test-python: fmus
+	$(PY) -m pytest tests/python -q
+
+# Speed figures (printed; nothing is asserted on time).
+bench: fmus
+	$(CARGO) bench --bench speed
+
+# Rewrites modelDescription/*.xml from the variable tables (packaging checks they agree).
+model-descriptions: setup
+	$(CARGO) run --release --quiet -p packaging -- --write-model-descriptions
+
+clean:
+	rm -rf target results $(VENV)

@@ -1,0 +1,209 @@
+//! The packaged FMUs driven through the C ABI alone by a second host (dlopen via libloading):
+//! exported symbols, instantiation checks, misuse, FMU state, many instances.
+
+mod host;
+
+use eps_fmu::models::eps_plant::variables::V as P;
+use eps_fmu::models::rack_force_observer::variables::V as O;
+use host::*;
+
+fn vr<T: Into<usize>>(v: T) -> u32 {
+    v.into() as u32
+}
+
+#[test]
+fn only_fmi2_symbols_are_exported() {
+    for id in ["EpsPlant", "RackForceObserver"] {
+        let path = packaged_library(id);
+        let out = std::process::Command::new("nm").args(["-D", "--defined-only"]).arg(&path).output().expect("nm");
+        let text = String::from_utf8_lossy(&out.stdout);
+        let names: Vec<&str> = text.lines().filter_map(|l| l.split_whitespace().nth(2)).collect();
+        let foreign: Vec<&&str> = names.iter().filter(|n| !n.starts_with("fmi2")).collect();
+        assert!(foreign.is_empty(), "{id} exports {foreign:?}");
+        for required in ["fmi2Instantiate", "fmi2DoStep", "fmi2GetFMUstate", "fmi2DeSerializeFMUstate", "fmi2GetRealStatus"] {
+            assert!(names.contains(&required), "{id} lacks {required}");
+        }
+        assert_eq!(names.len(), 34, "{id}: {names:?}");
+    }
+}
+
+#[test]
+fn instantiate_refuses_bad_arguments_with_a_message() {
+    let fmu = Fmu::load("EpsPlant");
+    let cases = [
+        ("host", 1, "{not-a-guid}", Some("file:///tmp"), "unknown fmuGUID"),
+        ("host", 0, EPS_PLANT_GUID, Some("file:///tmp"), "Co-Simulation only"),
+        ("host", 1, EPS_PLANT_GUID, None, "fmuResourceLocation is a null pointer"),
+        ("host", 1, EPS_PLANT_GUID, Some(""), "fmuResourceLocation is empty"),
+        ("", 1, EPS_PLANT_GUID, Some("file:///tmp"), "instanceName is null or empty"),
+    ];
+    for (name, ty, guid, res, expected) in cases {
+        let (inst, log) = fmu.instantiate_with(name, ty, guid, res);
+        assert!(inst.is_none(), "accepted {guid} {ty} {res:?}");
+        let log = log.lock().unwrap();
+        assert!(log.iter().any(|(s, _, m)| *s == ERROR && m.contains(expected)), "{expected}: {log:?}");
+    }
+    // The same library serves the observer's GUID.
+    let obs = fmu.instantiate(OBSERVER_GUID);
+    obs.initialize();
+}
+
+#[test]
+fn misuse_is_refused_with_a_message_and_changes_nothing() {
+    let fmu = Fmu::load("EpsPlant");
+    let i = fmu.instantiate(EPS_PLANT_GUID);
+    // Before initialisation: get and step are illegal.
+    assert_eq!(i.get_real(&[vr(P::x_r)]).0, ERROR);
+    assert!(i.last_message().contains("fmi2GetReal: illegal call in state instantiated"), "{}", i.last_message());
+    assert_eq!(i.do_step(0.0, 1e-3), ERROR);
+    assert!(i.last_message().contains("fmi2DoStep"));
+    assert_eq!(i.exit_init(), ERROR);
+    i.initialize();
+    let before = i.get_real(&[vr(P::x_r), vr(P::T_ha)]).1;
+    let checks: Vec<(Box<dyn Fn() -> Status>, &str)> = vec![
+        (Box::new(|| i.set_real(&[vr(P::x_r)], &[1.0])), "x_r (value reference 6) is an output"),
+        (Box::new(|| i.set_real(&[vr(P::J_sw)], &[1.0])), "fixed parameter"),
+        (Box::new(|| i.set_real(&[9999], &[1.0])), "unknown value reference 9999"),
+        (Box::new(|| i.set_real(&[vr(P::T_ha)], &[f64::NAN])), "T_ha = NaN is not a finite number"),
+        (Box::new(|| i.set_real(&[vr(P::T_ha)], &[f64::INFINITY])), "T_ha = inf is not a finite number"),
+        (Box::new(|| i.set_real(&[vr(P::model_order)], &[1.0])), "not of type Real"),
+        (Box::new(|| i.set_integer(&[vr(P::model_order)], &[3])), "fixed parameter"),
+        (Box::new(|| i.do_step(0.5, 1e-3)), "currentCommunicationPoint 0.5 does not match the instance's time 0"),
+        (Box::new(|| i.do_step(0.0, 0.0)), "communicationStepSize 0 must be a positive number"),
+        (Box::new(|| i.do_step(0.0, -1e-3)), "must be a positive number"),
+        (Box::new(|| i.setup(0.0)), "fmi2SetupExperiment: illegal call in state stepComplete"),
+        (Box::new(|| i.enter_init()), "fmi2EnterInitializationMode: illegal call"),
+    ];
+    for (call, text) in checks {
+        assert_eq!(call(), ERROR, "{text}");
+        assert!(i.last_message().contains(text), "expected '{text}', got '{}'", i.last_message());
+    }
+    // A refused multi-value set changes none of the values.
+    assert_eq!(i.set_real(&[vr(P::T_ha), vr(P::F_r), 9999], &[1.0, 2.0, 3.0]), ERROR);
+    assert_eq!(i.get_real(&[vr(P::x_r), vr(P::T_ha)]).1, before);
+    assert_eq!(i.real(vr(P::F_r)), 0.0);
+    // Null arrays with nvr > 0; nvr = 0 is fine.
+    let set: libloading::Symbol<unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> Status> = fmu.symbol("fmi2SetReal").unwrap();
+    assert_eq!(unsafe { set(i.c, std::ptr::null(), 1, [1.0].as_ptr()) }, ERROR);
+    assert!(i.last_message().contains("vr is a null pointer"));
+    assert_eq!(unsafe { set(i.c, [0u32].as_ptr(), 1, std::ptr::null()) }, ERROR);
+    assert_eq!(unsafe { set(i.c, std::ptr::null(), 0, std::ptr::null()) }, OK);
+    assert_eq!(unsafe { set(std::ptr::null_mut(), [0u32].as_ptr(), 1, [1.0].as_ptr()) }, ERROR);
+    // Still usable: it steps.
+    assert_eq!(i.set_real(&[vr(P::T_em_ref)], &[1.0]), OK);
+    for k in 0..10 {
+        assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), OK);
+    }
+    assert!(i.real(vr(P::T_em)) > 0.0);
+}
+
+#[test]
+fn non_physical_parameters_fail_initialisation_with_their_name() {
+    let fmu = Fmu::load("EpsPlant");
+    let cases: [(P, f64, &str); 6] = [
+        (P::m_r, 0.0, "m_r = 0 must be positive"),
+        (P::c_sc, -1.0, "c_sc = -1 must be positive"),
+        (P::J_ro, -1e-4, "J_ro = -0.0001 must be positive"),
+        (P::b_r, -5.0, "b_r = -5 must not be negative"),
+        (P::T_s_ba, 0.01, "static friction T_s_ba = 0.01 is below the Coulomb friction T_c_ba = 0.05"),
+        (P::x_r_start, 0.2, "x_r_start = 0.2 m lies beyond the end stop"),
+    ];
+    for (p, value, text) in cases {
+        let i = fmu.instantiate(EPS_PLANT_GUID);
+        assert_eq!(i.set_real(&[vr(p)], &[value]), OK);
+        assert_eq!(i.setup(0.0), OK);
+        assert_eq!(i.enter_init(), OK);
+        assert_eq!(i.exit_init(), ERROR, "{p:?} = {value} accepted");
+        assert!(i.last_message().contains(text), "{}", i.last_message());
+        // The error state: stepping is refused, reset brings the instance back.
+        assert_eq!(i.do_step(0.0, 1e-3), ERROR);
+        assert_eq!(i.reset(), OK);
+        i.initialize();
+        assert_eq!(i.do_step(0.0, 1e-3), OK);
+    }
+    let i = fmu.instantiate(EPS_PLANT_GUID);
+    assert_eq!(i.set_integer(&[vr(P::model_order)], &[5]), OK);
+    assert_eq!(i.setup(0.0), OK);
+    assert_eq!(i.enter_init(), OK);
+    assert_eq!(i.exit_init(), ERROR);
+    assert!(i.last_message().contains("model_order = 5 must be 4, 3, 2 or 1"));
+}
+
+/// Drives the plant with a torque sine and a force sine for `n` steps from step `from`.
+fn drive(i: &Instance, from: usize, n: usize, h: f64) -> Vec<u64> {
+    let mut out = Vec::new();
+    for k in from..from + n {
+        let t = k as f64 * h;
+        let u = [1.5 * (7.0 * t).sin(), 0.3 * (11.0 * t).sin(), 400.0 * (3.0 * t).cos()];
+        assert_eq!(i.set_real(&[vr(P::T_em_ref), vr(P::T_ha), vr(P::F_r)], &u), OK);
+        assert_eq!(i.do_step(t, h), OK, "{:?}", i.messages());
+        let (_, y) = i.get_real(&[vr(P::x_r), vr(P::v_r), vr(P::phi_ro), vr(P::T_sen), vr(P::T_em), vr(P::W_diss)]);
+        out.extend(y.iter().map(|x| x.to_bits()));
+    }
+    out
+}
+
+#[test]
+fn restoring_a_state_gives_bit_identical_results_also_in_another_instance() {
+    let fmu = Fmu::load("EpsPlant");
+    let h = 1e-3;
+    let a = fmu.instantiate(EPS_PLANT_GUID);
+    a.initialize();
+    drive(&a, 0, 300, h);
+    let (s, state) = a.get_state();
+    assert_eq!(s, OK);
+    let bytes = a.serialize(state);
+    let first = drive(&a, 300, 300, h);
+    assert_eq!(a.set_state(state), OK);
+    let again = drive(&a, 300, 300, h);
+    assert_eq!(first, again, "restored run differs");
+    // Into a fresh instance through the byte buffer.
+    let b = fmu.instantiate(EPS_PLANT_GUID);
+    let (s, state_b) = b.deserialize(&bytes);
+    assert_eq!(s, OK, "{:?}", b.messages());
+    assert_eq!(b.set_state(state_b), OK, "{:?}", b.messages());
+    assert_eq!(drive(&b, 300, 300, h), first, "deserialized run differs");
+    assert_eq!(a.free_state(state), OK);
+    assert_eq!(b.free_state(state_b), OK);
+    // Truncated and foreign buffers are refused and change nothing.
+    for bad in [&bytes[..bytes.len() / 2], &bytes[..7], b"not a state at all, not at all".as_slice()] {
+        let (s, _) = b.deserialize(bad);
+        assert_eq!(s, ERROR);
+        assert!(b.last_message().contains("fmi2DeSerializeFMUstate: refused"), "{}", b.last_message());
+    }
+    let obs = fmu.instantiate(OBSERVER_GUID);
+    let (s, _) = obs.deserialize(&bytes);
+    assert_eq!(s, ERROR);
+    assert!(obs.last_message().contains("belongs to another model"), "{}", obs.last_message());
+}
+
+#[test]
+fn parallel_instances_match_sequential_runs() {
+    let fmu = Fmu::load("EpsPlant");
+    let run = |order: i32| {
+        let i = fmu.instantiate(EPS_PLANT_GUID);
+        assert_eq!(i.set_integer(&[vr(P::model_order)], &[order]), OK);
+        i.initialize();
+        drive(&i, 0, 400, 1e-3)
+    };
+    let sequential: Vec<Vec<u64>> = (0..8).map(|k| run(4 - (k % 4))).collect();
+    let parallel: Vec<Vec<u64>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..8).map(|k| s.spawn(move || run(4 - (k % 4)))).collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    assert_eq!(sequential, parallel);
+}
+
+#[test]
+fn observer_exposes_its_gain_and_estimates() {
+    let fmu = Fmu::load("RackForceObserver");
+    let i = fmu.instantiate(OBSERVER_GUID);
+    i.initialize();
+    let j = i.real(vr(O::J_1m));
+    assert!((j - 2.6766e-4).abs() < 1e-8, "J_1m {j}");
+    assert!(i.real(vr(O::L_F_phi)).abs() > 0.0);
+    assert_eq!(i.set_real(&[vr(O::F_r_est)], &[1.0]), ERROR);
+    assert!(i.last_message().contains("is an output"));
+    assert_eq!(i.set_real(&[vr(O::J_1m)], &[1.0]), ERROR);
+    assert!(i.last_message().contains("calculated parameter"));
+}
