@@ -159,35 +159,43 @@
       <Real start="0.1" unit="rad/s" displayUnit="deg/s" min="0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="friction_compensation" valueReference="33" causality="parameter" variability="fixed" description="Friction compensation on (sec. 3.2); off: the LDO sees the raw T_1m">
-      <Boolean start="true"/>
+    <ScalarVariable name="tau_em" valueReference="33" causality="parameter" variability="fixed" description="Motor torque time constant (eq. 2e) applied to the T_em input; 0: none (the paper's choice)">
+      <Real start="0.001" unit="s" displayUnit="ms" min="0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="T_s" valueReference="34" causality="parameter" variability="fixed" description="Sample period of the observer (ECU task)">
+    <ScalarVariable name="T_t" valueReference="34" causality="parameter" variability="fixed" description="Motor torque dead time (eq. 2e) applied to the T_em input, rounded to whole samples">
       <Real start="0.001" unit="s" displayUnit="ms" min="0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="angle_only" valueReference="35" causality="parameter" variability="fixed" description="Measure the rotor angle only (no speed sensor in the LDO)">
-      <Boolean start="false"/>
+    <ScalarVariable name="friction_compensation" valueReference="35" causality="parameter" variability="fixed" description="Friction compensation on (sec. 3.2); off: the LDO sees the raw T_1m">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="sigma_w_phi" valueReference="36" causality="parameter" variability="fixed" description="LQE weight: process noise (standard deviation per sample) of the rotor angle">
-      <Real start="0.000001" unit="rad" displayUnit="deg" min="0"/>
+    <ScalarVariable name="T_s" valueReference="36" causality="parameter" variability="fixed" description="Sample period of the observer (ECU task)">
+      <Real start="0.001" unit="s" displayUnit="ms" min="0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="sigma_w_omega" valueReference="37" causality="parameter" variability="fixed" description="LQE weight: process noise (standard deviation per sample) of the rotor speed">
-      <Real start="0.001" unit="rad/s" displayUnit="deg/s" min="0"/>
+    <ScalarVariable name="angle_only" valueReference="37" causality="parameter" variability="fixed" description="Measure the rotor angle only (no speed sensor in the LDO)">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="sigma_w_F" valueReference="38" causality="parameter" variability="fixed" description="LQE weight: process noise (standard deviation per sample) of the rack force">
-      <Real start="1" unit="N" min="0"/>
+    <ScalarVariable name="sigma_w_phi" valueReference="38" causality="parameter" variability="fixed" description="LQE weight: process noise (standard deviation per sample) of the rotor angle">
+      <Real start="0.000001" unit="rad" displayUnit="deg" min="0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="sigma_v_phi" valueReference="39" causality="parameter" variability="fixed" description="LQE weight: measurement noise (standard deviation) of the angle sensor">
-      <Real start="0.00005" unit="rad" displayUnit="deg" min="0"/>
+    <ScalarVariable name="sigma_w_omega" valueReference="39" causality="parameter" variability="fixed" description="LQE weight: process noise (standard deviation per sample) of the rotor speed">
+      <Real start="0.001" unit="rad/s" displayUnit="deg/s" min="0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="sigma_v_omega" valueReference="40" causality="parameter" variability="fixed" description="LQE weight: measurement noise (standard deviation) of the speed sensor">
+    <ScalarVariable name="sigma_w_F" valueReference="40" causality="parameter" variability="fixed" description="LQE weight: process noise (standard deviation per sample) of the rack force">
+      <Real start="1" unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="sigma_v_phi" valueReference="41" causality="parameter" variability="fixed" description="LQE weight: measurement noise (standard deviation) of the angle sensor">
+      <Real start="0.00005" unit="rad" displayUnit="deg" min="0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="sigma_v_omega" valueReference="42" causality="parameter" variability="fixed" description="LQE weight: measurement noise (standard deviation) of the speed sensor">
       <Real start="0.05" unit="rad/s" displayUnit="deg/s" min="0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -199,21 +207,21 @@
       <Unknown index="8" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="5" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="6" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="7" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="8" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="9" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="10" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="11" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="12" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="13" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="14" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="15" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="16" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="17" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="18" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="19" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="5" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="6" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="7" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="8" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="9" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="10" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="11" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="12" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="13" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="14" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="15" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="16" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="17" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="18" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="19" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -10,9 +10,16 @@
 //! 3. the linear disturbance observer (sec. 3.3, eq. 10-15) on J_1m omega' = T_1m,c - b_1m omega
 //!    - F_r / i_APA with F_r' = 0, discretised exactly, gain by LQE from the weights.
 //!
-//! * [`variables`]: the variable table; [`ldo`]: discretisation, gain, update.
+//! The T_em input is the torque the ECU commands; the motor delivers it after its dead time and
+//! lag (eq. 2e). Unlike the paper, which neglects the motor dynamics, the observer applies the
+//! same dead time (in whole samples) and lag to its input, with the plant's parameter names
+//! `T_t` and `tau_em`; 0 for both gives the paper's observer.
+//!
+//! * [`variables`]: the variable table; [`ldo`]: discretisation, gain, update;
+//!   [`motor`]: the torque path.
 
 pub mod ldo;
+pub mod motor;
 pub mod variables;
 
 use nalgebra::Vector3;
@@ -21,6 +28,7 @@ use crate::fmi2::model::ModelLog;
 use crate::fmi2::{Model, ModelInfo, Values};
 use crate::models::eps_plant::friction::Friction;
 use ldo::{Ldo, OneMass, Sensors, Weights};
+use motor::MotorPath;
 use variables::{V, VARIABLES};
 
 pub static INFO: ModelInfo = ModelInfo {
@@ -45,6 +53,7 @@ struct Design {
     dead_zone: f64,
     ts: f64,
     ldo: Ldo,
+    motor: MotorPath,
 }
 
 /// Observer state between samples.
@@ -53,6 +62,8 @@ struct Estimate {
     /// Prediction [phi_ro, omega_ro, F_r] for the next sample.
     x: Vector3<f64>,
     t_f: f64,
+    /// The torque path's delay line and lag state.
+    motor: motor::MotorState,
     /// Time of sample 0 and the index of the next sample.
     t0: f64,
     next: u64,
@@ -87,7 +98,7 @@ fn design(v: &Values) -> Result<Design, String> {
             return Err(format!("parameter {vr:?} = {} must be positive", v.get(vr)));
         }
     }
-    for vr in [V::T_c_1m, V::T_s_1m, V::b_1m, V::omega_dz] {
+    for vr in [V::T_c_1m, V::T_s_1m, V::b_1m, V::omega_dz, V::tau_em, V::T_t] {
         if !(v.get(vr) >= 0.0) {
             return Err(format!("parameter {vr:?} = {} must not be negative", v.get(vr)));
         }
@@ -112,6 +123,7 @@ fn design(v: &Values) -> Result<Design, String> {
     };
     let ts = v.get(V::T_s);
     let ldo = Ldo::design(&one_mass, ts, &weights, sensors).map_err(|e| format!("LQE gain: {e}"))?;
+    let motor = MotorPath::new(v.get(V::T_t), v.get(V::tau_em), ts)?;
     Ok(Design {
         one_mass,
         sensor_ratio: v.get(V::i_pi) / i_apa,
@@ -126,6 +138,7 @@ fn design(v: &Values) -> Result<Design, String> {
         dead_zone: v.get(V::omega_dz),
         ts,
         ldo,
+        motor,
     })
 }
 
@@ -146,7 +159,7 @@ impl Model for RackForceObserver {
 
     fn initialize(&mut self, v: &mut Values) {
         let Some(d) = &self.design else { return };
-        self.est = Estimate { x: Vector3::new(v.get(V::phi_ro), v.get(V::omega_ro), 0.0), ..Default::default() };
+        self.est = Estimate { x: Vector3::new(v.get(V::phi_ro), v.get(V::omega_ro), 0.0), motor: d.motor.initial(), ..Default::default() };
         v.set(V::J_1m, d.one_mass.inertia);
         v.set(V::i_APA, d.one_mass.i_apa);
         let g = d.ldo.gain;
@@ -176,14 +189,16 @@ impl Model for RackForceObserver {
             est.x[1] = v.get(V::omega_ro);
         }
         let end = t + h;
-        let eps = 1e-9 * d.ts;
+        // A sample instant within a millionth of a sample of the step's end belongs to the next
+        // step: the host's clock (a running sum of steps) drifts from t0 + k T_s by rounding.
+        let eps = 1e-6 * d.ts;
         let (t_em, t_sen, phi, omega) = (v.get(V::T_em), v.get(V::T_sen), v.get(V::phi_ro), v.get(V::omega_ro));
-        let t_1m = t_em + d.sensor_ratio * t_sen; // eq. 7
         // The inputs are constant over the step, so is the compensation (eq. 9a).
         est.t_f = if d.compensate { d.friction.eval(dead_zone(omega, d.dead_zone)).0 } else { 0.0 };
-        let u = t_1m - est.t_f;
         while est.t0 + est.next as f64 * d.ts < end - eps {
-            d.ldo.sample(&mut est.x, [phi, omega], u);
+            let t_motor = d.motor.sample(&mut est.motor, t_em);
+            let t_1m = t_motor + d.sensor_ratio * t_sen; // eq. 7
+            d.ldo.sample(&mut est.x, [phi, omega], t_1m - est.t_f);
             est.next += 1;
         }
         if !est.x.iter().all(|x| x.is_finite()) {
@@ -196,16 +211,20 @@ impl Model for RackForceObserver {
     fn save_state(&self, out: &mut Vec<f64>) {
         let e = &self.est;
         out.extend([e.x[0], e.x[1], e.x[2], e.t_f, e.t0, e.next as f64, e.started as u8 as f64]);
+        e.motor.save(out);
     }
 
     fn load_state(&mut self, data: &[f64]) -> Result<(), String> {
-        let [x0, x1, x2, t_f, t0, next, started] = data else {
-            return Err(format!("observer state: {} words, expected 7", data.len()));
+        let (head, motor_words) = data.split_at(data.len().min(7));
+        let [x0, x1, x2, t_f, t0, next, started] = head else {
+            return Err(format!("observer state: {} words, expected at least 7", data.len()));
         };
+        let d = self.design.as_ref().ok_or("not configured")?;
+        let motor = d.motor.load(motor_words)?;
         if !(next.fract() == 0.0 && *next >= 0.0) || ![x0, x1, x2, t_f, t0].iter().all(|x| x.is_finite()) {
             return Err("observer state: invalid values".into());
         }
-        self.est = Estimate { x: Vector3::new(*x0, *x1, *x2), t_f: *t_f, t0: *t0, next: *next as u64, started: *started != 0.0 };
+        self.est = Estimate { x: Vector3::new(*x0, *x1, *x2), t_f: *t_f, motor, t0: *t0, next: *next as u64, started: *started != 0.0 };
         Ok(())
     }
 }

@@ -42,6 +42,9 @@ model_variables! {
     omega_96_1m: Real Parameter Fixed = 1.234, "rad/s", "Speed at 96 % of dry friction at the rotor (plant: 1.234, 1.238, 1.2)", min = 0.0;
     b_1m: Real Parameter Fixed = 1.1246e-4, "N.m.s/rad", "Viscous damping of the 1-mass model: b_r / i_APA^2 + b_ba / i_be^2 + b_ro", min = 0.0;
     omega_dz: Real Parameter Fixed = 0.1, "rad/s", "Dead zone on the speed used by the friction compensation (sec. 3.2)", min = 0.0;
+    // Motor torque path known to the ECU (eq. 2e): the observer delays and lags its T_em input
+    tau_em: Real Parameter Fixed = 1.0e-3, "s", "Motor torque time constant (eq. 2e) applied to the T_em input; 0: none (the paper's choice)", min = 0.0;
+    T_t: Real Parameter Fixed = 1.0e-3, "s", "Motor torque dead time (eq. 2e) applied to the T_em input, rounded to whole samples", min = 0.0;
     friction_compensation: Boolean Parameter Fixed = 1.0, "", "Friction compensation on (sec. 3.2); off: the LDO sees the raw T_1m";
     // Linear disturbance observer (sec. 3.3)
     T_s: Real Parameter Fixed = 1e-3, "s", "Sample period of the observer (ECU task)", min = 0.0;
