@@ -16,12 +16,12 @@ RUN = [sys.executable, str(ROOT / "validation" / "run.py")]
 # are in the README's table; each bound leaves about 30 % margin. The rack-force sweep is the
 # estimator's bandwidth at work: at 15 Hz the 50 Hz observer lags.
 BOUNDS = {
-    "bench_torque_sweep": 0.09,
-    "bench_force_sweep": 0.45,
-    "car_sine_sweep_70": 0.14,
-    "iso7401_step_80": 0.22,
-    "iso13674_weave_100": 0.28,
-    "parking": 0.08,
+    "bench_torque_sweep": 0.085,
+    "bench_force_sweep": 0.42,
+    "car_sine_sweep_70": 0.13,
+    "iso7401_step_80": 0.045,
+    "iso13674_weave_100": 0.11,
+    "parking": 0.065,
 }
 
 
