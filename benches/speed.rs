@@ -78,5 +78,8 @@ fn main() {
     }
     observer_step_ns(10_000);
     let ns = observer_step_ns(1_000_000);
-    println!("RackForceObserver: {ns:.0} ns per 1 ms step (set 3 inputs + fmi2DoStep, in process); ECU budget 1 ms: {:.0}x", 1e6 / ns);
+    println!(
+        "RackForceObserver: {ns:.0} ns per 1 ms step (set 3 inputs + fmi2DoStep, in process); ECU budget 1 ms: {:.0}x",
+        1e6 / ns
+    );
 }

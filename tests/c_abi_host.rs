@@ -20,7 +20,9 @@ fn only_fmi2_symbols_are_exported() {
         let names: Vec<&str> = text.lines().filter_map(|l| l.split_whitespace().nth(2)).collect();
         let foreign: Vec<&&str> = names.iter().filter(|n| !n.starts_with("fmi2")).collect();
         assert!(foreign.is_empty(), "{id} exports {foreign:?}");
-        for required in ["fmi2Instantiate", "fmi2DoStep", "fmi2GetFMUstate", "fmi2DeSerializeFMUstate", "fmi2GetRealStatus"] {
+        for required in
+            ["fmi2Instantiate", "fmi2DoStep", "fmi2GetFMUstate", "fmi2DeSerializeFMUstate", "fmi2GetRealStatus"]
+        {
             assert!(names.contains(&required), "{id} lacks {required}");
         }
         assert_eq!(names.len(), 34, "{id}: {names:?}");
@@ -83,7 +85,8 @@ fn misuse_is_refused_with_a_message_and_changes_nothing() {
     assert_eq!(i.get_real(&[vr(P::x_r), vr(P::T_ha)]).1, before);
     assert_eq!(i.real(vr(P::F_r)), 0.0);
     // Null arrays with nvr > 0; nvr = 0 is fine.
-    let set: libloading::Symbol<unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> Status> = fmu.symbol("fmi2SetReal").unwrap();
+    let set: libloading::Symbol<unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> Status> =
+        fmu.symbol("fmi2SetReal").unwrap();
     assert_eq!(unsafe { set(i.c, std::ptr::null(), 1, [1.0].as_ptr()) }, ERROR);
     assert!(i.last_message().contains("vr is a null pointer"));
     assert_eq!(unsafe { set(i.c, [0u32].as_ptr(), 1, std::ptr::null()) }, ERROR);

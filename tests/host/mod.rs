@@ -35,14 +35,25 @@ pub type Log = Mutex<Vec<(Status, String, String)>>;
 
 /// The host's logger. FMI declares it variadic; the FMU passes no extra arguments, so a
 /// non-variadic function with the five fixed parameters receives them correctly on x86-64.
-unsafe extern "C" fn record(env: *mut c_void, _name: *const c_char, status: Status, category: *const c_char, message: *const c_char) {
+unsafe extern "C" fn record(
+    env: *mut c_void,
+    _name: *const c_char,
+    status: Status,
+    category: *const c_char,
+    message: *const c_char,
+) {
     let log = &*(env as *const Log);
-    let text = |p: *const c_char| if p.is_null() { String::new() } else { CStr::from_ptr(p).to_string_lossy().into_owned() };
+    let text =
+        |p: *const c_char| if p.is_null() { String::new() } else { CStr::from_ptr(p).to_string_lossy().into_owned() };
     log.lock().unwrap().push((status, text(category), text(message)));
 }
 
-/// Extracts `binaries/linux64/<id>.so` from `target/fmu/<id>.fmu` (once per process and id).
+static EXTRACTING: Mutex<()> = Mutex::new(());
+
+/// Extracts `binaries/linux64/<id>.so` from `target/fmu/<id>.fmu` (once per process and id;
+/// tests run in parallel threads, so extraction is serialised and the file appears whole).
 pub fn packaged_library(id: &str) -> PathBuf {
+    let _guard = EXTRACTING.lock().unwrap_or_else(|e| e.into_inner());
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let fmu = root.join("target/fmu").join(format!("{id}.fmu"));
     let file = std::fs::File::open(&fmu).unwrap_or_else(|e| panic!("{}: {e}; run `make fmus` first", fmu.display()));
@@ -52,8 +63,10 @@ pub fn packaged_library(id: &str) -> PathBuf {
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join(format!("{id}.so"));
     if !path.exists() {
-        let mut out = std::fs::File::create(&path).unwrap();
+        let partial = dir.join(format!("{id}.so.partial"));
+        let mut out = std::fs::File::create(&partial).unwrap();
         std::io::copy(&mut entry, &mut out).unwrap();
+        std::fs::rename(&partial, &path).unwrap();
     }
     path
 }
@@ -93,7 +106,13 @@ impl Fmu {
     }
 
     /// fmi2Instantiate for Co-Simulation; `None` when the FMU refuses (the log says why).
-    pub fn instantiate_with(&self, name: &str, fmu_type: c_uint, guid: &str, resources: Option<&str>) -> (Option<Instance<'_>>, Box<Log>) {
+    pub fn instantiate_with(
+        &self,
+        name: &str,
+        fmu_type: c_uint,
+        guid: &str,
+        resources: Option<&str>,
+    ) -> (Option<Instance<'_>>, Box<Log>) {
         let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
         let callbacks = Box::new(Callbacks {
             logger: record,
@@ -209,9 +228,15 @@ impl Instance<'_> {
 
     pub fn serialize(&self, s: *mut c_void) -> Vec<u8> {
         let mut size = 0usize;
-        assert_eq!(call!(self.fmu, "fmi2SerializedFMUstateSize": fn(Component, *mut c_void, *mut usize) -> Status, self.c, s, &mut size), OK);
+        assert_eq!(
+            call!(self.fmu, "fmi2SerializedFMUstateSize": fn(Component, *mut c_void, *mut usize) -> Status, self.c, s, &mut size),
+            OK
+        );
         let mut bytes = vec![0u8; size];
-        assert_eq!(call!(self.fmu, "fmi2SerializeFMUstate": fn(Component, *mut c_void, *mut u8, usize) -> Status, self.c, s, bytes.as_mut_ptr(), size), OK);
+        assert_eq!(
+            call!(self.fmu, "fmi2SerializeFMUstate": fn(Component, *mut c_void, *mut u8, usize) -> Status, self.c, s, bytes.as_mut_ptr(), size),
+            OK
+        );
         bytes
     }
 

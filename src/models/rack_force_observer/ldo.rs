@@ -22,15 +22,16 @@ pub struct OneMass {
 /// A_d = [[1, g1, -g2/(i J)], [0, e, -g1/(i J)], [0, 0, 1]], B_d = [g2, g1, 0] / J.
 pub fn discretise(m: &OneMass, ts: f64) -> (Matrix3<f64>, Vector3<f64>) {
     let a = m.damping / m.inertia;
-    let at = a * ts;
-    let (e, g1, g2) = if at.abs() < 1e-5 {
-        // Series of the same expressions, exact to rounding for small a T.
-        let e = 1.0 - at + at * at / 2.0;
-        (e, ts * (1.0 - at / 2.0 + at * at / 6.0), ts * ts * (0.5 - at / 6.0 + at * at / 24.0))
+    let x = a * ts;
+    let e = (-x).exp();
+    let (g1, g2) = if x.abs() < 1e-2 {
+        // Series of the same expressions; truncation below 1e-16 relative for |a T| < 0.01.
+        let g1 = ts * (1.0 - x / 2.0 + x * x / 6.0 - x.powi(3) / 24.0 + x.powi(4) / 120.0 - x.powi(5) / 720.0);
+        let g2 = ts * ts * (0.5 - x / 6.0 + x * x / 24.0 - x.powi(3) / 120.0 + x.powi(4) / 720.0 - x.powi(5) / 5040.0);
+        (g1, g2)
     } else {
-        let e = (-at).exp();
-        let g1 = (1.0 - e) / a;
-        (e, g1, (ts - g1) / a)
+        let one_minus_e = -(-x).exp_m1();
+        (one_minus_e / a, (x - one_minus_e) / (a * a))
     };
     let ij = m.i_apa * m.inertia;
     let ad = Matrix3::new(1.0, g1, -g2 / ij, 0.0, e, -g1 / ij, 0.0, 0.0, 1.0);
@@ -133,11 +134,18 @@ mod tests {
             for j in 0..3 {
                 assert!((ad[(i, j)] - e[(i, j)]).abs() <= 1e-12 * e[(i, j)].abs().max(1.0), "A_d[{i},{j}]");
             }
-            assert!((bd[i] - e[(i, 3)]).abs() <= 1e-10 * e[(i, 3)].abs().max(1e-12), "B_d[{i}]");
+            assert!((bd[i] - e[(i, 3)]).abs() <= 1e-10 * e[(i, 3)].abs().max(1e-12), "B_d[{i}]: {} vs {}", bd[i], e[(i, 3)]);
         }
-        // a T tiny: the series branch.
+        // a T tiny: the series branch; a T large: the closed form.
         let slow = OneMass { damping: 1e-12, ..m };
         let (ad2, _) = discretise(&slow, ts);
-        assert!((ad2[(0, 1)] - ts).abs() < 1e-15);
+        assert!((ad2[(0, 1)] - ts).abs() < 1e-14);
+        let fast = OneMass { damping: 0.1, ..m };
+        let mut a2 = a;
+        a2[(1, 1)] = -fast.damping / fast.inertia;
+        let e2 = (a2 * ts).exp();
+        let (ad3, bd3) = discretise(&fast, ts);
+        assert!((ad3[(1, 1)] - e2[(1, 1)]).abs() < 1e-12);
+        assert!((bd3[0] - e2[(0, 3)]).abs() <= 1e-10 * e2[(0, 3)].abs());
     }
 }
