@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all setup system-deps fmus demo test test-rust test-python bench model-descriptions clean
+.PHONY: all setup system-deps fmus demo test test-rust test-python bench model-descriptions panic-probe clean
 
 all: demo
 
@@ -28,7 +28,11 @@ demo: fmus
 
 test: fmus test-rust test-python
 
-test-rust: setup
+# The test-only library with a model that panics on purpose (never packaged).
+panic-probe: setup
+	$(CARGO) build --quiet --lib --features panic-probe --target-dir target/panic-probe
+
+test-rust: setup panic-probe
 	$(CARGO) test --workspace
 
 test-python: fmus

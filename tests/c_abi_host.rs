@@ -210,3 +210,39 @@ fn observer_exposes_its_gain_and_estimates() {
     assert_eq!(i.set_real(&[vr(O::J_1m)], &[1.0]), ERROR);
     assert!(i.last_message().contains("calculated parameter"));
 }
+
+#[test]
+fn a_panic_inside_a_model_becomes_fatal_and_spares_other_instances() {
+    // The test-only build with the panic probe model (`make test` builds it first).
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/panic-probe/debug/libeps_fmu.so");
+    assert!(
+        path.exists(),
+        "{} missing: cargo build --lib --features panic-probe --target-dir target/panic-probe",
+        path.display()
+    );
+    let fmu = Fmu::load_path(path);
+    let guid = "{3f6c1a52-8e0b-4d1e-9a57-eb5f0c4a2999}";
+    let probe = fmu.instantiate(guid);
+    let bystander = fmu.instantiate(EPS_PLANT_GUID);
+    probe.initialize();
+    bystander.initialize();
+    assert_eq!(probe.set_real(&[0], &[1.0]), OK);
+    assert_eq!(probe.do_step(0.0, 1e-3), OK);
+    assert_eq!(probe.set_real(&[0], &[13.0]), OK);
+    assert_eq!(probe.do_step(1e-3, 1e-3), FATAL);
+    let log = probe.log.lock().unwrap().clone();
+    assert!(
+        log.iter().any(|(s, c, m)| *s == FATAL
+            && c == "logStatusFatal"
+            && m.contains("fmi2DoStep: internal error (panic probe: u = 13)")),
+        "{log:?}"
+    );
+    // Fatal is final: every call but fmi2FreeInstance answers fmi2Fatal.
+    assert_eq!(probe.do_step(2e-3, 1e-3), FATAL);
+    assert_eq!(probe.get_real(&[1]).0, FATAL);
+    assert_eq!(probe.reset(), FATAL);
+    // The other instance in the same process carries on.
+    for k in 0..5 {
+        assert_eq!(bystander.do_step(k as f64 * 1e-3, 1e-3), OK);
+    }
+}

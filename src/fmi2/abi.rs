@@ -15,9 +15,8 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use fmi_sys::fmi2 as sys;
 use sys::{
-    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component,
-    fmi2ComponentEnvironment, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind,
-    fmi2String, fmi2Type, fmi2ValueReference,
+    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2ComponentEnvironment,
+    fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
 };
 
 use super::instance::{allowed, Instance, LifeCycle, Status};
@@ -109,7 +108,13 @@ impl LogSink for HostLogger {
         // SAFETY: all strings are NUL-terminated and outlive the call; the callback is the
         // host's, non-null (checked in fmi2Instantiate), with the standard's signature.
         unsafe {
-            (self.logger)(self.environment, self.instance_name.as_ptr(), code(status), category.as_ptr(), message.as_ptr());
+            (self.logger)(
+                self.environment,
+                self.instance_name.as_ptr(),
+                code(status),
+                category.as_ptr(),
+                message.as_ptr(),
+            );
         }
     }
 }
@@ -117,7 +122,11 @@ impl LogSink for HostLogger {
 /// Logs through a host logger before an instance exists (fmi2Instantiate's refusals).
 fn log_without_instance(logger: fmi2CallbackLogger, env: fmi2ComponentEnvironment, name: &str, message: &str) {
     if let Some(logger) = logger {
-        HostLogger { logger, environment: env, instance_name: c_text(name) }.emit(Status::Error, "logStatusError", message);
+        HostLogger { logger, environment: env, instance_name: c_text(name) }.emit(
+            Status::Error,
+            "logStatusError",
+            message,
+        );
     }
 }
 
@@ -258,12 +267,19 @@ pub unsafe extern "C" fn fmi2Instantiate(
             None => {
                 return refuse(format!(
                     "unknown fmuGUID {guid_text}; this library implements {}",
-                    models::ALL.iter().map(|m| format!("{} {}", m.model_identifier, m.guid)).collect::<Vec<_>>().join(", ")
+                    models::ALL
+                        .iter()
+                        .map(|m| format!("{} {}", m.model_identifier, m.guid))
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 ))
             }
         };
         if fmu_type != sys::fmi2Type_fmi2CoSimulation {
-            return refuse(format!("{} supports Co-Simulation only (fmuType {fmu_type} requested)", info.model_identifier));
+            return refuse(format!(
+                "{} supports Co-Simulation only (fmuType {fmu_type} requested)",
+                info.model_identifier
+            ));
         }
         match text(resource_location) {
             None => return refuse("fmuResourceLocation is a null pointer".into()),
@@ -429,56 +445,96 @@ unsafe fn set_values<T: Copy>(
 /// # Safety
 /// `vr` and `value` are valid for `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     get_values(c, "fmi2GetReal", VarType::Real, vr, nvr, value, |x| x)
 }
 
 /// # Safety
 /// `vr` and `value` are valid for `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     get_values(c, "fmi2GetInteger", VarType::Integer, vr, nvr, value, |x| x as fmi2Integer)
 }
 
 /// # Safety
 /// `vr` and `value` are valid for `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     get_values(c, "fmi2GetBoolean", VarType::Boolean, vr, nvr, value, |x| (x != 0.0) as fmi2Boolean)
 }
 
 /// # Safety
 /// `vr` and `value` are valid for `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
     get_values(c, "fmi2GetString", VarType::String, vr, nvr, value, |_| std::ptr::null())
 }
 
 /// # Safety
 /// `vr` and `value` are valid for `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
     set_values(c, "fmi2SetReal", VarType::Real, vr, nvr, value, |x| x)
 }
 
 /// # Safety
 /// `vr` and `value` are valid for `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
     set_values(c, "fmi2SetInteger", VarType::Integer, vr, nvr, value, |x| x as f64)
 }
 
 /// # Safety
 /// `vr` and `value` are valid for `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
     set_values(c, "fmi2SetBoolean", VarType::Boolean, vr, nvr, value, |x| (x != 0) as u8 as f64)
 }
 
 /// # Safety
 /// `vr` and `value` are valid for `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
     set_values(c, "fmi2SetString", VarType::String, vr, nvr, value, |_| 0.0)
 }
 
@@ -559,7 +615,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUs
 /// # Safety
 /// `state` is a state returned by this library; `size` is writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     const F: &str = "fmi2SerializedFMUstateSize";
     with_instance(c, F, |inst| {
         if let Err(s) = inst.check_state(F, allowed::FMU_STATE) {
@@ -579,7 +639,12 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi
 /// # Safety
 /// `state` is a state returned by this library; `bytes` is writable for `size` bytes.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     const F: &str = "fmi2SerializeFMUstate";
     with_instance(c, F, |inst| {
         if let Err(s) = inst.check_state(F, allowed::FMU_STATE) {
@@ -592,7 +657,13 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUs
             return inst.fail(F, "serializedState is a null pointer");
         }
         if size < stored.bytes.len() {
-            return inst.fail(F, &format!("size {size} is smaller than the {} bytes of the state (fmi2SerializedFMUstateSize)", stored.bytes.len()));
+            return inst.fail(
+                F,
+                &format!(
+                    "size {size} is smaller than the {} bytes of the state (fmi2SerializedFMUstateSize)",
+                    stored.bytes.len()
+                ),
+            );
         }
         slice_mut(bytes as *mut u8, stored.bytes.len()).copy_from_slice(&stored.bytes);
         Status::Ok
@@ -602,7 +673,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUs
 /// # Safety
 /// `bytes` is readable for `size` bytes; `state` points to null or to a state of this library.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     const F: &str = "fmi2DeSerializeFMUstate";
     with_instance(c, F, |inst| {
         if let Err(s) = inst.check_state(F, allowed::FMU_STATE) {
@@ -710,7 +786,13 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
         if inst.state() == LifeCycle::Fatal {
             return inst.check_state(F, allowed::ANY_BUT_FATAL).unwrap_err();
         }
-        inst.fail(F, &format!("no asynchronous step is in progress (fmi2DoStep never returns fmi2Pending; state {})", inst.state().name()))
+        inst.fail(
+            F,
+            &format!(
+                "no asynchronous step is in progress (fmi2DoStep never returns fmi2Pending; state {})",
+                inst.state().name()
+            ),
+        )
     })
 }
 
@@ -766,14 +848,22 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, kind: fmi2StatusKin
 /// # Safety
 /// `value` is writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     get_status(c, "fmi2GetIntegerStatus", value, |_| Err(format!("status kind {kind} has no Integer value")))
 }
 
 /// # Safety
 /// `value` is writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     get_status(c, "fmi2GetBooleanStatus", value, |_| {
         if kind == sys::fmi2StatusKind_fmi2Terminated {
             Ok(sys::fmi2False as fmi2Boolean) // the slave never asks to end the simulation
@@ -786,6 +876,10 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: fmi2Status
 /// # Safety
 /// `value` is writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
     get_status(c, "fmi2GetStringStatus", value, |_| Err(format!("status kind {kind}: {NO_PENDING}")))
 }

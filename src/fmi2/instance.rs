@@ -97,14 +97,8 @@ use LifeCycle as L;
 /// Where each group of functions is allowed (the state table of the FMI 2.0 CS chapter).
 pub mod allowed {
     use super::{States, L};
-    pub const ANY_BUT_FATAL: States = States::of(&[
-        L::Instantiated,
-        L::InitializationMode,
-        L::StepComplete,
-        L::StepFailed,
-        L::Terminated,
-        L::Error,
-    ]);
+    pub const ANY_BUT_FATAL: States =
+        States::of(&[L::Instantiated, L::InitializationMode, L::StepComplete, L::StepFailed, L::Terminated, L::Error]);
     pub const INSTANTIATED: States = States::of(&[L::Instantiated]);
     pub const INIT_MODE: States = States::of(&[L::InitializationMode]);
     pub const GET: States =
@@ -114,10 +108,8 @@ pub mod allowed {
     pub const DO_STEP: States = States::of(&[L::StepComplete]);
     pub const STATUS: States = States::of(&[L::StepComplete, L::StepFailed, L::Terminated]);
     pub const FMU_STATE: States = ANY_BUT_FATAL;
-    pub const SET_INPUT_DERIVATIVES: States =
-        States::of(&[L::Instantiated, L::InitializationMode, L::StepComplete]);
-    pub const GET_OUTPUT_DERIVATIVES: States =
-        States::of(&[L::StepComplete, L::StepFailed, L::Terminated, L::Error]);
+    pub const SET_INPUT_DERIVATIVES: States = States::of(&[L::Instantiated, L::InitializationMode, L::StepComplete]);
+    pub const GET_OUTPUT_DERIVATIVES: States = States::of(&[L::StepComplete, L::StepFailed, L::Terminated, L::Error]);
     pub const DIRECTIONAL_DERIVATIVE: States = GET;
 }
 
@@ -181,7 +173,8 @@ impl Instance {
     /// Checks that `function` may be called now; logs and answers otherwise.
     pub fn check_state(&self, function: &str, allowed: States) -> Result<(), Status> {
         if self.state == L::Fatal {
-            self.log.fatal(&format!("{function}: the instance is in the fatal state; only fmi2FreeInstance is allowed"));
+            self.log
+                .fatal(&format!("{function}: the instance is in the fatal state; only fmi2FreeInstance is allowed"));
             return Err(Status::Fatal);
         }
         if allowed.contains(self.state) {
@@ -301,13 +294,17 @@ impl Instance {
         match self.info.variable(vr) {
             None => Err(self.fail(
                 function,
-                &format!("unknown value reference {vr} ({} has {} variables, 0..{})",
-                    self.info.model_identifier, self.info.variables.len(), self.info.variables.len() - 1),
+                &format!(
+                    "unknown value reference {vr} ({} has {} variables, 0..{})",
+                    self.info.model_identifier,
+                    self.info.variables.len(),
+                    self.info.variables.len() - 1
+                ),
             )),
-            Some(v) if v.ty != ty => Err(self.fail(
-                function,
-                &format!("value reference {vr} is {} ({:?}), not of type {:?}", v.name, v.ty, ty),
-            )),
+            Some(v) if v.ty != ty => {
+                Err(self
+                    .fail(function, &format!("value reference {vr} is {} ({:?}), not of type {:?}", v.name, v.ty, ty)))
+            }
             Some(v) => Ok(v),
         }
     }
@@ -395,8 +392,8 @@ impl Instance {
             return s;
         }
         if !t.is_finite() || !time_matches(t, self.time) {
-            return self.fail(F, &format!(
-                "currentCommunicationPoint {t} does not match the instance's time {}", self.time));
+            return self
+                .fail(F, &format!("currentCommunicationPoint {t} does not match the instance's time {}", self.time));
         }
         if !(h.is_finite() && h > 0.0) {
             return self.fail(F, &format!("communicationStepSize {h} must be a positive number"));
@@ -449,9 +446,7 @@ impl Instance {
         values.as_mut_slice().copy_from_slice(&s.values);
         let mut model = (self.info.create)();
         if matches!(s.state, L::StepComplete | L::StepFailed | L::Terminated | L::Error) {
-            model
-                .configure(&values, &self.log)
-                .map_err(|e| format!("the stored parameters are refused: {e}"))?;
+            model.configure(&values, &self.log).map_err(|e| format!("the stored parameters are refused: {e}"))?;
             model.load_state(&s.model)?;
         }
         self.values = values;

@@ -32,8 +32,7 @@ impl Logger {
         model_categories: &'static [(&'static str, &'static str)],
         debug_logging: bool,
     ) -> Self {
-        let categories: Vec<&'static str> =
-            LAYER_CATEGORIES.iter().chain(model_categories).map(|c| c.0).collect();
+        let categories: Vec<&'static str> = LAYER_CATEGORIES.iter().chain(model_categories).map(|c| c.0).collect();
         let enabled = vec![debug_logging; categories.len()];
         Logger { sink, categories, enabled }
     }

@@ -1,9 +1,9 @@
 //! The models this library implements; fmi2Instantiate picks one by GUID.
 
 pub mod eps_plant;
-pub mod rack_force_observer;
 #[cfg(feature = "panic-probe")]
 pub mod panic_probe;
+pub mod rack_force_observer;
 
 use crate::fmi2::ModelInfo;
 

@@ -96,8 +96,11 @@ macro_rules! call {
 
 impl Fmu {
     pub fn load(id: &str) -> Fmu {
-        let path = packaged_library(id);
-        let lib = unsafe { Library::new(&path) }.expect("dlopen");
+        Fmu::load_path(packaged_library(id))
+    }
+
+    pub fn load_path(path: PathBuf) -> Fmu {
+        let lib = unsafe { Library::new(&path) }.unwrap_or_else(|e| panic!("dlopen {}: {e}", path.display()));
         Fmu { lib, path }
     }
 

@@ -43,11 +43,7 @@ impl DeadTime {
 
     /// The delayed value in force at time `s` (0 before the first record takes effect).
     pub fn value_at(&self, s: f64) -> f64 {
-        self.records
-            .iter()
-            .take_while(|r| r.0 + self.delay <= s + eps(s))
-            .last()
-            .map_or(0.0, |r| r.1)
+        self.records.iter().take_while(|r| r.0 + self.delay <= s + eps(s)).last().map_or(0.0, |r| r.1)
     }
 
     /// The first time after `s` at which the delayed value changes.

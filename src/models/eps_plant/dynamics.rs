@@ -117,7 +117,14 @@ pub fn stored_energy(p: &Params, rigid: &RigidCouplings, pos: &Vector4<f64>, vel
 }
 
 /// Power fed in by the inputs and power dissipated (W), at one state.
-pub fn powers(p: &Params, rigid: &RigidCouplings, pos: &Vector4<f64>, vel: &Vector4<f64>, t_em: f64, u: &Inputs) -> (f64, f64) {
+pub fn powers(
+    p: &Params,
+    rigid: &RigidCouplings,
+    pos: &Vector4<f64>,
+    vel: &Vector4<f64>,
+    t_em: f64,
+    u: &Inputs,
+) -> (f64, f64) {
     let input = u.t_ha * vel[0] - u.f_r * vel[1] + t_em * vel[3];
     let friction: f64 = (0..4).map(|b| p.friction[b].eval(vel[b]).0 * vel[b]).sum();
     let damping: f64 = p

@@ -64,26 +64,36 @@ impl Params {
     /// m_2(x_r) = m_r + i_li(x_r)^2 J_wh (eq. 1e) and its first two derivatives.
     pub fn rack_mass(&self, x: f64) -> (f64, f64, f64) {
         let (i, di, ddi) = self.linkage_ratio(x);
-        (
-            self.m_r + i * i * self.j_wh,
-            2.0 * i * di * self.j_wh,
-            2.0 * (di * di + i * ddi) * self.j_wh,
-        )
+        (self.m_r + i * i * self.j_wh, 2.0 * i * di * self.j_wh, 2.0 * (di * di + i * ddi) * self.j_wh)
     }
 
     /// Reads and checks the parameters. The message names the first bad one and its value.
     pub fn from_values(v: &Values) -> Result<Params, String> {
         let positive = [
-            (V::J_sw, "inertia"), (V::c_sen, "stiffness"), (V::i_pi, "ratio"),
-            (V::omega_s_sw, "Stribeck velocity"), (V::omega_96_sw, "friction velocity"),
-            (V::m_r, "mass"), (V::J_wh, "inertia"), (V::i_li0, "ratio"),
-            (V::v_s_r, "Stribeck velocity"), (V::v_96_r, "friction velocity"),
-            (V::x_r_max, "travel"), (V::c_stop, "stiffness"),
-            (V::J_ba, "inertia"), (V::i_sc, "ratio"), (V::c_sc, "stiffness"),
-            (V::omega_s_ba, "Stribeck velocity"), (V::omega_96_ba, "friction velocity"),
-            (V::J_ro, "inertia"), (V::i_be, "ratio"), (V::c_be, "stiffness"),
-            (V::tau_em, "time constant"), (V::T_em_max, "torque limit"),
-            (V::omega_s_ro, "Stribeck velocity"), (V::omega_96_ro, "friction velocity"),
+            (V::J_sw, "inertia"),
+            (V::c_sen, "stiffness"),
+            (V::i_pi, "ratio"),
+            (V::omega_s_sw, "Stribeck velocity"),
+            (V::omega_96_sw, "friction velocity"),
+            (V::m_r, "mass"),
+            (V::J_wh, "inertia"),
+            (V::i_li0, "ratio"),
+            (V::v_s_r, "Stribeck velocity"),
+            (V::v_96_r, "friction velocity"),
+            (V::x_r_max, "travel"),
+            (V::c_stop, "stiffness"),
+            (V::J_ba, "inertia"),
+            (V::i_sc, "ratio"),
+            (V::c_sc, "stiffness"),
+            (V::omega_s_ba, "Stribeck velocity"),
+            (V::omega_96_ba, "friction velocity"),
+            (V::J_ro, "inertia"),
+            (V::i_be, "ratio"),
+            (V::c_be, "stiffness"),
+            (V::tau_em, "time constant"),
+            (V::T_em_max, "torque limit"),
+            (V::omega_s_ro, "Stribeck velocity"),
+            (V::omega_96_ro, "friction velocity"),
             (V::rel_tol, "tolerance"),
         ];
         for (vr, what) in positive {
@@ -93,8 +103,23 @@ impl Params {
             }
         }
         let non_negative = [
-            V::b_sen, V::T_c_sw, V::T_s_sw, V::b_sw, V::F_c_r, V::F_s_r, V::b_r, V::b_stop,
-            V::b_sc, V::T_c_ba, V::T_s_ba, V::b_ba, V::b_be, V::T_t, V::T_c_ro, V::T_s_ro, V::b_ro,
+            V::b_sen,
+            V::T_c_sw,
+            V::T_s_sw,
+            V::b_sw,
+            V::F_c_r,
+            V::F_s_r,
+            V::b_r,
+            V::b_stop,
+            V::b_sc,
+            V::T_c_ba,
+            V::T_s_ba,
+            V::b_ba,
+            V::b_be,
+            V::T_t,
+            V::T_c_ro,
+            V::T_s_ro,
+            V::b_ro,
         ];
         for vr in non_negative {
             let x = v.get(vr);

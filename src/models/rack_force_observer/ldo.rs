@@ -134,7 +134,12 @@ mod tests {
             for j in 0..3 {
                 assert!((ad[(i, j)] - e[(i, j)]).abs() <= 1e-12 * e[(i, j)].abs().max(1.0), "A_d[{i},{j}]");
             }
-            assert!((bd[i] - e[(i, 3)]).abs() <= 1e-10 * e[(i, 3)].abs().max(1e-12), "B_d[{i}]: {} vs {}", bd[i], e[(i, 3)]);
+            assert!(
+                (bd[i] - e[(i, 3)]).abs() <= 1e-10 * e[(i, 3)].abs().max(1e-12),
+                "B_d[{i}]: {} vs {}",
+                bd[i],
+                e[(i, 3)]
+            );
         }
         // a T tiny: the series branch; a T large: the closed form.
         let slow = OneMass { damping: 1e-12, ..m };

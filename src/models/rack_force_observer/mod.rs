@@ -89,8 +89,21 @@ pub fn dead_zone(w: f64, width: f64) -> f64 {
 
 fn design(v: &Values) -> Result<Design, String> {
     let positive = [
-        V::m_r, V::J_wh, V::i_li0, V::J_ba, V::i_sc, V::J_ro, V::i_be, V::i_pi, V::omega_s_1m,
-        V::omega_96_1m, V::T_s, V::sigma_w_phi, V::sigma_w_omega, V::sigma_w_F, V::sigma_v_phi,
+        V::m_r,
+        V::J_wh,
+        V::i_li0,
+        V::J_ba,
+        V::i_sc,
+        V::J_ro,
+        V::i_be,
+        V::i_pi,
+        V::omega_s_1m,
+        V::omega_96_1m,
+        V::T_s,
+        V::sigma_w_phi,
+        V::sigma_w_omega,
+        V::sigma_w_F,
+        V::sigma_v_phi,
         V::sigma_v_omega,
     ];
     for vr in positive {
@@ -159,12 +172,22 @@ impl Model for RackForceObserver {
 
     fn initialize(&mut self, v: &mut Values) {
         let Some(d) = &self.design else { return };
-        self.est = Estimate { x: Vector3::new(v.get(V::phi_ro), v.get(V::omega_ro), 0.0), motor: d.motor.initial(), ..Default::default() };
+        self.est = Estimate {
+            x: Vector3::new(v.get(V::phi_ro), v.get(V::omega_ro), 0.0),
+            motor: d.motor.initial(),
+            ..Default::default()
+        };
         v.set(V::J_1m, d.one_mass.inertia);
         v.set(V::i_APA, d.one_mass.i_apa);
         let g = d.ldo.gain;
-        let gains = [(V::L_phi_phi, g[(0, 0)]), (V::L_omega_phi, g[(1, 0)]), (V::L_F_phi, g[(2, 0)]),
-            (V::L_phi_omega, g[(0, 1)]), (V::L_omega_omega, g[(1, 1)]), (V::L_F_omega, g[(2, 1)])];
+        let gains = [
+            (V::L_phi_phi, g[(0, 0)]),
+            (V::L_omega_phi, g[(1, 0)]),
+            (V::L_F_phi, g[(2, 0)]),
+            (V::L_phi_omega, g[(0, 1)]),
+            (V::L_omega_omega, g[(1, 1)]),
+            (V::L_F_omega, g[(2, 1)]),
+        ];
         for (vr, x) in gains {
             v.set(vr, x);
         }
@@ -224,7 +247,14 @@ impl Model for RackForceObserver {
         if !(next.fract() == 0.0 && *next >= 0.0) || ![x0, x1, x2, t_f, t0].iter().all(|x| x.is_finite()) {
             return Err("observer state: invalid values".into());
         }
-        self.est = Estimate { x: Vector3::new(*x0, *x1, *x2), t_f: *t_f, motor, t0: *t0, next: *next as u64, started: *started != 0.0 };
+        self.est = Estimate {
+            x: Vector3::new(*x0, *x1, *x2),
+            t_f: *t_f,
+            motor,
+            t0: *t0,
+            next: *next as u64,
+            started: *started != 0.0,
+        };
         Ok(())
     }
 }

@@ -31,7 +31,10 @@ impl MotorPath {
     pub fn new(dead_time: f64, tau: f64, ts: f64) -> Result<Self, String> {
         let delay = (dead_time / ts).round();
         if delay as usize >= MAX_DELAY_SAMPLES {
-            return Err(format!("dead time T_t = {dead_time} s is {delay} samples; at most {} are held", MAX_DELAY_SAMPLES - 1));
+            return Err(format!(
+                "dead time T_t = {dead_time} s is {delay} samples; at most {} are held",
+                MAX_DELAY_SAMPLES - 1
+            ));
         }
         let (decay, mean) = if tau > 0.0 {
             let a = (-ts / tau).exp();
