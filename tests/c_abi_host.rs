@@ -246,3 +246,115 @@ fn a_panic_inside_a_model_becomes_fatal_and_spares_other_instances() {
         assert_eq!(bystander.do_step(k as f64 * 1e-3, 1e-3), OK);
     }
 }
+
+#[test]
+fn life_cycle_debug_logging_and_status_calls() {
+    use std::ffi::{c_char, CString};
+    let fmu = Fmu::load("EpsPlant");
+    let i = fmu.instantiate(EPS_PLANT_GUID);
+    type DebugLogging = unsafe extern "C" fn(Component, i32, usize, *const *const c_char) -> Status;
+    let debug: libloading::Symbol<DebugLogging> = fmu.symbol("fmi2SetDebugLogging").unwrap();
+    let bad = CString::new("logNonsense").unwrap();
+    assert_eq!(unsafe { debug(i.c, 1, 1, [bad.as_ptr()].as_ptr()) }, ERROR);
+    assert!(i.last_message().contains("unknown log category \"logNonsense\""), "{}", i.last_message());
+    let calls = CString::new("logCalls").unwrap();
+    assert_eq!(unsafe { debug(i.c, 1, 1, [calls.as_ptr()].as_ptr()) }, OK);
+    i.clear_log();
+    assert_eq!(i.setup_with_stop(0.0, 0.01), OK);
+    assert!(i
+        .log
+        .lock()
+        .unwrap()
+        .iter()
+        .any(|(s, c, m)| *s == OK && c == "logCalls" && m.starts_with("fmi2SetupExperiment")));
+    assert_eq!(unsafe { debug(i.c, 0, 0, std::ptr::null()) }, OK); // all categories off
+    assert_eq!(i.enter_init(), OK);
+    // In initialization mode the outputs follow the parameters set so far.
+    assert_eq!(i.set_real(&[vr(P::x_r_start)], &[0.01]), OK);
+    assert!((i.real(vr(P::phi_ro)) - 0.01 * 2.75 * 897.6).abs() < 1e-9);
+    assert_eq!(i.exit_init(), OK);
+    for k in 0..10 {
+        assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), OK);
+    }
+    assert_eq!(i.do_step(0.01, 1e-3), ERROR);
+    assert!(i.last_message().contains("goes past the stopTime 0.01"), "{}", i.last_message());
+    type RealStatus = unsafe extern "C" fn(Component, u32, *mut f64) -> Status;
+    type StepStatus = unsafe extern "C" fn(Component, u32, *mut i32) -> Status;
+    let real_status: libloading::Symbol<RealStatus> = fmu.symbol("fmi2GetRealStatus").unwrap();
+    let status: libloading::Symbol<StepStatus> = fmu.symbol("fmi2GetStatus").unwrap();
+    let mut t = 0.0;
+    assert_eq!(unsafe { real_status(i.c, 2, &mut t) }, OK); // fmi2LastSuccessfulTime
+    assert!((t - 0.01).abs() < 1e-15);
+    let mut s = -1;
+    assert_eq!(unsafe { status(i.c, 0, &mut s) }, DISCARD); // no asynchronous step
+    assert!(i.last_message().contains("never returns fmi2Pending"));
+    let cancel: libloading::Symbol<unsafe extern "C" fn(Component) -> Status> = fmu.symbol("fmi2CancelStep").unwrap();
+    assert_eq!(unsafe { cancel(i.c) }, ERROR);
+    assert_eq!(i.terminate(), OK);
+    assert_eq!(i.do_step(0.01, 1e-3), ERROR);
+    assert!(i.last_message().contains("illegal call in state terminated"));
+    let _ = i.real(vr(P::x_r)); // get stays allowed
+    assert_eq!(i.reset(), OK);
+    i.initialize();
+    assert_eq!(i.do_step(0.0, 1e-3), OK);
+}
+
+#[test]
+fn rollback_with_a_smaller_step_equals_taking_it_first() {
+    // A master that rejects a step: get state, step 2 ms, set state, step 1 ms twice. The
+    // result equals a run that took 1 ms steps from the start, bit for bit.
+    let fmu = Fmu::load("EpsPlant");
+    let direct = fmu.instantiate(EPS_PLANT_GUID);
+    let retried = fmu.instantiate(EPS_PLANT_GUID);
+    direct.initialize();
+    retried.initialize();
+    let u = [vr(P::T_em_ref), vr(P::F_r)];
+    for k in 0..200 {
+        let t = k as f64 * 1e-3;
+        let v = [1.0 + (5.0 * t).sin(), 200.0 * (2.0 * t).cos()];
+        assert_eq!(direct.set_real(&u, &v), OK);
+        assert_eq!(direct.do_step(t, 1e-3), OK);
+        assert_eq!(retried.set_real(&u, &v), OK);
+        if k % 2 == 0 {
+            let (_, s) = retried.get_state();
+            assert_eq!(retried.do_step(t, 2e-3), OK);
+            assert_eq!(retried.set_state(s), OK);
+            assert_eq!(retried.free_state(s), OK);
+        }
+        assert_eq!(retried.do_step(t, 1e-3), OK);
+        let names = [vr(P::x_r), vr(P::omega_ro), vr(P::T_sen), vr(P::T_em)];
+        let a: Vec<u64> = direct.get_real(&names).1.iter().map(|x| x.to_bits()).collect();
+        let b: Vec<u64> = retried.get_real(&names).1.iter().map(|x| x.to_bits()).collect();
+        assert_eq!(a, b, "step {k}");
+    }
+}
+
+#[test]
+fn sixteen_parallel_instances_of_each_fmu_match_sequential_runs() {
+    let fmu = Fmu::load("EpsPlant");
+    let run = |k: usize| -> Vec<u64> {
+        if k % 2 == 0 {
+            let i = fmu.instantiate(EPS_PLANT_GUID);
+            i.initialize();
+            drive(&i, 0, 300, 1e-3)
+        } else {
+            let i = fmu.instantiate(OBSERVER_GUID);
+            i.initialize();
+            let mut out = Vec::new();
+            for s in 0..300 {
+                let t = s as f64 * 1e-3;
+                let y = [0.3 * (7.0 * t).sin(), 40.0 * (3.0 * t).sin(), 120.0 * (3.0 * t).cos()];
+                assert_eq!(i.set_real(&[vr(O::T_em), vr(O::phi_ro), vr(O::omega_ro)], &y), OK);
+                assert_eq!(i.do_step(t, 1e-3), OK);
+                out.push(i.real(vr(O::F_r_est)).to_bits());
+            }
+            out
+        }
+    };
+    let sequential: Vec<Vec<u64>> = (0..32).map(run).collect();
+    let parallel: Vec<Vec<u64>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..32).map(|k| s.spawn(move || run(k))).collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    assert_eq!(sequential, parallel);
+}

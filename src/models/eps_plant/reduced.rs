@@ -309,3 +309,93 @@ impl<const N: usize, const S: usize> Chain<N, S> {
         Ok(n)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::Values;
+    use crate::models::eps_plant::variables::{V, VARIABLES};
+
+    fn params() -> Params {
+        let mut v = Values::from_table(VARIABLES);
+        v.set(V::x_r_max, 0.01); // so that the state below is in the end stop
+        Params::from_values(&v).unwrap()
+    }
+
+    /// The analytic Jacobian blocks against central differences of the right-hand side, at a
+    /// state with every body moving, in the end stop, away from the friction's kinks.
+    fn check<const N: usize, const S: usize>() {
+        let p = params();
+        let lump = Lumping::<N>::new(&p);
+        let ode = ChainOde { p: &p, lump: &lump, u: Inputs { t_ha: 0.7, f_r: -300.0, t_em_ref_delayed: 1.1 } };
+        let mut y = SVector::<f64, S>::zeros();
+        let to_rack = p.rigid_ratios();
+        for b in 0..4 {
+            let k = lump.group[b];
+            let q = to_rack[b] / lump.ratio[b];
+            y[k] = 0.0123 * q * (1.0 + 1e-4 * b as f64);
+            y[N + k] = 0.0371 * q * (1.0 - 2e-4 * b as f64);
+        }
+        y[2 * N] = 0.4;
+        let mut blocks = Blocks { a21: SMatrix::zeros(), a22: SMatrix::zeros(), a: SVector::zeros() };
+        ode.eval::<S>(&y, Some(&mut blocks));
+        for j in 0..S {
+            let step = 1e-7 * y[j].abs().max(1e-6);
+            let mut up = y;
+            let mut down = y;
+            up[j] += step;
+            down[j] -= step;
+            let fd = (ode.eval::<S>(&up, None) - ode.eval::<S>(&down, None)) / (2.0 * step);
+            for k in 0..N {
+                let analytic = if j < N {
+                    blocks.a21[(k, j)]
+                } else if j < 2 * N {
+                    blocks.a22[(k, j - N)]
+                } else {
+                    blocks.a[k]
+                };
+                let scale = fd[N + k].abs().max(analytic.abs()).max(1e-9);
+                assert!(
+                    (fd[N + k] - analytic).abs() <= 1e-5 * scale,
+                    "order {N}: d acc[{k}] / d y[{j}]: fd {} analytic {analytic}",
+                    fd[N + k]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn jacobian_blocks_match_finite_differences() {
+        check::<4, 9>();
+        check::<3, 7>();
+        check::<2, 5>();
+        check::<1, 3>();
+    }
+
+    #[test]
+    fn block_solve_equals_the_dense_solve() {
+        let p = params();
+        let lump = Lumping::<4>::new(&p);
+        let ode = ChainOde { p: &p, lump: &lump, u: Inputs::default() };
+        let y = SVector::<f64, 9>::from_fn(|i, _| 0.01 * (i as f64 + 1.0));
+        let gh = 3e-4;
+        let (_, linear) = ode.linearize(&y, gh);
+        let linear = linear.unwrap();
+        let mut blocks = Blocks { a21: SMatrix::zeros(), a22: SMatrix::zeros(), a: SVector::zeros() };
+        ode.eval::<9>(&y, Some(&mut blocks));
+        let mut j = SMatrix::<f64, 9, 9>::zeros();
+        for k in 0..4 {
+            j[(k, 4 + k)] = 1.0;
+            for m in 0..4 {
+                j[(4 + k, m)] = blocks.a21[(k, m)];
+                j[(4 + k, 4 + m)] = blocks.a22[(k, m)];
+            }
+            j[(4 + k, 8)] = blocks.a[k];
+        }
+        j[(8, 8)] = -1.0 / p.tau_em;
+        let w = SMatrix::<f64, 9, 9>::identity() - j * gh;
+        let b = SVector::<f64, 9>::from_fn(|i, _| (i as f64 * 0.7).sin());
+        let x: SVector<f64, 9> = linear.solve(&b);
+        assert!((w * x - b).norm() < 1e-9 * b.norm(), "{}", (w * x - b).norm());
+    }
+}

@@ -1,0 +1,75 @@
+//! fmi2DoStep allocates nothing: a counting global allocator around many steps of each model
+//! (in process, through the safe FMI layer that the C ABI calls).
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use eps_fmu::fmi2::{logger::LogSink, Instance, Status, VarType};
+use eps_fmu::models::{eps_plant, rack_force_observer};
+
+struct Counting;
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        System.alloc(layout)
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        System.dealloc(ptr, layout)
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+struct Silent;
+impl LogSink for Silent {
+    fn emit(&self, _: Status, _: &str, _: &str) {}
+}
+
+fn initialised(info: &'static eps_fmu::fmi2::ModelInfo, order: Option<f64>) -> Instance {
+    let mut i = Instance::new(info, "alloc", Box::new(Silent), false);
+    if let Some(order) = order {
+        assert_eq!(
+            i.set("t", VarType::Integer, &[eps_plant::variables::V::model_order as u32], &|_| order),
+            Status::Ok
+        );
+    }
+    i.setup_experiment(None, 0.0, None);
+    i.enter_initialization_mode();
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    i
+}
+
+#[test]
+fn stepping_allocates_nothing() {
+    use eps_plant::variables::V as P;
+    use rack_force_observer::variables::V as O;
+    let mut plants: Vec<Instance> =
+        [4.0, 3.0, 2.0, 1.0].iter().map(|o| initialised(&eps_plant::INFO, Some(*o))).collect();
+    let mut observer = initialised(&rack_force_observer::INFO, None);
+    let refs = [P::T_em_ref as u32, P::F_r as u32, P::T_ha as u32];
+    let obs_refs = [O::T_em as u32, O::phi_ro as u32, O::omega_ro as u32];
+    let mut step = |k: usize, plants: &mut Vec<Instance>, observer: &mut Instance| {
+        let t = k as f64 * 1e-3;
+        let u = [2.0 * (9.0 * t).sin(), 500.0 * (4.0 * t).cos(), 0.5 * (3.0 * t).sin()];
+        for p in plants.iter_mut() {
+            assert_eq!(p.set("t", VarType::Real, &refs, &|i| u[i]), Status::Ok);
+            assert_eq!(p.do_step(t, 1e-3), Status::Ok);
+        }
+        let y = [u[0], plants[0].values().get(P::phi_ro), plants[0].values().get(P::omega_ro)];
+        assert_eq!(observer.set("t", VarType::Real, &obs_refs, &|i| y[i]), Status::Ok);
+        assert_eq!(observer.do_step(t, 1e-3), Status::Ok);
+    };
+    step(0, &mut plants, &mut observer);
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    for k in 1..3000 {
+        step(k, &mut plants, &mut observer);
+    }
+    let during = ALLOCATIONS.load(Ordering::SeqCst) - before;
+    assert_eq!(during, 0, "{during} allocations in 3000 steps of 5 instances");
+    // The counter works: a state snapshot allocates.
+    let _ = plants[0].snapshot();
+    assert!(ALLOCATIONS.load(Ordering::SeqCst) > before);
+}
