@@ -54,14 +54,14 @@ def plot_time(path: Path, title: str, rec: dict, fig: dict):
     plt.close(f)
 
 
-def frequency_response(rec, name, skip=1.0):
-    """Transfer estimate |X(f)/F_r(f)| from a sweep: ratio of spectra, smoothed in bands."""
+def frequency_response(rec, name, skip=1.0, lo=0.3, hi=15.0, n=80):
+    """Transfer estimate |X(f)/F_r(f)| from a sweep: ratio of spectra, median in n bands."""
     m = rec["time"] >= skip
     u, y = rec["F_r"][m], rec[name][m]
     h = rec["time"][1] - rec["time"][0]
     freqs = np.fft.rfftfreq(len(u), h)
     ratio = np.fft.rfft(y) / np.where(np.abs(np.fft.rfft(u)) > 0, np.fft.rfft(u), np.nan)
-    bands = np.linspace(0.3, 15.0, 80)
+    bands = np.linspace(lo, hi, n)
     out = []
     for lo, hi in zip(bands[:-1], bands[1:]):
         sel = (freqs >= lo) & (freqs < hi)

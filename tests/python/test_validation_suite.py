@@ -70,3 +70,34 @@ def test_help_lists_the_scenarios():
     assert out.returncode == 0
     for name in S.SCENARIOS:
         assert name in out.stdout
+
+
+def linear_modes():
+    """Undamped modes (Hz) of the linearised 4-mass chain at x_r = 0 with the motor working as
+    the bench's spring (90 kN/m at the rack), from the generalised eigenproblem K v = w^2 M v."""
+    import scipy.linalg as sl
+    i_pi, i_sc, i_be = 125.66, 897.6, 2.75
+    m = np.diag([0.04, 5.0 + 8.6 ** 2 * 2.0, 7e-4, 1.5e-4])
+    k = np.zeros((4, 4))
+    for a, b, alpha_a, alpha_b, c in [(0, 1, 1.0, -i_pi, 143.0), (2, 1, 1 / i_sc, -1.0, 5e7), (3, 2, 1 / i_be, -1.0, 1e4)]:
+        alpha = np.zeros(4)
+        alpha[a], alpha[b] = alpha_a, alpha_b
+        k += c * np.outer(alpha, alpha)
+    k[3, 3] += 9.0e4 / (i_be * i_sc) ** 2
+    return np.sqrt(sl.eigh(k, m, eigvals_only=True)) / (2 * np.pi)
+
+
+def test_bode_of_the_force_sweep_finds_the_linear_model_resonances():
+    # Friction off (a linear plant), rack-force sweep 0-15 Hz in 60 s. The linearised model
+    # puts the modes at 1.00 Hz (rigid body on the motor-load spring) and 11.0 Hz (hands-off
+    # steering wheel); the sweep's peaks of |x_r/F_r| and |T_sen/F_r| must lie within one
+    # analysis band (0.05 Hz wide) plus 3 %. The motor lag shifts the first mode slightly.
+    import run as R
+    modes = linear_modes()
+    nofric = {k: 0.0 for k in ["T_c_sw", "T_s_sw", "F_c_r", "F_s_r", "T_c_ba", "T_s_ba", "T_c_ro", "T_s_ro"]}
+    rec = S.cosimulate(S.SCENARIOS["bench_force_sweep"], duration=60.0, plant_start=nofric)
+    for name, mode, lo, hi in [("x_r", modes[0], 0.5, 2.0), ("T_sen", modes[1], 8.0, 14.0)]:
+        fr, mag = R.frequency_response(rec, name, lo=lo, hi=hi, n=int((hi - lo) / 0.05) + 1)
+        peak = fr[np.nanargmax(mag)]
+        assert abs(peak - mode) < 0.05 + 0.03 * mode, (name, peak, mode)
+    assert abs(modes[2] - 97) < 1 and abs(modes[3] - 766) < 2  # as parameter-sources.md states
