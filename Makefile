@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all setup system-deps fmus demo test test-rust test-python bench model-descriptions panic-probe clean
+.PHONY: all setup system-deps fmus demo test test-rust test-python bench model-descriptions panic-probe memcheck clean
 
 all: demo
 
@@ -26,7 +26,7 @@ fmus: setup
 demo: fmus
 	$(PY) validation/run.py all
 
-test: fmus test-rust test-python
+test: fmus test-rust test-python memcheck
 
 # The test-only library with a model that panics on purpose (never packaged).
 panic-probe: setup
@@ -37,6 +37,12 @@ test-rust: setup panic-probe
 
 test-python: fmus
 	$(PY) -m pytest tests/python -q
+
+# valgrind memcheck over a coupled run and 1,000 instantiate/free cycles of each packaged FMU.
+memcheck: fmus
+	$(CARGO) build --quiet --example memcheck_host
+	valgrind --quiet --error-exitcode=3 --leak-check=full --show-leak-kinds=definite,indirect \
+		--errors-for-leak-kinds=definite,indirect target/debug/examples/memcheck_host
 
 # Speed figures (printed; nothing is asserted on time).
 bench: fmus

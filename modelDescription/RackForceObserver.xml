@@ -172,7 +172,7 @@
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="T_s" valueReference="36" causality="parameter" variability="fixed" description="Sample period of the observer (ECU task)">
-      <Real start="0.001" unit="s" displayUnit="ms" min="0"/>
+      <Real start="0.001" unit="s" displayUnit="ms" min="0.000001" max="1"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="angle_only" valueReference="37" causality="parameter" variability="fixed" description="Measure the rotor angle only (no speed sensor in the LDO)">

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what the build needs from the system and is missing: libclang with clang's builtin
-# headers (bindgen, through fmi-sys, parses the FMI 2.0 headers with it), python3 venv support
-# and binutils (nm, for the export test). Debian/Ubuntu packages; runs apt-get only when
+# headers (bindgen, through fmi-sys, parses the FMI 2.0 headers with it), python3 venv support,
+# binutils (nm, for the export test) and valgrind (make memcheck). Debian/Ubuntu packages; runs apt-get only when
 # something is missing.
 set -euo pipefail
 
@@ -12,6 +12,7 @@ have_libclang() {
 }
 have_libclang || need+=(libclang-dev)
 command -v nm >/dev/null 2>&1 || need+=(binutils)
+command -v valgrind >/dev/null 2>&1 || need+=(valgrind)
 python3 -c 'import venv, ensurepip' >/dev/null 2>&1 || need+=(python3-venv)
 
 if [ ${#need[@]} -eq 0 ]; then

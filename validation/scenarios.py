@@ -129,44 +129,51 @@ SCENARIOS = {
 }
 
 
-def cosimulate(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = None,
-               plant_start=None, observer_start=None):
-    """Runs the plant and the observer coupled at step h. Returns a dict of arrays."""
+def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = None,
+          plant_start=None, observer_start=None):
+    """Runs the plant and the observer coupled at step h; yields (t, inputs, plant outputs,
+    F_r_est, T_f_est, a_y, plant) once per step, before the plant steps."""
     duration = duration or scenario.duration
     inputs = scenario.make_inputs(duration)
     plant = cosim.plant(dict(scenario.plant_start, **(plant_start or {})))
     obs_start = dict(realism.observer_start() if realism else {}, **(observer_start or {}))
     observer = cosim.observer(obs_start)
-    n = int(round(duration / h))
-    rec = {k: np.zeros(n) for k in ["time", *PLANT_INPUTS, *PLANT_OUTPUTS, "F_r_est", "T_f_est", "a_y"]}
     last_angle = None
-    wall = time.perf_counter()
     try:
-        for k in range(n):
+        for k in range(int(round(duration / h))):
             t = k * h
             y = dict(zip(PLANT_OUTPUTS, plant.get(*PLANT_OUTPUTS)))
-            t_ha, t_em_ref, f_r = inputs(t, y, h)
-            plant.set_reals(PLANT_INPUTS, [t_ha, t_em_ref, f_r])
+            u = inputs(t, y, h)
+            plant.set_reals(PLANT_INPUTS, list(u))
             phi, omega, t_sen = y["phi_ro"], y["omega_ro"], y["T_sen"]
             if realism:
                 phi = realism.angle_step * round(phi / realism.angle_step)
                 omega = 0.0 if last_angle is None else (phi - last_angle) / h
                 last_angle = phi
                 t_sen = t_sen + realism.rng.normal(0.0, realism.torque_noise)
-            t_em_known = max(-T_EM_MAX, min(T_EM_MAX, t_em_ref))
+            t_em_known = max(-T_EM_MAX, min(T_EM_MAX, u[1]))
             observer.set_reals(OBSERVER_INPUTS, [t_em_known, t_sen, phi, omega])
             observer.step(h)
             f_est, t_f = observer.get("F_r_est", "T_f_est")
-            rec["time"][k] = t
-            rec["T_ha"][k], rec["T_em_ref"][k], rec["F_r"][k] = t_ha, t_em_ref, f_r
-            for name in PLANT_OUTPUTS:
-                rec[name][k] = y[name]
-            rec["F_r_est"][k], rec["T_f_est"][k] = f_est, t_f
-            rec["a_y"][k] = getattr(inputs, "a_y", 0.0)
+            yield t, u, y, f_est, t_f, getattr(inputs, "a_y", 0.0), plant
             plant.step(h)
     finally:
         plant.free()
         observer.free()
+
+
+def cosimulate(scenario: Scenario, h=1e-3, duration=None, **kw):
+    """The coupled run of `steps`, recorded: a dict of arrays and the wall time."""
+    duration = duration or scenario.duration
+    n = int(round(duration / h))
+    rec = {k: np.zeros(n) for k in ["time", *PLANT_INPUTS, *PLANT_OUTPUTS, "F_r_est", "T_f_est", "a_y"]}
+    wall = time.perf_counter()
+    for k, (t, u, y, f_est, t_f, a_y, _) in enumerate(steps(scenario, h, duration, **kw)):
+        rec["time"][k] = t
+        rec["T_ha"][k], rec["T_em_ref"][k], rec["F_r"][k] = u
+        for name in PLANT_OUTPUTS:
+            rec[name][k] = y[name]
+        rec["F_r_est"][k], rec["T_f_est"][k], rec["a_y"][k] = f_est, t_f, a_y
     rec["wall_time"] = time.perf_counter() - wall
     return rec
 

@@ -57,6 +57,8 @@ pub struct Tolerances<const S: usize> {
     pub atol: SVector<f64, S>,
     /// Largest internal step (s).
     pub h_max: f64,
+    /// Most accepted and rejected steps in one call; more is an error, not a hang.
+    pub max_steps: u32,
 }
 
 /// Counters of one call of [`integrate`].
@@ -82,6 +84,12 @@ pub fn integrate<const S: usize, O: StiffOde<S>>(
     let h_min = 1e-14 * span.max(1e-9);
     *h = h.clamp(h_min, tol.h_max);
     while done < span {
+        if stats.accepted + stats.rejected >= tol.max_steps {
+            return Err(format!(
+                "{} internal steps covered only {done:e} s of {span:e} s (limit per call)",
+                tol.max_steps
+            ));
+        }
         let remaining = span - done;
         // Take the rest in one step when it is close, instead of leaving a sliver.
         let last = *h >= remaining * (1.0 - 1e-12);
@@ -159,7 +167,7 @@ mod tests {
         let ode = Oscillator { omega: 2.0 * std::f64::consts::PI, damping: 0.0 };
         let mut y = Vector2::new(1.0, 0.0);
         let mut h = 1e-3;
-        let tol = Tolerances { rtol, atol: Vector2::new(rtol, rtol), h_max: 0.1 };
+        let tol = Tolerances { rtol, atol: Vector2::new(rtol, rtol), h_max: 0.1, max_steps: 1_000_000 };
         integrate(&ode, &mut y, 1.0, &mut h, &tol, |_, _, _| {}).unwrap();
         (y[0] - 1.0).abs() + y[1].abs()
     }
@@ -180,7 +188,7 @@ mod tests {
         // On the slow manifold (v = -x / 1e7) the fast mode needs no resolving.
         let mut y = Vector2::new(1.0, -1e-7);
         let mut h = 1e-6;
-        let tol = Tolerances { rtol: 1e-6, atol: Vector2::new(1e-8, 1e-8), h_max: 0.1 };
+        let tol = Tolerances { rtol: 1e-6, atol: Vector2::new(1e-8, 1e-8), h_max: 0.1, max_steps: 1_000_000 };
         let stats = integrate(&ode, &mut y, 1.0, &mut h, &tol, |_, _, _| {}).unwrap();
         // Slow mode: x' = -x / 1e7 (time constant 1e7 s) barely moves.
         assert!((y[0] - 1.0).abs() < 1e-5, "x = {}", y[0]);

@@ -136,8 +136,8 @@ impl Params {
                 ));
             }
         }
-        if v.get(V::rel_tol) > 0.1 {
-            return Err(format!("parameter rel_tol = {} must be at most 0.1", v.get(V::rel_tol)));
+        if !(1e-12..=0.1).contains(&v.get(V::rel_tol)) {
+            return Err(format!("parameter rel_tol = {} must lie in [1e-12, 0.1]", v.get(V::rel_tol)));
         }
         let order = v.get(V::model_order);
         if ![1.0, 2.0, 3.0, 4.0].contains(&order) {
@@ -162,7 +162,7 @@ impl Params {
             viscous: v.get(b),
         };
         let (i_pi, i_sc, i_be) = (v.get(V::i_pi), v.get(V::i_sc), v.get(V::i_be));
-        Ok(Params {
+        let params = Params {
             model_order: order as usize,
             x_r_start: x0,
             rel_tol: v.get(V::rel_tol),
@@ -194,6 +194,38 @@ impl Params {
             tau_em: v.get(V::tau_em),
             t_t: v.get(V::T_t),
             t_em_max: v.get(V::T_em_max),
-        })
+        };
+        params.check_magnitudes()?;
+        Ok(params)
+    }
+
+    /// Each parameter may be finite and positive and still overflow in combination (a ratio of
+    /// 1e300 squared): the quantities the dynamics multiply must stay finite.
+    fn check_magnitudes(&self) -> Result<(), String> {
+        let ratios = self.rigid_ratios();
+        let (m2, dm2, ddm2) = self.rack_mass(self.x_r_max);
+        let masses = [self.inertia[0], m2, self.inertia[2], self.inertia[3]];
+        let rigid_mass: f64 = (0..4).map(|b| masses[b] * ratios[b] * ratios[b]).sum();
+        let mut derived = vec![
+            ("the rack mass m_2 at the end stop", m2),
+            ("its derivatives", dm2 + ddm2),
+            ("the rack-equivalent mass of the rigid chain", rigid_mass),
+            ("i_APA", self.i_apa()),
+            ("the end-stop force at full travel", self.c_stop * self.x_r_max),
+        ];
+        for (cp, name) in self.couplings.iter().zip(["torsion bar", "ball screw", "belt"]) {
+            derived.push((
+                name,
+                (cp.c + cp.d) * (cp.alpha_a * cp.alpha_a + cp.alpha_b * cp.alpha_b) * ratios[cp.a] * ratios[cp.b],
+            ));
+        }
+        for fr in &self.friction {
+            derived
+                .push(("a friction slope", fr.stiction / fr.speed_96 + fr.stiction / fr.stribeck_speed + fr.viscous));
+        }
+        match derived.iter().find(|(_, x)| !x.is_finite() || *x < 0.0) {
+            Some((what, x)) => Err(format!("the parameters make {what} = {x}; some value is far out of range")),
+            None => Ok(()),
+        }
     }
 }

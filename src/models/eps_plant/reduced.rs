@@ -29,6 +29,9 @@ const RACK_SPEED_SCALE: f64 = 0.1;
 const ATOL_MOTOR_TORQUE: f64 = 1e3;
 /// Largest internal step (s).
 const H_MAX: f64 = 5e-3;
+/// Most internal steps per integration segment (about a second of CPU): a communication step
+/// of hours, or parameters that make the plant absurdly stiff, end in an error, not a hang.
+const MAX_STEPS: u32 = 2_000_000;
 
 /// Body-to-coordinate map of one model order.
 #[derive(Clone, Copy, Debug)]
@@ -225,7 +228,7 @@ impl<const N: usize, const S: usize> Chain<N, S> {
         Chain {
             lump,
             y,
-            tol: Tolerances { rtol: p.rel_tol, atol, h_max: H_MAX },
+            tol: Tolerances { rtol: p.rel_tol, atol, h_max: H_MAX, max_steps: MAX_STEPS },
             h_next: 1e-4,
             w_in: 0.0,
             w_diss: 0.0,

@@ -42,6 +42,9 @@ pub static INFO: ModelInfo = ModelInfo {
     create: || Box::new(RackForceObserver::default()),
 };
 
+/// Most samples one fmi2DoStep processes (a communication step of 1e8 T_s is an error).
+const MAX_SAMPLES_PER_STEP: f64 = 1e8;
+
 /// Parameters after checking, and what is derived from them.
 #[derive(Clone, Debug)]
 struct Design {
@@ -128,6 +131,11 @@ fn design(v: &Values) -> Result<Design, String> {
         + (v.get(V::i_li0) / i_apa).powi(2) * v.get(V::J_wh)
         + v.get(V::J_ro)
         + v.get(V::J_ba) / v.get(V::i_be).powi(2); // eq. 8a
+    if !(inertia.is_finite() && i_apa.is_finite() && (v.get(V::i_pi) / i_apa).is_finite()) {
+        return Err(format!(
+            "the parameters make J_1m = {inertia} kg m^2, i_APA = {i_apa} rad/m; some value is far out of range"
+        ));
+    }
     let one_mass = OneMass { inertia, damping: v.get(V::b_1m), i_apa };
     let sensors = if v.get(V::angle_only) != 0.0 { Sensors::AngleOnly } else { Sensors::AngleAndSpeed };
     let weights = Weights {
@@ -135,7 +143,13 @@ fn design(v: &Values) -> Result<Design, String> {
         measurement: [v.get(V::sigma_v_phi), v.get(V::sigma_v_omega)],
     };
     let ts = v.get(V::T_s);
+    if !(1e-6..=1.0).contains(&ts) {
+        return Err(format!("parameter T_s = {ts} s must lie in [1e-6, 1] s"));
+    }
     let ldo = Ldo::design(&one_mass, ts, &weights, sensors).map_err(|e| format!("LQE gain: {e}"))?;
+    if !(ldo.gain.iter().chain(ldo.ad.iter()).chain(ldo.bd.iter()).all(|x| x.is_finite())) {
+        return Err("the LQE design is not finite for these parameters and weights".into());
+    }
     let motor = MotorPath::new(v.get(V::T_t), v.get(V::tau_em), ts)?;
     Ok(Design {
         one_mass,
@@ -212,6 +226,12 @@ impl Model for RackForceObserver {
             est.x[1] = v.get(V::omega_ro);
         }
         let end = t + h;
+        if h / d.ts > MAX_SAMPLES_PER_STEP {
+            return Err(format!(
+                "a step of {h} s holds more than {MAX_SAMPLES_PER_STEP:e} samples of T_s = {} s",
+                d.ts
+            ));
+        }
         // A sample instant within a millionth of a sample of the step's end belongs to the next
         // step: the host's clock (a running sum of steps) drifts from t0 + k T_s by rounding.
         let eps = 1e-6 * d.ts;

@@ -47,7 +47,7 @@ model_variables! {
     T_t: Real Parameter Fixed = 1.0e-3, "s", "Motor torque dead time (eq. 2e) applied to the T_em input, rounded to whole samples", min = 0.0;
     friction_compensation: Boolean Parameter Fixed = 1.0, "", "Friction compensation on (sec. 3.2); off: the LDO sees the raw T_1m";
     // Linear disturbance observer (sec. 3.3)
-    T_s: Real Parameter Fixed = 1e-3, "s", "Sample period of the observer (ECU task)", min = 0.0;
+    T_s: Real Parameter Fixed = 1e-3, "s", "Sample period of the observer (ECU task)", min = 1e-6, max = 1.0;
     angle_only: Boolean Parameter Fixed = 0.0, "", "Measure the rotor angle only (no speed sensor in the LDO)";
     sigma_w_phi: Real Parameter Fixed = 1e-6, "rad", "LQE weight: process noise (standard deviation per sample) of the rotor angle", min = 0.0;
     sigma_w_omega: Real Parameter Fixed = 1e-3, "rad/s", "LQE weight: process noise (standard deviation per sample) of the rotor speed", min = 0.0;

@@ -1,0 +1,70 @@
+//! A C-ABI host for valgrind (`make memcheck`): a coupled plant-observer run on the bench
+//! spring, then 1,000 instantiate/initialise/step/state/free cycles of each FMU. valgrind
+//! memcheck must find no error and no leak.
+
+#[path = "../tests/host/mod.rs"]
+mod host;
+
+use eps_fmu::models::eps_plant::variables::V as P;
+use eps_fmu::models::rack_force_observer::variables::V as O;
+use host::*;
+
+fn coupled_run(plant_fmu: &Fmu, observer_fmu: &Fmu, seconds: f64) -> f64 {
+    let plant = plant_fmu.instantiate(EPS_PLANT_GUID);
+    let observer = observer_fmu.instantiate(OBSERVER_GUID);
+    plant.initialize();
+    observer.initialize();
+    let h = 1e-3;
+    let outputs = [P::x_r as u32, P::v_r as u32, P::T_sen as u32, P::phi_ro as u32, P::omega_ro as u32];
+    let mut worst: f64 = 0.0;
+    for k in 0..(seconds / h) as usize {
+        let t = k as f64 * h;
+        let (_, y) = plant.get_real(&outputs);
+        let f_r = 9.0e4 * y[0] + 2.9e3 * y[1];
+        let t_em = 0.4 * (2.0 * std::f64::consts::PI * 1.5 * t).sin();
+        assert_eq!(plant.set_real(&[P::T_em_ref as u32, P::F_r as u32], &[t_em, f_r]), OK);
+        assert_eq!(
+            observer.set_real(
+                &[O::T_em as u32, O::T_sen as u32, O::phi_ro as u32, O::omega_ro as u32],
+                &[t_em, y[2], y[3], y[4]]
+            ),
+            OK
+        );
+        assert_eq!(observer.do_step(t, h), OK);
+        assert_eq!(plant.do_step(t, h), OK);
+        if t > 0.2 {
+            worst = worst.max((observer.real(O::F_r_est as u32) - f_r).abs());
+        }
+    }
+    worst
+}
+
+fn cycles(fmu: &Fmu, guid: &str, n: usize) {
+    for k in 0..n {
+        let i = fmu.instantiate(guid);
+        i.initialize();
+        for s in 0..5 {
+            assert_eq!(i.do_step(s as f64 * 1e-3, 1e-3), OK);
+        }
+        let (_, state) = i.get_state();
+        let bytes = i.serialize(state);
+        let (_, copy) = i.deserialize(&bytes);
+        assert_eq!(i.set_state(copy), OK);
+        assert_eq!(i.free_state(copy), OK);
+        assert_eq!(i.free_state(state), OK);
+        if k % 100 == 0 {
+            assert_eq!(i.set_real(&[9999], &[1.0]), ERROR); // an error path too
+        }
+        assert_eq!(i.terminate(), OK);
+    }
+}
+
+fn main() {
+    let plant = Fmu::load("EpsPlant");
+    let observer = Fmu::load("RackForceObserver");
+    let worst = coupled_run(&plant, &observer, 2.0);
+    println!("coupled run: 2 s, largest |F_r_est - F_r| {worst:.1} N");
+    cycles(&plant, EPS_PLANT_GUID, 1000);
+    cycles(&observer, OBSERVER_GUID, 1000);
+    println!("1000 instantiate/free cycles of each FMU done");
+}
