@@ -9,7 +9,7 @@ use crate::fmi2::logger::LAYER_CATEGORIES;
 use crate::fmi2::{Causality, ModelInfo, VarType, Variability, Variable};
 
 /// SI base-unit exponents (kg, m, s, rad) and the display unit of each unit the models use.
-fn unit_definition(unit: &str) -> (&'static [(&'static str, i32)], Option<(&'static str, f64)>) {
+pub fn unit_definition(unit: &str) -> (&'static [(&'static str, i32)], Option<(&'static str, f64)>) {
     const DEG: f64 = 180.0 / std::f64::consts::PI;
     match unit {
         "N.m" | "J" => (&[("kg", 1), ("m", 2), ("s", -2)], None),

@@ -4,7 +4,9 @@
 //!   (`--write-model-descriptions` rewrites them instead);
 //! * builds `libeps_fmu.so` in release mode;
 //! * writes `target/fmu/<Model>.fmu` with modelDescription.xml, binaries/linux64/<Model>.so and
-//!   documentation/index.html.
+//!   documentation/index.html;
+//! * writes `target/fmu/EpsRackForceEstimation.ssp` and `target/fmu/parameter-sets/*.ssv`;
+//! * writes the cross-check references under `target/cross-check/`.
 
 use std::fs;
 use std::io::Write;
@@ -14,7 +16,9 @@ use std::process::{Command, ExitCode};
 use eps_fmu::fmi2::ModelInfo;
 use eps_fmu::model_description::model_description_xml;
 
+mod cross_check;
 mod documentation;
+mod ssp;
 
 /// The FMUs this project ships (the library may hold test-only models besides).
 pub fn shipped() -> [&'static ModelInfo; 2] {
@@ -65,20 +69,45 @@ fn write_fmu(info: &ModelInfo, xml: &str, library: &Path) -> Result<PathBuf, Str
     let dir = target_dir().join("fmu");
     fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let path = dir.join(format!("{}.fmu", info.model_identifier));
-    let file = fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let binary = fs::read(library).map_err(|e| e.to_string())?;
+    let entries = [
+        ("modelDescription.xml".to_string(), xml.as_bytes().to_vec()),
+        (format!("binaries/linux64/{}.so", info.model_identifier), binary),
+        ("documentation/index.html".to_string(), documentation::page(info).into_bytes()),
+    ];
+    zip_files(&path, &entries)?;
+    Ok(path)
+}
+
+fn zip_files(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<(), String> {
+    let file = fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let binary = fs::read(library).map_err(|e| e.to_string())?;
-    let entries: [(String, Vec<u8>); 3] = [
-        ("modelDescription.xml".into(), xml.as_bytes().to_vec()),
-        (format!("binaries/linux64/{}.so", info.model_identifier), binary),
-        ("documentation/index.html".into(), documentation::page(info).into_bytes()),
-    ];
     for (name, data) in entries {
-        zip.start_file(name, options).map_err(|e| e.to_string())?;
-        zip.write_all(&data).map_err(|e| e.to_string())?;
+        zip.start_file(name.as_str(), options).map_err(|e| e.to_string())?;
+        zip.write_all(data).map_err(|e| e.to_string())?;
     }
     zip.finish().map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+/// The SSP package and the parameter sets as separate SSV files beside it.
+fn write_ssp(fmus: &[(&'static ModelInfo, PathBuf); 2]) -> Result<PathBuf, String> {
+    let dir = target_dir().join("fmu");
+    let models = [fmus[0].0, fmus[1].0];
+    let sets_dir = dir.join("parameter-sets");
+    fs::create_dir_all(&sets_dir).map_err(|e| e.to_string())?;
+    let mut entries = vec![("SystemStructure.ssd".to_string(), ssp::ssd(fmus[0].0, fmus[1].0).into_bytes())];
+    for (info, path) in fmus {
+        entries.push((format!("resources/{}.fmu", info.model_identifier), fs::read(path).map_err(|e| e.to_string())?));
+    }
+    for set in ssp::PARAMETER_SETS {
+        let text = ssp::ssv(&models, set);
+        fs::write(sets_dir.join(format!("{}.ssv", set.name)), &text).map_err(|e| e.to_string())?;
+        entries.push((format!("resources/{}.ssv", set.name), text.into_bytes()));
+    }
+    let path = dir.join(format!("{}.ssp", ssp::SSP_NAME));
+    zip_files(&path, &entries)?;
     Ok(path)
 }
 
@@ -87,9 +116,16 @@ fn run() -> Result<(), String> {
     let xmls = shipped().map(|info| check_model_description(info, write));
     let xmls: Vec<String> = xmls.into_iter().collect::<Result<_, _>>()?;
     let library = build_library()?;
+    let mut fmus = Vec::new();
     for (info, xml) in shipped().iter().zip(&xmls) {
         let path = write_fmu(info, xml, &library)?;
         println!("packaged {}", path.display());
+        fmus.push((*info, path));
+    }
+    let fmus: [(&'static ModelInfo, PathBuf); 2] = [fmus[0].clone(), fmus[1].clone()];
+    println!("packaged {}", write_ssp(&fmus)?.display());
+    for dir in cross_check::write(&target_dir().join("cross-check"), &fmus)? {
+        println!("cross-check reference in {}", dir.display());
     }
     Ok(())
 }

@@ -99,7 +99,11 @@ impl Ldo {
         let mut f: Vec<f64> = m
             .complex_eigenvalues()
             .iter()
-            .map(|z| (z.norm().ln().powi(2) + z.arg().powi(2)).sqrt() / (2.0 * std::f64::consts::PI * ts))
+            // A deadbeat pole (z = 0) is reported as |ln(f64::MIN_POSITIVE)|, finite.
+            .map(|z| {
+                (z.norm().max(f64::MIN_POSITIVE).ln().powi(2) + z.arg().powi(2)).sqrt()
+                    / (2.0 * std::f64::consts::PI * ts)
+            })
             .collect();
         f.sort_by(|a, b| a.total_cmp(b));
         [f[0], f[1], f[2]]

@@ -1,0 +1,147 @@
+//! Reference results in the FMI cross-check layout, under
+//! `target/cross-check/fmus/2.0/cs/linux64/eps-fmu/<version>/<Model>/`: the FMU, `<Model>_in.csv`,
+//! `<Model>_ref.csv`, `<Model>_ref.opt` and `ReadMe.md`. The references are computed in process
+//! by the same library the FMU carries, stepping with the inputs held over each step as an FMI
+//! master does; a test re-simulates each FMU from its `_in.csv` with fmpy and meets `_ref.csv`.
+
+use std::fmt::Write as _;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use eps_fmu::fmi2::logger::LogSink;
+use eps_fmu::fmi2::{Causality, Instance, ModelInfo, Status, VarType};
+
+pub const START: f64 = 0.0;
+pub const STOP: f64 = 2.0;
+pub const STEP: f64 = 1e-3;
+/// Relative tolerance of the comparison, written to `_ref.opt` (of each column's range).
+pub const REL_TOL: f64 = 1e-6;
+
+struct Stderr;
+impl LogSink for Stderr {
+    fn emit(&self, status: Status, _category: &str, message: &str) {
+        eprintln!("cross-check reference: {status:?}: {message}");
+    }
+}
+
+/// Inputs of the plant's reference run: driver torque, a motor-torque chirp and a rack force.
+fn plant_inputs(t: f64) -> Vec<(&'static str, f64)> {
+    use std::f64::consts::PI;
+    vec![
+        ("T_ha", 1.0 * (2.0 * PI * 0.8 * t).sin()),
+        ("T_em_ref", 0.6 * (2.0 * PI * (0.5 * t + 1.0 * t * t)).sin()),
+        ("F_r", 300.0 + 500.0 * (2.0 * PI * 1.3 * t).sin()),
+    ]
+}
+
+/// Runs `info` with `inputs(k, t)` over the experiment; returns input and output tables.
+fn simulate(
+    info: &'static ModelInfo,
+    inputs: &dyn Fn(usize, f64) -> Vec<(&'static str, f64)>,
+) -> Result<(Vec<String>, Vec<Vec<f64>>, Vec<String>, Vec<Vec<f64>>), String> {
+    let vr =
+        |name: &str| info.variables.iter().position(|v| v.name == name).map(|i| i as u32).ok_or(format!("no {name}"));
+    let outputs: Vec<(u32, &str)> = info
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output && v.ty == VarType::Real)
+        .map(|(i, v)| (i as u32, v.name))
+        .collect();
+    let mut inst = Instance::new(info, "cross-check", Box::new(Stderr), false);
+    let ok = |s: Status, what: &str| if s == Status::Ok { Ok(()) } else { Err(format!("{what}: {s:?}")) };
+    ok(inst.setup_experiment(None, START, Some(STOP)), "setup")?;
+    ok(inst.enter_initialization_mode(), "enter")?;
+    ok(inst.exit_initialization_mode(), "exit")?;
+    let n = ((STOP - START) / STEP).round() as usize;
+    let input_names: Vec<String> = inputs(0, START).iter().map(|(n, _)| n.to_string()).collect();
+    let (mut ins, mut outs) = (Vec::new(), Vec::new());
+    let record = |inst: &Instance, t: f64, outs: &mut Vec<Vec<f64>>| {
+        let mut row = vec![t];
+        row.extend(outputs.iter().map(|(r, _)| inst.values().get(*r as usize)));
+        outs.push(row);
+    };
+    let mut t = START;
+    for k in 0..=n {
+        let u = inputs(k, t);
+        let mut row = vec![t];
+        row.extend(u.iter().map(|(_, x)| *x));
+        ins.push(row);
+        if k == n {
+            break;
+        }
+        for (name, x) in &u {
+            ok(inst.set("set", VarType::Real, &[vr(name)?], &|_| *x), name)?;
+        }
+        if k == 0 {
+            record(&inst, t, &mut outs);
+        }
+        ok(inst.do_step(t, STEP), "step")?;
+        t += STEP;
+        record(&inst, t, &mut outs);
+    }
+    Ok((input_names, ins, outputs.iter().map(|(_, n)| n.to_string()).collect(), outs))
+}
+
+fn csv(names: &[String], rows: &[Vec<f64>]) -> String {
+    let mut x = String::from("\"time\"");
+    for n in names {
+        write!(x, ",\"{n}\"").unwrap();
+    }
+    x.push('\n');
+    for row in rows {
+        let line: Vec<String> = row.iter().map(|v| format!("{v:e}")).collect();
+        x.push_str(&line.join(","));
+        x.push('\n');
+    }
+    x
+}
+
+fn write_model(
+    dir: &Path,
+    info: &'static ModelInfo,
+    fmu: &Path,
+    ins: (&[String], &[Vec<f64>]),
+    outs: (&[String], &[Vec<f64>]),
+    about: &str,
+) -> Result<(), String> {
+    let id = info.model_identifier;
+    let io = |e: std::io::Error| e.to_string();
+    fs::create_dir_all(dir).map_err(io)?;
+    fs::copy(fmu, dir.join(format!("{id}.fmu"))).map_err(io)?;
+    fs::write(dir.join(format!("{id}_in.csv")), csv(ins.0, ins.1)).map_err(io)?;
+    fs::write(dir.join(format!("{id}_ref.csv")), csv(outs.0, outs.1)).map_err(io)?;
+    fs::write(
+        dir.join(format!("{id}_ref.opt")),
+        format!("StartTime, {START}\nStopTime, {STOP}\nStepSize, {STEP}\nRelTol, {REL_TOL}\n"),
+    )
+    .map_err(io)?;
+    let readme = format!(
+        "# {id}: cross-check reference\n\n{about}\n\n* `{id}_in.csv`: the inputs, one row per communication point, held over the step that starts there.\n* `{id}_ref.csv`: the outputs at every communication point from {START} s to {STOP} s, step {STEP} s, computed by the same library this FMU carries.\n* `{id}_ref.opt`: start, stop, step and the relative tolerance of the comparison ({REL_TOL} of each column's range).\n\nRe-simulate with the FMU's default parameters, apply each input row at its time before fmi2DoStep, and compare every output column of `_ref.csv`.\n"
+    );
+    fs::write(dir.join("ReadMe.md"), readme).map_err(io)?;
+    Ok(())
+}
+
+/// Writes both models' cross-check folders; returns the folder of each.
+pub fn write(root: &Path, fmus: &[(&'static ModelInfo, PathBuf); 2]) -> Result<Vec<PathBuf>, String> {
+    let base = root.join("fmus/2.0/cs/linux64/eps-fmu").join(env!("CARGO_PKG_VERSION"));
+    let (plant, observer) = (&fmus[0], &fmus[1]);
+    let (pin, pins, pout, pouts) = simulate(plant.0, &|_, t| plant_inputs(t))?;
+    // The observer sees the plant's run: commanded torque, torque sensor, rotor angle and speed.
+    let column = |name: &str| pout.iter().position(|n| n == name).unwrap() + 1;
+    let (c_sen, c_phi, c_omega) = (column("T_sen"), column("phi_ro"), column("omega_ro"));
+    let observer_inputs = |k: usize, t: f64| -> Vec<(&'static str, f64)> {
+        let row = &pouts[k.min(pouts.len() - 1)];
+        let t_em = plant_inputs(t)[1].1;
+        vec![("T_em", t_em), ("T_sen", row[c_sen]), ("phi_ro", row[c_phi]), ("omega_ro", row[c_omega])]
+    };
+    let (oin, oins, oout, oouts) = simulate(observer.0, &observer_inputs)?;
+    let plant_dir = base.join(plant.0.model_identifier);
+    let observer_dir = base.join(observer.0.model_identifier);
+    write_model(&plant_dir, plant.0, &plant.1, (&pin, &pins), (&pout, &pouts),
+        "The 4-mass plant at nominal parameters driven by a driver-torque sine (0.8 Hz), a motor-torque chirp (0.5-4.5 Hz) and an offset rack-force sine (1.3 Hz): every input acts.")?;
+    write_model(&observer_dir, observer.0, &observer.1, (&oin, &oins), (&oout, &oouts),
+        "The observer at nominal parameters fed with the plant reference run's signals: T_em_ref as T_em, and T_sen, phi_ro, omega_ro from the plant's outputs.")?;
+    Ok(vec![plant_dir, observer_dir])
+}

@@ -1,0 +1,118 @@
+"""Supplier exchange: the SSP package validates against the SSP schema, fmpy's simulate_ssp runs
+it with the nominal set and matches the validation master, and each FMU re-simulated from its
+cross-check inputs meets its reference results."""
+import csv
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.ssp.simulation import simulate_ssp
+from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd, read_ssv
+
+import cosim
+import scenarios as S
+
+SSP = cosim.package_dir() / "EpsRackForceEstimation.ssp"
+SETS = cosim.package_dir() / "parameter-sets"
+CROSS = cosim.ROOT / "target" / "cross-check" / "fmus" / "2.0" / "cs" / "linux64" / "eps-fmu"
+
+
+def test_ssd_and_ssv_validate_against_the_ssp_schema():
+    ssd = read_ssd(str(SSP))  # validates SystemStructure.ssd against fmpy's SSP 1.0 schema
+    system = ssd.system
+    assert {c.name: c.kind for c in system.connectors} == {
+        "T_ha": "input", "T_em_ref": "input", "F_r": "input", "F_r_est": "output"}
+    assert [e.name for e in system.elements] == ["plant", "observer"]
+    for element in system.elements:
+        assert [b.source for b in element.parameterBindings] == ["resources/nominal.ssv"]
+    pairs = {(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in system.connections}
+    for a, b in [("T_sen", "T_sen"), ("phi_ro", "phi_ro"), ("omega_ro", "omega_ro")]:
+        assert ("plant", a, "observer", b) in pairs
+    assert (None, "T_em_ref", "observer", "T_em") in pairs
+    assert ("observer", "F_r_est", None, "F_r_est") in pairs
+    for name in ("nominal", "suv_heavy_rack", "worn_gear"):
+        ps = read_ssv(str(SETS / f"{name}.ssv"))  # validates against the SSV schema
+        values = {p.name: p for p in ps.parameters}
+        assert values["J_sw"].unit == "kg.m2" and values["c_sen"].unit == "N.m/rad"
+    nominal = {p.name: p.value for p in read_ssv(str(SETS / "nominal.ssv")).parameters}
+    assert float(nominal["m_r"]) == 5.0 and float(nominal["T_s"]) == 1e-3
+
+
+def prefixed(component_variables: dict, set_name: str) -> ParameterSet:
+    """The set as fmpy's simulate_ssp applies it: names prefixed with the component. Booleans as
+    1.0 / 0.0, because fmpy 0.3.32 compares the literal with 0.0 (so "false" would set true)."""
+    ps = read_ssv(str(SETS / f"{set_name}.ssv"))
+    out = ParameterSet(name=set_name)
+    for component, names in component_variables.items():
+        for p in ps.parameters:
+            if p.name in names:
+                value = {"true": 1.0, "false": 0.0}.get(p.value, p.value) if p.type == "Boolean" else p.value
+                out.parameters.append(Parameter(name=f"{component}.{p.name}", type=p.type, value=value))
+    return out
+
+
+def inputs(t):
+    return (0.8 * math.sin(2 * math.pi * 0.9 * t), 0.5 * math.sin(2 * math.pi * 2.1 * t),
+            400.0 * math.sin(2 * math.pi * 1.4 * t))
+
+
+def test_simulate_ssp_matches_the_validation_master():
+    # fmpy's SSP master steps both components, then passes every connection on, the system's
+    # inputs too: the components see the plant's outputs at the step's start, as in the
+    # validation master, and the system inputs one step late. The master gets the same late
+    # inputs; then, at the same 1 ms step, the estimates agree to 1e-9 of their range.
+    variables = {"plant": set(cosim.plant().variables), "observer": set(cosim.observer().variables)}
+    h, stop = 1e-3, 1.0
+    ssp = simulate_ssp(str(SSP), stop_time=stop, step_size=h, parameter_set=prefixed(variables, "nominal"),
+                       input={"T_ha": lambda t: inputs(t)[0], "T_em_ref": lambda t: inputs(t)[1],
+                              "F_r": lambda t: inputs(t)[2]})
+    late = lambda t, y, h: inputs(t - h) if t >= h / 2 else (0.0, 0.0, 0.0)
+    open_loop = S.Scenario("open_loop", "open loop", stop, stop, lambda d: late)
+    rec = S.cosimulate(open_loop, h=h, duration=stop)
+    n = min(len(ssp), len(rec["time"]))
+    assert np.allclose(ssp["time"][:n], rec["time"][:n])
+    est_ssp, est_master = ssp["F_r_est"][:n], rec["F_r_est"][:n]
+    span = np.ptp(est_master)
+    assert span > 100.0
+    assert np.max(np.abs(est_ssp - est_master)) < 1e-9 * span, np.max(np.abs(est_ssp - est_master))
+
+
+def test_parameter_sets_change_the_plant_as_documented():
+    variables = {"plant": set(cosim.plant().variables)}
+    for name, check in [("suv_heavy_rack", ("m_r", 7.0)), ("worn_gear", ("F_c_r", 400.0))]:
+        ps = prefixed(variables, name)
+        start = {p.name.split(".", 1)[1]: float(p.value) for p in ps.parameters if p.type == "Real"}
+        plant = cosim.plant(start)
+        assert plant.get(check[0])[0] == check[1]
+        plant.free()
+
+
+def read_table(path: Path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    return rows[0], np.array(rows[1:], dtype=float)
+
+
+@pytest.mark.parametrize("model", ["EpsPlant", "RackForceObserver"])
+def test_cross_check_reference_is_met(model):
+    folders = sorted(CROSS.glob(f"*/{model}"))
+    assert folders, f"no cross-check folder for {model} under {CROSS}"
+    d = folders[-1]
+    opt = dict(line.split(", ") for line in (d / f"{model}_ref.opt").read_text().splitlines())
+    start, stop, step, rel_tol = (float(opt[k]) for k in ("StartTime", "StopTime", "StepSize", "RelTol"))
+    in_names, in_rows = read_table(d / f"{model}_in.csv")
+    signals = np.zeros(len(in_rows), dtype=[(n, float) for n in in_names])
+    for i, n in enumerate(in_names):
+        signals[n] = in_rows[:, i]
+    ref_names, ref = read_table(d / f"{model}_ref.csv")
+    result = simulate_fmu(str(d / f"{model}.fmu"), start_time=start, stop_time=stop, step_size=step,
+                          output_interval=step, input=signals, output=ref_names[1:])
+    assert len(result) == len(ref)
+    assert np.allclose(result["time"], ref[:, 0], atol=1e-12)
+    for i, name in enumerate(ref_names[1:], start=1):
+        span = max(np.ptp(ref[:, i]), 1e-12)
+        dev = np.max(np.abs(result[name] - ref[:, i]))
+        assert dev <= rel_tol * span, (name, dev, span)
+    assert (d / "ReadMe.md").read_text().startswith(f"# {model}")
