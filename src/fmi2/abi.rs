@@ -706,6 +706,14 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     })
 }
 
+/// The answer of a function this FMU does not provide: legal in `allowed`, then refused with `why`.
+fn not_provided(c: fmi2Component, function: &'static str, allowed: super::instance::States, why: &str) -> fmi2Status {
+    with_instance(c, function, |inst| match inst.check_state(function, allowed) {
+        Err(s) => s,
+        Ok(()) => inst.fail(function, why),
+    })
+}
+
 /// # Safety
 /// Called by an FMI host with the arguments the standard describes.
 #[no_mangle]
@@ -718,11 +726,12 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dv_known: *const fmi2Real,
     _dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetDirectionalDerivative";
-    with_instance(c, F, |inst| match inst.check_state(F, allowed::DIRECTIONAL_DERIVATIVE) {
-        Err(s) => s,
-        Ok(()) => inst.fail(F, "not provided (providesDirectionalDerivative=\"false\")"),
-    })
+    not_provided(
+        c,
+        "fmi2GetDirectionalDerivative",
+        allowed::DIRECTIONAL_DERIVATIVE,
+        "not provided (providesDirectionalDerivative=\"false\")",
+    )
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -738,11 +747,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetRealInputDerivatives";
-    with_instance(c, F, |inst| match inst.check_state(F, allowed::SET_INPUT_DERIVATIVES) {
-        Err(s) => s,
-        Ok(()) => inst.fail(F, "inputs are not interpolated (canInterpolateInputs=\"false\")"),
-    })
+    not_provided(
+        c,
+        "fmi2SetRealInputDerivatives",
+        allowed::SET_INPUT_DERIVATIVES,
+        "inputs are not interpolated (canInterpolateInputs=\"false\")",
+    )
 }
 
 /// # Safety
@@ -755,11 +765,12 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetRealOutputDerivatives";
-    with_instance(c, F, |inst| match inst.check_state(F, allowed::GET_OUTPUT_DERIVATIVES) {
-        Err(s) => s,
-        Ok(()) => inst.fail(F, "output derivatives are not provided (maxOutputDerivativeOrder=\"0\")"),
-    })
+    not_provided(
+        c,
+        "fmi2GetRealOutputDerivatives",
+        allowed::GET_OUTPUT_DERIVATIVES,
+        "output derivatives are not provided (maxOutputDerivativeOrder=\"0\")",
+    )
 }
 
 /// # Safety

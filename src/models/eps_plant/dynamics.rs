@@ -59,9 +59,7 @@ pub fn body_forces(
         if *rigid {
             continue;
         }
-        let e = cp.alpha_a * pos[cp.a] + cp.alpha_b * pos[cp.b];
-        let de = cp.alpha_a * vel[cp.a] + cp.alpha_b * vel[cp.b];
-        let force = cp.c * e + cp.d * de;
+        let force = cp.c * cp.stretch(pos) + cp.d * cp.stretch(vel);
         f[cp.a] -= cp.alpha_a * force;
         f[cp.b] -= cp.alpha_b * force;
         if with_jacobian {
@@ -102,16 +100,8 @@ pub fn body_forces(
 pub fn stored_energy(p: &Params, rigid: &RigidCouplings, pos: &Vector4<f64>, vel: &Vector4<f64>) -> f64 {
     let masses = [p.inertia[0], p.rack_mass(pos[1]).0, p.inertia[2], p.inertia[3]];
     let kinetic: f64 = (0..4).map(|b| 0.5 * masses[b] * vel[b] * vel[b]).sum();
-    let elastic: f64 = p
-        .couplings
-        .iter()
-        .zip(rigid)
-        .filter(|(_, r)| !**r)
-        .map(|(cp, _)| {
-            let e = cp.alpha_a * pos[cp.a] + cp.alpha_b * pos[cp.b];
-            0.5 * cp.c * e * e
-        })
-        .sum();
+    let elastic: f64 =
+        p.couplings.iter().zip(rigid).filter(|(_, r)| !**r).map(|(cp, _)| 0.5 * cp.c * cp.stretch(pos).powi(2)).sum();
     let depth = (pos[1].abs() - p.x_r_max).max(0.0);
     kinetic + elastic + 0.5 * p.c_stop * depth * depth
 }
@@ -127,16 +117,8 @@ pub fn powers(
 ) -> (f64, f64) {
     let input = u.t_ha * vel[0] - u.f_r * vel[1] + t_em * vel[3];
     let friction: f64 = (0..4).map(|b| p.friction[b].eval(vel[b]).0 * vel[b]).sum();
-    let damping: f64 = p
-        .couplings
-        .iter()
-        .zip(rigid)
-        .filter(|(_, r)| !**r)
-        .map(|(cp, _)| {
-            let de = cp.alpha_a * vel[cp.a] + cp.alpha_b * vel[cp.b];
-            cp.d * de * de
-        })
-        .sum();
+    let damping: f64 =
+        p.couplings.iter().zip(rigid).filter(|(_, r)| !**r).map(|(cp, _)| cp.d * cp.stretch(vel).powi(2)).sum();
     // The stop's force times the speed into it, less what its spring stores.
     let stop = match end_stop(p, pos[1], vel[1]) {
         Some((s, push)) => (push - p.c_stop * (pos[1].abs() - p.x_r_max)) * vel[1] * s,

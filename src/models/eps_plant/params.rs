@@ -43,6 +43,13 @@ pub struct Params {
     pub t_em_max: f64,
 }
 
+impl Coupling {
+    /// alpha_a q_a + alpha_b q_b: the elongation for positions, its rate for speeds.
+    pub fn stretch(&self, q: &nalgebra::Vector4<f64>) -> f64 {
+        self.alpha_a * q[self.a] + self.alpha_b * q[self.b]
+    }
+}
+
 pub const TORSION_BAR: usize = 0;
 
 impl Params {

@@ -279,7 +279,7 @@ impl<const N: usize, const S: usize> Chain<N, S> {
             u.t_ha - p.friction[0].eval(vel[0]).0 - p.inertia[0] * phi1_acc
         } else {
             let cp = &p.couplings[TORSION_BAR];
-            cp.c * (cp.alpha_a * pos[cp.a] + cp.alpha_b * pos[cp.b]) // eq. 6
+            cp.c * cp.stretch(&pos) // eq. 6
         };
         BodyOutputs {
             pos: pos.into(),
