@@ -26,7 +26,7 @@ fmus: setup
 demo: fmus
 	$(PY) validation/run.py all
 
-test: fmus test-rust test-python memcheck
+test: fmus test-rust memcheck test-python
 
 # The test-only library with a model that panics on purpose (never packaged).
 panic-probe: setup

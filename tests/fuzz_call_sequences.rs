@@ -190,10 +190,12 @@ fn random_call_sequences_never_crash_or_answer_garbage() {
     let started = std::time::Instant::now();
     let played = std::cell::Cell::new(0u64);
     let calls_made = std::cell::Cell::new(0u64);
-    let mut round = 0u8;
+    let mut round = 0u64;
     loop {
         let config = Config { cases, failure_persistence: None, ..Config::default() };
-        let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[42u8.wrapping_add(round); 32]);
+        let mut seed = [42u8; 32];
+        seed[..8].copy_from_slice(&round.to_le_bytes());
+        let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &seed);
         let mut runner = TestRunner::new_with_rng(config, rng);
         let result = runner.run(&strategy, |(which, calls)| {
             played.set(played.get() + 1);
@@ -202,7 +204,7 @@ fn random_call_sequences_never_crash_or_answer_garbage() {
             play(fmu, guid, &calls)
         });
         result.unwrap();
-        round = round.wrapping_add(1);
+        round += 1;
         if started.elapsed().as_secs_f64() >= seconds {
             break;
         }
