@@ -17,6 +17,14 @@ pub struct Inputs {
     pub t_em_ref_delayed: f64,
 }
 
+/// Positions and speeds of the four bodies and the motor torque, at one instant.
+#[derive(Clone, Copy, Debug)]
+pub struct Motion {
+    pub pos: Vector4<f64>,
+    pub vel: Vector4<f64>,
+    pub t_em: f64,
+}
+
 /// Which couplings are rigid in the selected model (their elongation is zero by construction).
 pub type RigidCouplings = [bool; 3];
 
@@ -42,16 +50,9 @@ fn end_stop(p: &Params, x: f64, v: f64) -> Option<(f64, f64)> {
 
 /// f = sum of the forces of eq. 2a-2d on each body, including the Lagrange term
 /// -1/2 m_2'(x_2) v_2^2 of the position-dependent rack mass (eq. 1e).
-pub fn body_forces(
-    p: &Params,
-    rigid: &RigidCouplings,
-    pos: &Vector4<f64>,
-    vel: &Vector4<f64>,
-    t_em: f64,
-    u: &Inputs,
-    with_jacobian: bool,
-) -> BodyForces {
-    let mut f = Vector4::new(u.t_ha, -u.f_r, 0.0, t_em);
+pub fn body_forces(p: &Params, rigid: &RigidCouplings, m: &Motion, u: &Inputs, with_jacobian: bool) -> BodyForces {
+    let (pos, vel) = (&m.pos, &m.vel);
+    let mut f = Vector4::new(u.t_ha, -u.f_r, 0.0, m.t_em);
     let mut k = Matrix4::zeros();
     let mut d = Matrix4::zeros();
     // Torsion bar, ball screw, belt (eq. 2a-2d).
@@ -97,7 +98,8 @@ pub fn body_forces(
 
 /// Stored energy (J): kinetic energy of the bodies plus the potential energy of the
 /// elastic couplings and of the end stop.
-pub fn stored_energy(p: &Params, rigid: &RigidCouplings, pos: &Vector4<f64>, vel: &Vector4<f64>) -> f64 {
+pub fn stored_energy(p: &Params, rigid: &RigidCouplings, m: &Motion) -> f64 {
+    let (pos, vel) = (&m.pos, &m.vel);
     let masses = [p.inertia[0], p.rack_mass(pos[1]).0, p.inertia[2], p.inertia[3]];
     let kinetic: f64 = (0..4).map(|b| 0.5 * masses[b] * vel[b] * vel[b]).sum();
     let elastic: f64 =
@@ -107,14 +109,8 @@ pub fn stored_energy(p: &Params, rigid: &RigidCouplings, pos: &Vector4<f64>, vel
 }
 
 /// Power fed in by the inputs and power dissipated (W), at one state.
-pub fn powers(
-    p: &Params,
-    rigid: &RigidCouplings,
-    pos: &Vector4<f64>,
-    vel: &Vector4<f64>,
-    t_em: f64,
-    u: &Inputs,
-) -> (f64, f64) {
+pub fn powers(p: &Params, rigid: &RigidCouplings, m: &Motion, u: &Inputs) -> (f64, f64) {
+    let (pos, vel, t_em) = (&m.pos, &m.vel, m.t_em);
     let input = u.t_ha * vel[0] - u.f_r * vel[1] + t_em * vel[3];
     let friction: f64 = (0..4).map(|b| p.friction[b].eval(vel[b]).0 * vel[b]).sum();
     let damping: f64 =

@@ -15,7 +15,7 @@
 
 use nalgebra::{SMatrix, SVector, Vector4};
 
-use super::dynamics::{body_forces, powers, stored_energy, Inputs, RigidCouplings};
+use super::dynamics::{body_forces, powers, stored_energy, Inputs, Motion, RigidCouplings};
 use super::params::{Params, TORSION_BAR};
 use crate::numerics::lu::Lu;
 use crate::numerics::rosenbrock::{self, LinearSolve, StiffOde, Tolerances};
@@ -64,6 +64,13 @@ impl<const N: usize> Lumping<N> {
         Vector4::from_fn(|b, _| self.ratio[b] * q[self.group[b]])
     }
 
+    /// The bodies' motion for the state y = [q, q', T_em].
+    pub fn motion<const S: usize>(&self, y: &SVector<f64, S>) -> Motion {
+        let q = y.fixed_rows::<N>(0).into_owned();
+        let qd = y.fixed_rows::<N>(N).into_owned();
+        Motion { pos: self.bodies(&q), vel: self.bodies(&qd), t_em: y[2 * N] }
+    }
+
     /// M_k(x_2) = sum rho_b^2 m_b and dM_rack/dx_2.
     pub fn masses(&self, p: &Params, x: f64) -> (SVector<f64, N>, f64) {
         let (m2, dm2, _) = p.rack_mass(x);
@@ -93,24 +100,20 @@ struct Blocks<const N: usize> {
 
 impl<const N: usize> ChainOde<'_, N> {
     fn eval<const S: usize>(&self, y: &SVector<f64, S>, jac: Option<&mut Blocks<N>>) -> SVector<f64, S> {
-        let q = y.fixed_rows::<N>(0).into_owned();
-        let qd = y.fixed_rows::<N>(N).into_owned();
-        let t_em = y[2 * N];
         let l = self.lump;
-        let pos = l.bodies(&q);
-        let vel = l.bodies(&qd);
-        let bf = body_forces(self.p, &l.rigid, &pos, &vel, t_em, &self.u, jac.is_some());
+        let m = l.motion(y);
+        let bf = body_forces(self.p, &l.rigid, &m, &self.u, jac.is_some());
         let mut gen_force = SVector::<f64, N>::zeros();
         for b in 0..4 {
             gen_force[l.group[b]] += l.ratio[b] * bf.f[b];
         }
-        let (mass, dm_rack) = l.masses(self.p, pos[1]);
+        let (mass, dm_rack) = l.masses(self.p, m.pos[1]);
         let mut dy = SVector::<f64, S>::zeros();
         for k in 0..N {
-            dy[k] = qd[k];
+            dy[k] = y[N + k];
             dy[N + k] = gen_force[k] / mass[k];
         }
-        dy[2 * N] = (self.u.t_em_ref_delayed - t_em) / self.p.tau_em;
+        dy[2 * N] = (self.u.t_em_ref_delayed - m.t_em) / self.p.tau_em;
         if let Some(j) = jac {
             j.a21.fill(0.0);
             j.a22.fill(0.0);
@@ -236,22 +239,12 @@ impl<const N: usize, const S: usize> Chain<N, S> {
         }
     }
 
-    fn split(&self, y: &SVector<f64, S>) -> (Vector4<f64>, Vector4<f64>, f64) {
-        let q = y.fixed_rows::<N>(0).into_owned();
-        let qd = y.fixed_rows::<N>(N).into_owned();
-        (self.lump.bodies(&q), self.lump.bodies(&qd), y[2 * N])
-    }
-
     /// Integrates one segment of constant inputs.
     pub fn advance(&mut self, p: &Params, u: Inputs, span: f64) -> Result<(), String> {
         let ode = ChainOde { p, lump: &self.lump, u };
         let lump = self.lump;
         let (mut w_in, mut w_diss) = (self.w_in, self.w_diss);
-        let power = |y: &SVector<f64, S>| {
-            let q = y.fixed_rows::<N>(0).into_owned();
-            let qd = y.fixed_rows::<N>(N).into_owned();
-            powers(p, &lump.rigid, &lump.bodies(&q), &lump.bodies(&qd), y[2 * N], &u)
-        };
+        let power = |y: &SVector<f64, S>| powers(p, &lump.rigid, &lump.motion(y), &u);
         let tau = p.tau_em;
         // Trapezoidal quadrature of the powers; the end of one step is the start of the next.
         let mut p_start = power(&self.y);
@@ -270,23 +263,23 @@ impl<const N: usize, const S: usize> Chain<N, S> {
     }
 
     pub fn outputs(&self, p: &Params, u: &Inputs) -> BodyOutputs {
-        let (pos, vel, t_em) = self.split(&self.y);
+        let m = self.lump.motion(&self.y);
         let t_sen = if self.lump.rigid[TORSION_BAR] {
             // 1-mass model: what the rigid column passes on, T_ha - T_f,1 - J_1 phi_1''.
             let ode = ChainOde { p, lump: &self.lump, u: *u };
             let dy = ode.eval::<S>(&self.y, None);
             let phi1_acc = self.lump.ratio[0] * dy[N];
-            u.t_ha - p.friction[0].eval(vel[0]).0 - p.inertia[0] * phi1_acc
+            u.t_ha - p.friction[0].eval(m.vel[0]).0 - p.inertia[0] * phi1_acc
         } else {
             let cp = &p.couplings[TORSION_BAR];
-            cp.c * cp.stretch(&pos) // eq. 6
+            cp.c * cp.stretch(&m.pos) // eq. 6
         };
         BodyOutputs {
-            pos: pos.into(),
-            vel: vel.into(),
-            t_em,
+            pos: m.pos.into(),
+            vel: m.vel.into(),
+            t_em: m.t_em,
             t_sen,
-            energy: stored_energy(p, &self.lump.rigid, &pos, &vel),
+            energy: stored_energy(p, &self.lump.rigid, &m),
         }
     }
 
