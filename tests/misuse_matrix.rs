@@ -38,24 +38,36 @@ fn in_state<'a>(fmu: &'a Fmu, state: &str) -> Instance<'a> {
 
 type Call = fn(&Instance) -> Status;
 
+/// What a legal call answers: OK, or (for what this FMU does not provide) Error with a message.
+#[derive(Clone, Copy)]
+enum Legal {
+    Ok,
+    Unsupported(&'static str),
+}
+
+type Raw3 = unsafe extern "C" fn(Component, *const u32, usize, *const i32, *const f64) -> Status;
+type Dd = unsafe extern "C" fn(Component, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> Status;
+
+fn raw_get<T: Default + Clone>(i: &Instance, name: &str, vr: u32) -> Status {
+    let f: libloading::Symbol<unsafe extern "C" fn(Component, *const u32, usize, *mut T) -> Status> =
+        i.fmu.symbol(name).unwrap();
+    let mut out = vec![T::default(); 1];
+    unsafe { f(i.c, [vr].as_ptr(), 1, out.as_mut_ptr()) }
+}
+
 /// The calls of the matrix and the states in which FMI 2.0 (sec. 4.2.4) allows them.
-fn calls() -> Vec<(&'static str, Call, &'static [&'static str])> {
+fn calls() -> Vec<(&'static str, Call, &'static [&'static str], Legal)> {
+    const GET: &[&str] = &["initializationMode", "stepComplete", "terminated", "error"];
+    const BEFORE_STEPS: &[&str] = &["instantiated", "initializationMode", "stepComplete"];
     vec![
-        ("fmi2SetupExperiment", |i| i.setup(0.0), &["instantiated"]),
-        ("fmi2EnterInitializationMode", |i| i.enter_init(), &["instantiated"]),
-        ("fmi2ExitInitializationMode", |i| i.exit_init(), &["initializationMode"]),
-        ("fmi2DoStep", |i| i.do_step(0.0, 1e-3), &["stepComplete"]),
-        ("fmi2Terminate", |i| i.terminate(), &["stepComplete"]),
-        (
-            "fmi2GetReal",
-            |i| i.get_real(&[P::x_r as u32]).0,
-            &["initializationMode", "stepComplete", "terminated", "error"],
-        ),
-        (
-            "fmi2SetReal (input)",
-            |i| i.set_real(&[P::T_ha as u32], &[1.0]),
-            &["instantiated", "initializationMode", "stepComplete"],
-        ),
+        ("fmi2SetupExperiment", |i| i.setup(0.0), &["instantiated"], Legal::Ok),
+        ("fmi2EnterInitializationMode", |i| i.enter_init(), &["instantiated"], Legal::Ok),
+        ("fmi2ExitInitializationMode", |i| i.exit_init(), &["initializationMode"], Legal::Ok),
+        ("fmi2DoStep", |i| i.do_step(0.0, 1e-3), &["stepComplete"], Legal::Ok),
+        ("fmi2Terminate", |i| i.terminate(), &["stepComplete"], Legal::Ok),
+        ("fmi2GetReal", |i| i.get_real(&[P::x_r as u32]).0, GET, Legal::Ok),
+        ("fmi2GetInteger", |i| raw_get::<i32>(i, "fmi2GetInteger", P::model_order as u32), GET, Legal::Ok),
+        ("fmi2SetReal (input)", |i| i.set_real(&[P::T_ha as u32], &[1.0]), BEFORE_STEPS, Legal::Ok),
         (
             "fmi2GetFMUstate",
             |i| {
@@ -66,8 +78,71 @@ fn calls() -> Vec<(&'static str, Call, &'static [&'static str])> {
                 s
             },
             &STATES,
+            Legal::Ok,
         ),
-        ("fmi2Reset", |i| i.reset(), &STATES),
+        (
+            "fmi2SetDebugLogging",
+            |i| {
+                let f: libloading::Symbol<unsafe extern "C" fn(Component, i32, usize, *const *const i8) -> Status> =
+                    i.fmu.symbol("fmi2SetDebugLogging").unwrap();
+                unsafe { f(i.c, 0, 0, std::ptr::null()) }
+            },
+            &STATES,
+            Legal::Ok,
+        ),
+        (
+            "fmi2GetRealStatus",
+            |i| {
+                let f: libloading::Symbol<unsafe extern "C" fn(Component, u32, *mut f64) -> Status> =
+                    i.fmu.symbol("fmi2GetRealStatus").unwrap();
+                let mut t = 0.0;
+                unsafe { f(i.c, 2, &mut t) }
+            },
+            &["stepComplete", "terminated"],
+            Legal::Ok,
+        ),
+        (
+            "fmi2SetRealInputDerivatives",
+            |i| {
+                let f: libloading::Symbol<Raw3> = i.fmu.symbol("fmi2SetRealInputDerivatives").unwrap();
+                unsafe { f(i.c, [0u32].as_ptr(), 1, [1i32].as_ptr(), [0.0].as_ptr()) }
+            },
+            BEFORE_STEPS,
+            Legal::Unsupported("canInterpolateInputs=\"false\""),
+        ),
+        (
+            "fmi2GetRealOutputDerivatives",
+            |i| {
+                let f: libloading::Symbol<
+                    unsafe extern "C" fn(Component, *const u32, usize, *const i32, *mut f64) -> Status,
+                > = i.fmu.symbol("fmi2GetRealOutputDerivatives").unwrap();
+                let mut out = [0.0];
+                unsafe { f(i.c, [6u32].as_ptr(), 1, [1i32].as_ptr(), out.as_mut_ptr()) }
+            },
+            &["stepComplete", "terminated", "error"],
+            Legal::Unsupported("maxOutputDerivativeOrder=\"0\""),
+        ),
+        (
+            "fmi2GetDirectionalDerivative",
+            |i| {
+                let f: libloading::Symbol<Dd> = i.fmu.symbol("fmi2GetDirectionalDerivative").unwrap();
+                let mut out = [0.0];
+                unsafe { f(i.c, [6u32].as_ptr(), 1, [0u32].as_ptr(), 1, [1.0].as_ptr(), out.as_mut_ptr()) }
+            },
+            GET,
+            Legal::Unsupported("providesDirectionalDerivative=\"false\""),
+        ),
+        (
+            "fmi2CancelStep",
+            |i| {
+                let f: libloading::Symbol<unsafe extern "C" fn(Component) -> Status> =
+                    i.fmu.symbol("fmi2CancelStep").unwrap();
+                unsafe { f(i.c) }
+            },
+            &[],
+            Legal::Ok,
+        ),
+        ("fmi2Reset", |i| i.reset(), &STATES, Legal::Ok),
     ]
 }
 
@@ -83,20 +158,28 @@ fn row(call: &str, situation: &str, status: Status, message: &str) -> String {
 fn misuse_matrix() {
     let fmu = Fmu::load("EpsPlant");
     let mut rows = vec!["| call | situation | status | message |".to_string(), "|---|---|---|---|".to_string()];
-    for (name, call, allowed) in calls() {
+    for (name, call, allowed, legal) in calls() {
         for state in STATES {
             let i = in_state(&fmu, state);
             let status = call(&i);
-            let legal = allowed.contains(&state);
-            if legal {
-                assert!(
-                    status == OK || (name == "fmi2ExitInitializationMode" && status == ERROR),
-                    "{name} in {state}: {status}"
-                );
-            } else {
-                assert_eq!(status, ERROR, "{name} in {state}");
-                assert!(i.last_message().contains("illegal call in state"), "{name} in {state}: {}", i.last_message());
-                rows.push(row(name, &format!("in state {state}"), status, &i.last_message()));
+            match (allowed.contains(&state), legal) {
+                (true, Legal::Ok) => assert_eq!(status, OK, "{name} in {state}: {}", i.last_message()),
+                (true, Legal::Unsupported(why)) => {
+                    assert_eq!(status, ERROR, "{name} in {state}");
+                    assert!(i.last_message().contains(why), "{name} in {state}: {}", i.last_message());
+                    if state == "stepComplete" {
+                        rows.push(row(name, "not provided by this FMU", status, &i.last_message()));
+                    }
+                }
+                (false, _) => {
+                    assert_eq!(status, ERROR, "{name} in {state}");
+                    let m = i.last_message();
+                    assert!(
+                        m.contains("illegal call in state") || m.contains("no asynchronous step"),
+                        "{name} in {state}: {m}"
+                    );
+                    rows.push(row(name, &format!("in state {state}"), status, &m));
+                }
             }
         }
     }
