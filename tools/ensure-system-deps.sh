@@ -7,8 +7,9 @@ set -euo pipefail
 
 need=()
 have_libclang() {
-    ls /usr/lib/llvm-*/lib/libclang.so* /usr/lib/x86_64-linux-gnu/libclang-*.so* >/dev/null 2>&1 &&
-        ls /usr/lib/llvm-*/lib/clang/*/include/stddef.h >/dev/null 2>&1
+    # libclang itself (not libclang-cpp) and clang's builtin headers, which bindgen needs too.
+    compgen -G '/usr/lib/llvm-*/lib/libclang.so*' >/dev/null &&
+        compgen -G '/usr/lib/llvm-*/lib/clang/*/include/stddef.h' >/dev/null
 }
 have_libclang || need+=(libclang-dev)
 command -v nm >/dev/null 2>&1 || need+=(binutils)
