@@ -51,7 +51,7 @@ fn stepping_allocates_nothing() {
     let mut observer = initialised(&rack_force_observer::INFO, None);
     let refs = [P::T_em_ref as u32, P::F_r as u32, P::T_ha as u32];
     let obs_refs = [O::T_em as u32, O::phi_ro as u32, O::omega_ro as u32];
-    let mut step = |k: usize, plants: &mut Vec<Instance>, observer: &mut Instance| {
+    let step = |k: usize, plants: &mut Vec<Instance>, observer: &mut Instance| {
         let t = k as f64 * 1e-3;
         let u = [2.0 * (9.0 * t).sin(), 500.0 * (4.0 * t).cos(), 0.5 * (3.0 * t).sin()];
         for p in plants.iter_mut() {
