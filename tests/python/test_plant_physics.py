@@ -24,7 +24,7 @@ def run(plant, h, n, inputs):
 def test_energy_is_conserved_without_friction_damping_inputs_and_stops():
     # A smooth torque pulse sets the chain moving, then every input is zero. The rack drifts
     # 20 mm, so m_2(x_r) changes and only the Lagrange term keeps the energy constant.
-    # Tolerance 1e-6 (the issue's); at rel_tol 1e-8 the integrator's drift is about 2e-9.
+    # Tolerance 1e-6 (the issue's); at rel_tol 1e-8 the integrator's drift is below 1e-8.
     for order in (4, 3, 2, 1):
         p = cosim.plant(dict(FRICTIONLESS, **UNDAMPED, **NO_STOPS, rel_tol=1e-8, model_order=order))
         h = 1e-3
@@ -153,7 +153,7 @@ def test_communication_steps_from_10us_to_10ms_agree(rel_tol, bound):
     # The same inputs (held on a 10 ms grid) with 10 ms, 1 ms and 10 us communication steps.
     # Internal steps are error-controlled, so only the forced step boundaries differ and the
     # runs agree to the integrator's global error, which shrinks with rel_tol: measured 3e-3 of
-    # each output's range at the default 1e-5 and 1.5e-6 at 1e-8 (bounds: about 2x and 7x).
+    # each output's range at the default 1e-5 and 3.1e-6 at 1e-8 (bounds: about 1.7x and 3x).
     runs = {h: sampled_run(h, start={"rel_tol": rel_tol}) for h in (10e-3, 1e-3, 1e-5)}
     scale = np.ptp(runs[1e-5], axis=0)
     for h in (10e-3, 1e-3):

@@ -23,7 +23,7 @@ use crate::numerics::rosenbrock::{self, LinearSolve, StiffOde, Tolerances};
 /// Absolute tolerances are rel_tol times these rack-equivalent scales of position (m) and
 /// speed (m/s), referred to each coordinate by its ratio to the rack.
 const RACK_POSITION_SCALE: f64 = 0.01;
-const RACK_SPEED_SCALE: f64 = 0.1;
+const RACK_SPEED_SCALE: f64 = 0.5;
 /// T_em is set to its exact value after every step (see `advance`), so its own error does not
 /// limit the step; the mechanical states carry the effect of its approximation within a step.
 const ATOL_MOTOR_TORQUE: f64 = 1e3;
