@@ -157,17 +157,8 @@ impl Instance {
         self.state
     }
 
-    pub fn time(&self) -> f64 {
-        self.time
-    }
-
     pub fn values(&self) -> &Values {
         &self.values
-    }
-
-    /// The tolerance the host gave in fmi2SetupExperiment, if any.
-    pub fn tolerance(&self) -> Option<f64> {
-        self.tolerance
     }
 
     /// Checks that `function` may be called now; logs and answers otherwise.
@@ -257,7 +248,7 @@ impl Instance {
         if let Err(s) = self.check_state(F, allowed::INIT_MODE) {
             return s;
         }
-        if let Err(e) = self.model.configure(&self.values, &self.log) {
+        if let Err(e) = self.model.configure(&self.values) {
             self.state = L::Error;
             return self.fail(F, &format!("{e}; the instance is in the error state (fmi2Reset to start over)"));
         }
@@ -316,7 +307,7 @@ impl Instance {
             return Ok(());
         }
         let mut trial = (self.info.create)();
-        match trial.configure(&self.values, &self.log) {
+        match trial.configure(&self.values) {
             Ok(()) => {
                 trial.initialize(&mut self.values);
                 self.initial_unknowns_stale = false;
@@ -446,7 +437,7 @@ impl Instance {
         values.as_mut_slice().copy_from_slice(&s.values);
         let mut model = (self.info.create)();
         if matches!(s.state, L::StepComplete | L::StepFailed | L::Terminated | L::Error) {
-            model.configure(&values, &self.log).map_err(|e| format!("the stored parameters are refused: {e}"))?;
+            model.configure(&values).map_err(|e| format!("the stored parameters are refused: {e}"))?;
             model.load_state(&s.model)?;
         }
         self.values = values;

@@ -3,7 +3,6 @@
 //! Errors, warnings and fatal messages always reach the host (a user needs to know why a call
 //! failed); messages of the other categories only while debug logging is on for them.
 
-use super::model::ModelLog;
 use super::Status;
 
 /// The layer's own log categories; a model may add more.
@@ -75,15 +74,5 @@ impl Logger {
             }
         }
         Ok(())
-    }
-}
-
-impl ModelLog for Logger {
-    fn info(&self, category: &str, message: &str) {
-        self.debug(category, message);
-    }
-
-    fn warning(&self, message: &str) {
-        Logger::warning(self, message);
     }
 }

@@ -25,19 +25,13 @@ impl ModelInfo {
     }
 }
 
-/// Sink for messages a model wants to log (the layer routes them to the host's logger).
-pub trait ModelLog {
-    fn info(&self, category: &str, message: &str);
-    fn warning(&self, message: &str);
-}
-
 /// The physics of an FMU. All methods run behind the FMI layer's checks: value references are
 /// valid, inputs are finite, and the call sequence is legal.
 pub trait Model: Send {
     /// Checks the parameters in `values` and derives whatever the model needs from them
     /// (ratios, matrices, gains). Called at fmi2ExitInitializationMode and after a state is
     /// restored. An error names the parameter and its value.
-    fn configure(&mut self, values: &Values, log: &dyn ModelLog) -> Result<(), String>;
+    fn configure(&mut self, values: &Values) -> Result<(), String>;
 
     /// Sets the initial state from the configured parameters and writes the outputs and the
     /// calculated parameters into `values`.

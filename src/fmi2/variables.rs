@@ -95,14 +95,6 @@ impl Values {
     pub fn as_mut_slice(&mut self) -> &mut [f64] {
         &mut self.0
     }
-
-    pub fn len(&self) -> usize {
-        self.0.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.0.is_empty()
-    }
 }
 
 /// Declares a model's variables once: an enum `V` whose discriminants are the value

@@ -2,7 +2,6 @@
 //! to prove that the FMI layer turns a panic into fmi2Fatal with a log message instead of
 //! unwinding into the host.
 
-use crate::fmi2::model::ModelLog;
 use crate::fmi2::{Model, ModelInfo, Values};
 use crate::model_variables;
 
@@ -25,7 +24,7 @@ pub static INFO: ModelInfo = ModelInfo {
 struct PanicProbe;
 
 impl Model for PanicProbe {
-    fn configure(&mut self, _values: &Values, _log: &dyn ModelLog) -> Result<(), String> {
+    fn configure(&mut self, _values: &Values) -> Result<(), String> {
         Ok(())
     }
 

@@ -7,7 +7,7 @@
 //! solved by the structure-preserving doubling algorithm (Chu, Fan, Lin 2005), which converges
 //! quadratically; the result is checked by its residual.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SMatrix;
 
 /// Steady-state predictor covariance `P` of `x+ = A x + w`, `y = C x + v` with
 /// `cov(w) = Q`, `cov(v) = R`.
@@ -90,11 +90,6 @@ pub fn filter_gain<const N: usize, const M: usize>(
     p: &SMatrix<f64, N, N>,
 ) -> Option<SMatrix<f64, N, M>> {
     (c * p * c.transpose() + r).try_inverse().map(|s| p * c.transpose() * s)
-}
-
-/// Diagonal matrix from a vector.
-pub fn diag<const N: usize>(d: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-    SMatrix::from_diagonal(d)
 }
 
 #[cfg(test)]

@@ -27,11 +27,6 @@ impl Friction {
         let slope = level * k * (1.0 - th * th) + d_level * th + self.viscous;
         (force, slope)
     }
-
-    /// The same law without the viscous part (the 1-mass model's T_f,1m, sec. 3.1).
-    pub fn dry(&self) -> Friction {
-        Friction { viscous: 0.0, ..*self }
-    }
 }
 
 #[cfg(test)]
@@ -47,7 +42,7 @@ mod tests {
         let f = column();
         assert_eq!(f.eval(0.0).0, 0.0);
         // At w_96 the dry part is tanh(2) = 96.4 % of its level.
-        let dry = f.dry();
+        let dry = Friction { viscous: 0.0, ..f };
         let level = 0.15 + 0.10 * (-0.005f64 / 0.05).exp();
         assert!((dry.eval(0.005).0 / level - 2f64.tanh()).abs() < 1e-12);
         // Far above the Stribeck speed only Coulomb + viscous remain.

@@ -15,7 +15,6 @@ pub mod params;
 pub mod reduced;
 pub mod variables;
 
-use crate::fmi2::model::ModelLog;
 use crate::fmi2::{Model, ModelInfo, Values};
 use dead_time::DeadTime;
 use dynamics::Inputs;
@@ -95,7 +94,7 @@ impl EpsPlant {
 }
 
 impl Model for EpsPlant {
-    fn configure(&mut self, values: &Values, _log: &dyn ModelLog) -> Result<(), String> {
+    fn configure(&mut self, values: &Values) -> Result<(), String> {
         let p = Params::from_values(values)?;
         let solver = match p.model_order {
             4 => Solver::Four(Chain::new(&p)),

@@ -3,7 +3,7 @@
 
 use nalgebra::{Matrix1x3, Matrix2x3, Matrix3, Matrix3x2, SMatrix, Vector3};
 
-use crate::numerics::dare::{diag, filter_gain, solve_filter_dare};
+use crate::numerics::dare::{filter_gain, solve_filter_dare};
 
 /// Continuous model of eq. 13 with the state x = [phi_4, omega_4, F_r]:
 /// phi' = omega, J omega' = u - b omega - F_r / i_APA, F_r' = 0 (eq. 12).
@@ -67,7 +67,7 @@ pub struct Weights {
 impl Ldo {
     pub fn design(m: &OneMass, ts: f64, w: &Weights, sensors: Sensors) -> Result<Ldo, String> {
         let (ad, bd) = discretise(m, ts);
-        let q = diag(&w.process.map(|s| s * s));
+        let q = Matrix3::from_diagonal(&w.process.map(|s| s * s));
         let gain = match sensors {
             Sensors::AngleAndSpeed => {
                 let c = Matrix2x3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0);

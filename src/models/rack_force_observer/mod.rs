@@ -24,7 +24,6 @@ pub mod variables;
 
 use nalgebra::Vector3;
 
-use crate::fmi2::model::ModelLog;
 use crate::fmi2::{Model, ModelInfo, Values};
 use crate::models::eps_plant::friction::Friction;
 use ldo::{Ldo, OneMass, Sensors, Weights};
@@ -179,7 +178,7 @@ impl RackForceObserver {
 }
 
 impl Model for RackForceObserver {
-    fn configure(&mut self, values: &Values, _log: &dyn ModelLog) -> Result<(), String> {
+    fn configure(&mut self, values: &Values) -> Result<(), String> {
         self.design = Some(design(values)?);
         Ok(())
     }
