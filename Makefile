@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all setup system-deps fmus demo test test-rust test-python bench model-descriptions panic-probe memcheck clean
+.PHONY: all setup system-deps fmus demo test test-rust test-python bench error-budget model-descriptions panic-probe memcheck clean
 
 all: demo
 
@@ -47,6 +47,10 @@ memcheck: fmus
 # Speed figures (printed; nothing is asserted on time).
 bench: fmus
 	$(CARGO) bench --bench speed
+
+# Why the bench torque sweep misses 3 %: the observer's error budget (printed, results/error_budget.md).
+error-budget: fmus
+	$(PY) validation/error_budget.py
 
 # Rewrites modelDescription/*.xml from the variable tables (packaging checks they agree).
 model-descriptions: setup

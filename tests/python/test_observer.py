@@ -95,9 +95,10 @@ def bench(duration=30.0, **kw):
 def test_coupled_bench_sweep_tracks_and_friction_compensation_matters():
     # 4-mass plant and observer at nominal parameters, bench torque sweep 0-3 Hz at 0.1 Hz/s,
     # 1 ms. Measured: RMS error 6.0 % of RMS F_r with compensation, 40 % without. The issue's
-    # target is 3 %; the rest is the plant's compliance: at every reversal the rotor turns
-    # back while the rack still sticks (about 6 ms, up to 200 N), which a rigid 1-mass model
-    # cannot see, and the constant-disturbance model lags the 3 Hz force. Bound: 7 %.
+    # target is 3 %; the rest is the plant's compliance: at every reversal the rack sticks
+    # while the rotor winds the ball screw, and the release rings the 97 Hz ball-screw mode,
+    # which a rigid 1-mass model takes for rack force. validation/error_budget.py measures it:
+    # even an oracle friction compensation leaves 3.24 % at the best weights. Bound: 7 %.
     with_fc = bench()
     without = bench(observer_start={"friction_compensation": False})
     print(f"RMS error {with_fc['rms_rel']:.4f} with, {without['rms_rel']:.4f} without compensation")
@@ -123,3 +124,20 @@ def test_estimate_converges_as_the_sample_period_shrinks():
         errs.append(S.error_figures(S.cosimulate(S.SCENARIOS["bench_torque_sweep"], h=ts, duration=6.0,
                                                  plant_start=nofric, observer_start=start))["rms_rel"])
     assert errs[1] < errs[0] and errs[2] < errs[1], errs
+
+
+def test_error_budget_replica_reproduces_the_fmu():
+    # validation/error_budget.py replays a recorded coupled run through variants of the
+    # observer; its numpy/scipy replica must give the FMU's F_r_est sample for sample, and its
+    # oracle friction (the plant's own laws at the true body speeds) must be the plant's.
+    import error_budget as EB
+    rec, p = EB.record(4, duration=3.0)
+    replica = EB.Replica(p).run(rec)
+    scale = np.max(np.abs(rec["F_r"]))
+    assert np.max(np.abs(replica - rec["F_r_est"])) < 1e-9 * scale
+    # An oracle that ignores the nut and rotor (or a wrong ratio) would miss by > 1e-2 N m.
+    rigid_like = EB.dry_friction(rec["omega_ro"], p["T_c_1m"], p["T_s_1m"], p["omega_s_1m"], p["omega_96_1m"])
+    moving = np.abs(rec["omega_ro"]) > 50.0
+    assert np.max(np.abs(rec["oracle_friction"][moving] - rigid_like[moving])) < 1e-3
+    # Away from reversals the plant's friction is the 1-mass law's sum; at a reversal it is not.
+    assert np.max(np.abs(rec["oracle_friction"] - rigid_like)) > 0.05
