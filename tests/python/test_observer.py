@@ -98,7 +98,7 @@ def test_coupled_bench_sweep_tracks_and_friction_compensation_matters():
     # target is 3 %; the rest is the plant's compliance: at every reversal the rack sticks
     # while the rotor winds the ball screw, and the release rings the 97 Hz ball-screw mode,
     # which a rigid 1-mass model takes for rack force. validation/error_budget.py measures it:
-    # even an oracle friction compensation leaves 3.24 % at the best weights. Bound: 7 %.
+    # even an oracle friction compensation leaves 3.24 % at the best weights its search finds. Bound: 7 %.
     with_fc = bench()
     without = bench(observer_start={"friction_compensation": False})
     print(f"RMS error {with_fc['rms_rel']:.4f} with, {without['rms_rel']:.4f} without compensation")
