@@ -9,6 +9,8 @@ use nalgebra::{SMatrix, SVector};
 pub struct Lu<const S: usize> {
     rows: [[f64; S]; S],
     order: [usize; S],
+    /// 1 / U_ii: the back substitution multiplies (a division is several times slower).
+    inv_diag: [f64; S],
 }
 
 impl<const S: usize> Lu<S> {
@@ -50,7 +52,11 @@ impl<const S: usize> Lu<S> {
                 }
             }
         }
-        Some(Lu { rows, order })
+        let mut inv_diag = [0.0; S];
+        for (i, d) in inv_diag.iter_mut().enumerate() {
+            *d = 1.0 / rows[i][i];
+        }
+        Some(Lu { rows, order, inv_diag })
     }
 
     /// Solves A x = b.
@@ -68,7 +74,7 @@ impl<const S: usize> Lu<S> {
             for j in i + 1..S {
                 s -= self.rows[i][j] * x[j];
             }
-            x[i] = s / self.rows[i][i];
+            x[i] = s * self.inv_diag[i];
         }
         SVector::from(x)
     }

@@ -15,13 +15,34 @@ pub struct Friction {
     pub viscous: f64,
 }
 
+/// tanh from one `exp` (libm's tanh goes through expm1 and costs twice as much; the friction
+/// law runs several times per internal step for every body). Series to x^13 below |x| = 0.1
+/// (truncation < 2e-17 relative), 1 - 2/(e^2|x| + 1) above (rounding < 4e-15 relative).
+#[inline]
+pub fn tanh(x: f64) -> f64 {
+    let a = x.abs();
+    let t = if a < 0.1 {
+        let a2 = a * a;
+        let tail = 62.0 / 2835.0 + a2 * (-1382.0 / 155925.0 + a2 * (21844.0 / 6081075.0));
+        a * (1.0 + a2 * (-1.0 / 3.0 + a2 * (2.0 / 15.0 + a2 * (-17.0 / 315.0 + a2 * tail))))
+    } else if a < 20.0 {
+        1.0 - 2.0 / ((2.0 * a).exp() + 1.0)
+    } else if a >= 20.0 {
+        1.0
+    } else {
+        a // NaN
+    };
+    t.copysign(x)
+}
+
 impl Friction {
     /// Friction torque or force at speed `w` and its derivative d/dw (eq. 4, 5).
+    #[inline]
     pub fn eval(&self, w: f64) -> (f64, f64) {
         let stribeck = (self.stiction - self.coulomb) * (-w.abs() / self.stribeck_speed).exp();
         let level = self.coulomb + stribeck;
         let k = 2.0 / self.speed_96;
-        let th = (k * w).tanh();
+        let th = tanh(k * w);
         let force = level * th + self.viscous * w;
         let d_level = -stribeck * w.signum() / self.stribeck_speed;
         let slope = level * k * (1.0 - th * th) + d_level * th + self.viscous;
@@ -52,6 +73,20 @@ mod tests {
             assert_eq!(f.eval(-w).0, -f.eval(w).0);
             assert!(f.eval(w).0 * w > 0.0);
         }
+    }
+
+    #[test]
+    fn tanh_matches_libm() {
+        let mut x = 1e-12;
+        while x < 40.0 {
+            for v in [x, -x] {
+                let (got, want) = (tanh(v), v.tanh());
+                assert!((got - want).abs() <= 5e-15 * want.abs(), "tanh({v}) = {got}, libm {want}");
+            }
+            x *= 1.07;
+        }
+        assert_eq!(tanh(0.0), 0.0);
+        assert!(tanh(f64::NAN).is_nan());
     }
 
     #[test]
