@@ -34,6 +34,8 @@ pub struct BodyForces {
     pub f: Vector4<f64>,
     pub k: Matrix4<f64>,
     pub d: Matrix4<f64>,
+    /// The friction force or torque of each body (eq. 4, 5), for the power balance.
+    pub friction: Vector4<f64>,
 }
 
 /// End-stop contact force along the rack (N, pushing back toward the centre, never pulling)
@@ -74,8 +76,10 @@ pub fn body_forces(p: &Params, rigid: &RigidCouplings, m: &Motion, u: &Inputs, w
         }
     }
     // Friction on every body (eq. 4, 5).
+    let mut friction = Vector4::zeros();
     for (b, fr) in p.friction.iter().enumerate() {
         let (force, slope) = fr.eval(vel[b]);
+        friction[b] = force;
         f[b] -= force;
         d[(b, b)] -= slope;
     }
@@ -93,7 +97,7 @@ pub fn body_forces(p: &Params, rigid: &RigidCouplings, m: &Motion, u: &Inputs, w
     f[1] -= 0.5 * dm * v * v;
     k[(1, 1)] -= 0.5 * ddm * v * v;
     d[(1, 1)] -= dm * v;
-    BodyForces { f, k, d }
+    BodyForces { f, k, d, friction }
 }
 
 /// Stored energy (J): kinetic energy of the bodies plus the potential energy of the
@@ -110,9 +114,21 @@ pub fn stored_energy(p: &Params, rigid: &RigidCouplings, m: &Motion) -> f64 {
 
 /// Power fed in by the inputs and power dissipated (W), at one state.
 pub fn powers(p: &Params, rigid: &RigidCouplings, m: &Motion, u: &Inputs) -> (f64, f64) {
+    let friction = Vector4::from_fn(|b, _| p.friction[b].eval(m.vel[b]).0);
+    powers_with_friction(p, rigid, m, u, &friction)
+}
+
+/// [`powers`] with the bodies' friction forces already evaluated at `m` (see [`BodyForces`]).
+pub fn powers_with_friction(
+    p: &Params,
+    rigid: &RigidCouplings,
+    m: &Motion,
+    u: &Inputs,
+    friction_forces: &Vector4<f64>,
+) -> (f64, f64) {
     let (pos, vel, t_em) = (&m.pos, &m.vel, m.t_em);
     let input = u.t_ha * vel[0] - u.f_r * vel[1] + t_em * vel[3];
-    let friction: f64 = (0..4).map(|b| p.friction[b].eval(vel[b]).0 * vel[b]).sum();
+    let friction: f64 = (0..4).map(|b| friction_forces[b] * vel[b]).sum();
     let damping: f64 =
         p.couplings.iter().zip(rigid).filter(|(_, r)| !**r).map(|(cp, _)| cp.d * cp.stretch(vel).powi(2)).sum();
     // The stop's force times the speed into it, less what its spring stores.

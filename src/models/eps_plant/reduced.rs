@@ -13,9 +13,11 @@
 //! rho_b f_b with M_k = sum rho_b^2 m_b, the exact reduction of eq. 2 (the forces of a rigid
 //! link cancel). State y = [q, q', T_em] of dimension S = 2 N + 1; eq. 2e closes it.
 
+use std::cell::Cell;
+
 use nalgebra::{SMatrix, SVector, Vector4};
 
-use super::dynamics::{body_forces, powers, stored_energy, Inputs, Motion, RigidCouplings};
+use super::dynamics::{body_forces, powers, powers_with_friction, stored_energy, Inputs, Motion, RigidCouplings};
 use super::params::{Params, TORSION_BAR};
 use crate::numerics::lu::Lu;
 use crate::numerics::rosenbrock::{self, LinearSolve, StiffOde, Tolerances};
@@ -88,14 +90,52 @@ struct ChainOde<'a, const N: usize> {
     p: &'a Params,
     lump: &'a Lumping<N>,
     u: Inputs,
+    /// Sampled by every linearisation (see [`PowerQuadrature`]).
+    quadrature: Cell<PowerQuadrature>,
+}
+
+/// Trapezoidal quadrature of the input and the dissipated power over the internal steps
+/// (J). A step's end is the next step's start, where the linearisation evaluates the friction
+/// anyway: so an accepted step leaves only its length pending, and the next linearisation (or
+/// the end of the segment) closes it with the powers there. A rejected step's retry samples
+/// the same state again, which changes nothing.
+#[derive(Clone, Copy, Debug, Default)]
+struct PowerQuadrature {
+    w_in: f64,
+    w_diss: f64,
+    /// (input, dissipated) power at the start of the pending step, W.
+    at_start: Option<(f64, f64)>,
+    pending: Option<f64>,
+}
+
+impl PowerQuadrature {
+    fn sample(&mut self, power: (f64, f64)) {
+        match (self.at_start, self.pending.take()) {
+            (Some(start), Some(dt)) => {
+                self.w_in += 0.5 * dt * (start.0 + power.0);
+                self.w_diss += 0.5 * dt * (start.1 + power.1);
+                self.at_start = Some(power);
+            }
+            (None, _) => self.at_start = Some(power),
+            (Some(_), None) => {}
+        }
+    }
 }
 
 /// The Jacobian of the chain has the block form
-/// `[[0, I, 0], [A21, A22, a], [0, 0, -1/tau]]` (positions, speeds, T_em).
+/// `[[0, I, 0], [A21, A22, a], [0, 0, -1/tau]]` (positions, speeds, T_em); `power` is the
+/// by-product for the energy balance.
 struct Blocks<const N: usize> {
     a21: SMatrix<f64, N, N>,
     a22: SMatrix<f64, N, N>,
     a: SVector<f64, N>,
+    power: (f64, f64),
+}
+
+impl<const N: usize> Blocks<N> {
+    fn zeros() -> Self {
+        Blocks { a21: SMatrix::zeros(), a22: SMatrix::zeros(), a: SVector::zeros(), power: (0.0, 0.0) }
+    }
 }
 
 impl<const N: usize> ChainOde<'_, N> {
@@ -130,6 +170,7 @@ impl<const N: usize> ChainOde<'_, N> {
             j.a.fill(0.0);
             let g4 = l.group[3];
             j.a[g4] = l.ratio[3] / mass[g4];
+            j.power = powers_with_friction(self.p, &l.rigid, &m, &self.u, &bf.friction);
         }
         dy
     }
@@ -169,8 +210,11 @@ impl<const N: usize, const S: usize> StiffOde<S> for ChainOde<'_, N> {
     }
 
     fn linearize(&self, y: &SVector<f64, S>, gh: f64) -> (SVector<f64, S>, Option<ChainLinear<N>>) {
-        let mut j = Blocks { a21: SMatrix::zeros(), a22: SMatrix::zeros(), a: SVector::zeros() };
+        let mut j = Blocks::zeros();
         let f = self.eval(y, Some(&mut j));
+        let mut quadrature = self.quadrature.get();
+        quadrature.sample(j.power);
+        self.quadrature.set(quadrature);
         let schur = SMatrix::<f64, N, N>::identity() - j.a22 * gh - j.a21 * (gh * gh);
         let linear = Lu::new(&schur).map(|lu| ChainLinear {
             lu,
@@ -241,23 +285,22 @@ impl<const N: usize, const S: usize> Chain<N, S> {
 
     /// Integrates one segment of constant inputs.
     pub fn advance(&mut self, p: &Params, u: Inputs, span: f64) -> Result<(), String> {
-        let ode = ChainOde { p, lump: &self.lump, u };
-        let lump = self.lump;
-        let (mut w_in, mut w_diss) = (self.w_in, self.w_diss);
-        let power = |y: &SVector<f64, S>| powers(p, &lump.rigid, &lump.motion(y), &u);
+        let start = PowerQuadrature { w_in: self.w_in, w_diss: self.w_diss, ..Default::default() };
+        let ode = ChainOde { p, lump: &self.lump, u, quadrature: Cell::new(start) };
         let tau = p.tau_em;
-        // Trapezoidal quadrature of the powers; the end of one step is the start of the next.
-        let mut p_start = power(&self.y);
         let stats = rosenbrock::integrate(&ode, &mut self.y, span, &mut self.h_next, &self.tol, |y0, y1, dt| {
             // eq. 2e solved exactly for the constant delayed reference of the segment.
             y1[2 * N] = u.t_em_ref_delayed + (y0[2 * N] - u.t_em_ref_delayed) * (-dt / tau).exp();
-            let p_end = power(y1);
-            w_in += 0.5 * dt * (p_start.0 + p_end.0);
-            w_diss += 0.5 * dt * (p_start.1 + p_end.1);
-            p_start = p_end;
+            let mut quadrature = ode.quadrature.get();
+            quadrature.pending = Some(dt);
+            ode.quadrature.set(quadrature);
         })?;
-        self.w_in = w_in;
-        self.w_diss = w_diss;
+        let mut quadrature = ode.quadrature.get();
+        if quadrature.pending.is_some() {
+            quadrature.sample(powers(p, &self.lump.rigid, &self.lump.motion(&self.y), &u));
+        }
+        self.w_in = quadrature.w_in;
+        self.w_diss = quadrature.w_diss;
         self.steps += stats.accepted as u64;
         Ok(())
     }
@@ -266,7 +309,7 @@ impl<const N: usize, const S: usize> Chain<N, S> {
         let m = self.lump.motion(&self.y);
         let t_sen = if self.lump.rigid[TORSION_BAR] {
             // 1-mass model: what the rigid column passes on, T_ha - T_f,1 - J_1 phi_1''.
-            let ode = ChainOde { p, lump: &self.lump, u: *u };
+            let ode = ChainOde { p, lump: &self.lump, u: *u, quadrature: Cell::default() };
             let dy = ode.eval::<S>(&self.y, None);
             let phi1_acc = self.lump.ratio[0] * dy[N];
             u.t_ha - p.friction[0].eval(m.vel[0]).0 - p.inertia[0] * phi1_acc
@@ -323,7 +366,8 @@ mod tests {
     fn check<const N: usize, const S: usize>() {
         let p = params();
         let lump = Lumping::<N>::new(&p);
-        let ode = ChainOde { p: &p, lump: &lump, u: Inputs { t_ha: 0.7, f_r: -300.0, t_em_ref_delayed: 1.1 } };
+        let u = Inputs { t_ha: 0.7, f_r: -300.0, t_em_ref_delayed: 1.1 };
+        let ode = ChainOde { p: &p, lump: &lump, u, quadrature: Cell::default() };
         let mut y = SVector::<f64, S>::zeros();
         let to_rack = p.rigid_ratios();
         for b in 0..4 {
@@ -333,7 +377,7 @@ mod tests {
             y[N + k] = 0.0371 * q * (1.0 - 2e-4 * b as f64);
         }
         y[2 * N] = 0.4;
-        let mut blocks = Blocks { a21: SMatrix::zeros(), a22: SMatrix::zeros(), a: SVector::zeros() };
+        let mut blocks = Blocks::zeros();
         ode.eval::<S>(&y, Some(&mut blocks));
         for j in 0..S {
             let step = 1e-7 * y[j].abs().max(1e-6);
@@ -372,12 +416,12 @@ mod tests {
     fn block_solve_equals_the_dense_solve() {
         let p = params();
         let lump = Lumping::<4>::new(&p);
-        let ode = ChainOde { p: &p, lump: &lump, u: Inputs::default() };
+        let ode = ChainOde { p: &p, lump: &lump, u: Inputs::default(), quadrature: Cell::default() };
         let y = SVector::<f64, 9>::from_fn(|i, _| 0.01 * (i as f64 + 1.0));
         let gh = 3e-4;
         let (_, linear) = ode.linearize(&y, gh);
         let linear = linear.unwrap();
-        let mut blocks = Blocks { a21: SMatrix::zeros(), a22: SMatrix::zeros(), a: SVector::zeros() };
+        let mut blocks = Blocks::zeros();
         ode.eval::<9>(&y, Some(&mut blocks));
         let mut j = SMatrix::<f64, 9, 9>::zeros();
         for k in 0..4 {
