@@ -27,10 +27,10 @@ pub fn tanh(x: f64) -> f64 {
         a * (1.0 + a2 * (-1.0 / 3.0 + a2 * (2.0 / 15.0 + a2 * (-17.0 / 315.0 + a2 * tail))))
     } else if a < 20.0 {
         1.0 - 2.0 / ((2.0 * a).exp() + 1.0)
-    } else if a >= 20.0 {
-        1.0
+    } else if a.is_nan() {
+        a
     } else {
-        a // NaN
+        1.0
     };
     t.copysign(x)
 }

@@ -109,15 +109,17 @@ struct PowerQuadrature {
 }
 
 impl PowerQuadrature {
-    fn sample(&mut self, power: (f64, f64)) {
-        match (self.at_start, self.pending.take()) {
-            (Some(start), Some(dt)) => {
-                self.w_in += 0.5 * dt * (start.0 + power.0);
-                self.w_diss += 0.5 * dt * (start.1 + power.1);
-                self.at_start = Some(power);
-            }
-            (None, _) => self.at_start = Some(power),
-            (Some(_), None) => {}
+    /// With the powers at the current state: closes the pending step, or starts the first.
+    fn sampled(self, power: (f64, f64)) -> Self {
+        match (self.at_start, self.pending) {
+            (Some(start), Some(dt)) => PowerQuadrature {
+                w_in: self.w_in + 0.5 * dt * (start.0 + power.0),
+                w_diss: self.w_diss + 0.5 * dt * (start.1 + power.1),
+                at_start: Some(power),
+                pending: None,
+            },
+            (None, _) => PowerQuadrature { at_start: Some(power), ..self },
+            (Some(_), None) => self,
         }
     }
 }
@@ -212,9 +214,7 @@ impl<const N: usize, const S: usize> StiffOde<S> for ChainOde<'_, N> {
     fn linearize(&self, y: &SVector<f64, S>, gh: f64) -> (SVector<f64, S>, Option<ChainLinear<N>>) {
         let mut j = Blocks::zeros();
         let f = self.eval(y, Some(&mut j));
-        let mut quadrature = self.quadrature.get();
-        quadrature.sample(j.power);
-        self.quadrature.set(quadrature);
+        self.quadrature.update(|q| q.sampled(j.power));
         let schur = SMatrix::<f64, N, N>::identity() - j.a22 * gh - j.a21 * (gh * gh);
         let linear = Lu::new(&schur).map(|lu| ChainLinear {
             lu,
@@ -291,13 +291,11 @@ impl<const N: usize, const S: usize> Chain<N, S> {
         let stats = rosenbrock::integrate(&ode, &mut self.y, span, &mut self.h_next, &self.tol, |y0, y1, dt| {
             // eq. 2e solved exactly for the constant delayed reference of the segment.
             y1[2 * N] = u.t_em_ref_delayed + (y0[2 * N] - u.t_em_ref_delayed) * (-dt / tau).exp();
-            let mut quadrature = ode.quadrature.get();
-            quadrature.pending = Some(dt);
-            ode.quadrature.set(quadrature);
+            ode.quadrature.update(|q| PowerQuadrature { pending: Some(dt), ..q });
         })?;
         let mut quadrature = ode.quadrature.get();
         if quadrature.pending.is_some() {
-            quadrature.sample(powers(p, &self.lump.rigid, &self.lump.motion(&self.y), &u));
+            quadrature = quadrature.sampled(powers(p, &self.lump.rigid, &self.lump.motion(&self.y), &u));
         }
         self.w_in = quadrature.w_in;
         self.w_diss = quadrature.w_diss;
