@@ -14,7 +14,7 @@ compensation (the plant's own friction laws at its bodies' true speeds, which no
 a rigid (1-mass) plant; and, beyond the paper, a rate state in the disturbance model
 (F_r'' = 0). Prints a table and writes results/error_budget.md.
 
-  validation/error_budget.py            full sweep (30 s), about 3 minutes
+  validation/error_budget.py            full sweep (30 s), about 2 minutes
   validation/error_budget.py --quick    6 s of the sweep, no searches
 """
 from __future__ import annotations
@@ -74,6 +74,23 @@ def record(model_order=4, duration=30.0):
     return rec, params
 
 
+def one_mass(p, rate_state=False):
+    """J_1m (eq. 8a), i_APA (eq. 1g) and the zero-order-hold A_d, B_d of the observer's model
+    (eq. 13) by scipy's matrix exponential; state [phi, omega, F_r] (and F_r' with the rate state)."""
+    i_apa = p["i_be"] * p["i_sc"]
+    j = p["m_r"] / i_apa ** 2 + (p["i_li0"] / i_apa) ** 2 * p["J_wh"] + p["J_ro"] + p["J_ba"] / p["i_be"] ** 2
+    n = 4 if rate_state else 3
+    a = np.zeros((n + 1, n + 1))  # augmented with the input column for the ZOH
+    a[0, 1] = 1.0
+    a[1, 1] = -p["b_1m"] / j
+    a[1, 2] = -1.0 / (i_apa * j)
+    if rate_state:
+        a[2, 3] = 1.0
+    a[1, n] = 1.0 / j
+    e = sl.expm(a * p["T_s"])
+    return j, i_apa, e[:n, :n], e[:n, n]
+
+
 @dataclass
 class Replica:
     """The observer's sample loop (one sample per 1 ms step): motor path, eq. 7, friction
@@ -84,18 +101,8 @@ class Replica:
 
     def matrices(self):
         p = self.p
-        i_apa = p["i_be"] * p["i_sc"]
-        j = p["m_r"] / i_apa ** 2 + (p["i_li0"] / i_apa) ** 2 * p["J_wh"] + p["J_ro"] + p["J_ba"] / p["i_be"] ** 2
-        n = 4 if self.rate_state else 3
-        a = np.zeros((n + 1, n + 1))  # augmented with the input column for the ZOH
-        a[0, 1] = 1.0
-        a[1, 1] = -p["b_1m"] / j
-        a[1, 2] = -1.0 / (i_apa * j)
-        if self.rate_state:
-            a[2, 3] = 1.0
-        a[1, n] = 1.0 / j
-        e = sl.expm(a * p["T_s"])
-        ad, bd = e[:n, :n], e[:n, n]
+        _, i_apa, ad, bd = one_mass(p, self.rate_state)
+        n = ad.shape[0]
         c = np.eye(2, n)
         q = np.diag([p[w] ** 2 for w in WEIGHTS[:3]] + ([self.sigma_w_rate ** 2] if self.rate_state else []))
         r = np.diag([p["sigma_v_phi"] ** 2, p["sigma_v_omega"] ** 2])
@@ -139,9 +146,9 @@ def motor_torque(command, p):
     return out
 
 
-def rms_rel(rec, est, skip=0.2):
-    m = rec["time"] >= skip
-    return float(np.sqrt(np.mean((est[m] - rec["F_r"][m]) ** 2) / np.mean(rec["F_r"][m] ** 2)))
+def rms_rel(rec, est):
+    """RMS of est - F_r over RMS F_r, as the validation suite counts it."""
+    return S.error_figures({"time": rec["time"], "F_r": rec["F_r"], "F_r_est": est})["rms_rel"]
 
 
 def search(rec, p, friction=None, tune_compensation=True, rate_state=False, starts=2, evaluations=160):

@@ -6,23 +6,10 @@ import scipy.linalg as sl
 
 import cosim
 import scenarios as S
+import error_budget as EB  # its one_mass: J_1m, i_APA, A_d, B_d by scipy's expm, not the FMU's closed form
 
 GAIN_NAMES = [["L_phi_phi", "L_phi_omega"], ["L_omega_phi", "L_omega_omega"], ["L_F_phi", "L_F_omega"]]
 WEIGHTS = ["sigma_w_phi", "sigma_w_omega", "sigma_w_F", "sigma_v_phi", "sigma_v_omega"]
-
-
-def one_mass(o):
-    """A_d, B_d of the observer's model by scipy's matrix exponential (independent of the FMU's
-    closed form)."""
-    i_apa = o["i_be"] * o["i_sc"]
-    j = o["m_r"] / i_apa ** 2 + (o["i_li0"] / i_apa) ** 2 * o["J_wh"] + o["J_ro"] + o["J_ba"] / o["i_be"] ** 2
-    a = np.zeros((4, 4))
-    a[0, 1] = 1.0
-    a[1, 1] = -o["b_1m"] / j
-    a[1, 2] = -1.0 / (i_apa * j)
-    a[1, 3] = 1.0 / j
-    e = sl.expm(a * o["T_s"])
-    return j, i_apa, e[:3, :3], e[:3, 3]
 
 
 def defaults(slave):
@@ -39,7 +26,7 @@ def defaults(slave):
 def test_gain_matches_scipy_riccati(weights, angle_only):
     obs = cosim.observer(dict(weights, angle_only=angle_only))
     o = defaults(obs)
-    j, i_apa, ad, _ = one_mass(o)
+    j, i_apa, ad, _ = EB.one_mass(o)
     c = np.array([[1.0, 0.0, 0.0]]) if angle_only else np.eye(2, 3)
     r = np.diag([o["sigma_v_phi"] ** 2] if angle_only else [o["sigma_v_phi"] ** 2, o["sigma_v_omega"] ** 2])
     q = np.diag([o["sigma_w_phi"] ** 2, o["sigma_w_omega"] ** 2, o["sigma_w_F"] ** 2])
@@ -65,7 +52,7 @@ def test_rack_force_step_on_its_own_model_has_no_steady_state_error():
     start = {"T_c_1m": 0.0, "T_s_1m": 0.0, "tau_em": 0.0, "T_t": 0.0}
     obs = cosim.observer(start)
     o = defaults(obs)
-    _, _, ad, bd = one_mass(o)
+    _, _, ad, bd = EB.one_mass(o)
     h = o["T_s"]
     slowest = obs.get("pole_1")[0]
     x = np.zeros(3)
@@ -130,7 +117,6 @@ def test_error_budget_replica_reproduces_the_fmu():
     # validation/error_budget.py replays a recorded coupled run through variants of the
     # observer; its numpy/scipy replica must give the FMU's F_r_est sample for sample, and its
     # oracle friction (the plant's own laws at the true body speeds) must be the plant's.
-    import error_budget as EB
     rec, p = EB.record(4, duration=3.0)
     replica = EB.Replica(p).run(rec)
     scale = np.max(np.abs(rec["F_r"]))
