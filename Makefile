@@ -24,7 +24,7 @@ fmus: setup
 
 # The coupled validation: every scenario, its table and plots under results/.
 demo: fmus
-	$(PY) validation/run.py all
+	$(PY) validation/run.py all --write-readme
 
 test: fmus test-rust memcheck test-python
 

@@ -277,6 +277,10 @@
     <ScalarVariable name="b_ro" valueReference="61" causality="parameter" variability="fixed" description="Viscous friction of the rotor (eq. 4)">
       <Real start="0.00005" unit="N.m.s/rad" min="0"/>
     </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="F_stop" valueReference="62" causality="output" variability="continuous" initial="calculated" description="End-stop force on the rack beyond |x_r| &gt; x_r_max, signed like F_r (positive pushes the rack toward negative x_r); 0 off the stop">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -294,6 +298,7 @@
       <Unknown index="15" dependencies=""/>
       <Unknown index="16" dependencies=""/>
       <Unknown index="17" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
@@ -310,6 +315,7 @@
       <Unknown index="15" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
       <Unknown index="16" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
       <Unknown index="17" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="63" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -55,23 +55,172 @@ class SteeringRobot:
         return self.kp * (target - phi_sw) + self.kd * (target_rate - omega_sw)
 
 
-@dataclass
-class AssistLaw:
-    """EPS boost curve: T_em_ref from the torque sensor and vehicle speed. Assist gain falls
-    with speed; a dead band around zero and saturation at the motor limit. At the rack, the
-    assist force is i_APA K / i_pi = 19.6 K times the driver's: about 7x when parking (K grows
-    with the torque) and 1.2x at 120 km/h."""
-    gain_standstill: float = 0.25  # N m of motor torque per N m of sensor torque at 0 km/h
-    gain_fast: float = 0.06        # at 120 km/h and above
-    dead_band: float = 0.3         # N m
-    t_max: float = 5.0             # N m
+def boost_curve(t_sen: float, gain: float, dead_band: float, progression: float) -> float:
+    """Assist torque of the boost curve: gain times the sensor torque beyond the dead band,
+    growing progressively (1 + progression |excess|) toward large torques."""
+    excess = math.copysign(max(abs(t_sen) - dead_band, 0.0), t_sen)
+    return gain * excess * (1.0 + progression * abs(excess))
 
-    def __call__(self, t_sen: float, speed_kmh: float) -> float:
-        s = min(max(speed_kmh / 120.0, 0.0), 1.0)
-        gain = self.gain_standstill + (self.gain_fast - self.gain_standstill) * s
-        excess = math.copysign(max(abs(t_sen) - self.dead_band, 0.0), t_sen)
-        boost = gain * excess * (1.0 + 0.15 * abs(excess))
-        return max(-self.t_max, min(self.t_max, boost))
+
+@dataclass
+class LeadFilter:
+    """(1 + s/wz) / ((1 + s/wp) (1 + s/wl)) discretised by Tustin at ts: a lead with unity DC
+    gain and a low-pass that ends its rise. State: the last input and the two stages' outputs."""
+    zero_hz: float
+    pole_hz: float
+    low_pass_hz: float
+    ts: float
+    _x: float | None = None
+    _y1: float = 0.0
+    _y2: float = 0.0
+
+    @staticmethod
+    def _tustin(b, a, k):
+        # (b0 + b1 s) / (a0 + a1 s) -> coefficients in z^-1
+        n0, n1 = b[0] + b[1] * k, b[0] - b[1] * k
+        d0, d1 = a[0] + a[1] * k, a[0] - a[1] * k
+        return n0 / d0, n1 / d0, d1 / d0
+
+    def frequency_response(self, z):
+        """The discrete filter's response at z = exp(j w ts): the continuous filter at the
+        Tustin map s = (2 / ts) (z - 1) / (z + 1)."""
+        s = (2.0 / self.ts) * (z - 1.0) / (z + 1.0)
+        wz, wp, wl = (2 * math.pi * f for f in (self.zero_hz, self.pole_hz, self.low_pass_hz))
+        return (1 + s / wz) / ((1 + s / wp) * (1 + s / wl))
+
+    def __call__(self, x: float) -> float:
+        if self._x is None:
+            self._x, self._y1, self._y2 = x, x, x
+            return x
+        k = 2.0 / self.ts
+        wz, wp, wl = (2 * math.pi * f for f in (self.zero_hz, self.pole_hz, self.low_pass_hz))
+        b0, b1, a1 = self._tustin((1.0, 1.0 / wz), (1.0, 1.0 / wp), k)
+        y1 = b0 * x + b1 * self._x - a1 * self._y1
+        c0, c1, e1 = self._tustin((1.0, 0.0), (1.0, 1.0 / wl), k)
+        y2 = c0 * y1 + c1 * self._y1 - e1 * self._y2
+        self._x, self._y1, self._y2 = x, y1, y2
+        return y2
+
+
+@dataclass
+class EcuAssist:
+    """The EPS ECU's assist task, discrete at its own sample period like an ECU task: every
+    `ts` it reads T_sen and the rotor speed and holds its torque command until the next sample.
+
+    T_em_ref = limit( boost(C(T_sen), K(v)) - d(v) LP_d(omega_ro) )
+
+    * torque-sensor compensation C = w Lead + (1 - w) LP, unity at DC: the share `w` passes a
+      lead filter (`lead`: zero, pole and a low-pass, Hz), the rest a low-pass at
+      `split_low_pass_hz`. The assist loop (driver robot, torsion bar, assist, a rack-equivalent
+      mass of about 1070 kg, and 2.5 ms of motor dead time, motor lag and ECU hold) is unstable
+      at the standstill gain with a bare boost curve (about 16 Hz): the delay leaves no phase at
+      a crossover above about 25 Hz, and the crossover climbs with the gain. So the gain is
+      split: only the share w acts at the crossover (15-30 Hz), where the lead gives it phase,
+      while the full static assist acts at the frequencies a driver steers at;
+    * boost curve over the compensated torque: dead band, then the gain K(v) with a mild
+      progression; K falls from `gain_standstill` toward `gain_fast` with vehicle speed
+      (exponentially over `gain_speed_kmh`). At the rack the assist force is i_APA K / i_pi =
+      19.6 K times the driver's;
+    * active damping: a motor torque against the low-passed rotor speed (`damping_filter_hz`,
+      so that it does not feed the 97 Hz ball-screw mode, where dead time and lag would turn it
+      into negative damping), larger at higher speed;
+    * the motor torque limit.
+    Inertia compensation is left out: it lowers the rack-equivalent mass and so raises the
+    crossover into the range without phase; with 2.5 ms of loop delay it costs margin.
+    One set of defaults serves every scenario. `EcuAssist.boost_only()` is the bare boost curve
+    of the first release."""
+    gain_standstill: float = 0.6   # N m of motor torque per N m of sensor torque at 0 km/h
+    gain_fast: float = 0.09        # at high speed
+    gain_speed_kmh: float = 25.0   # speed over which the gain falls by 1/e of the difference
+    dead_band: float = 0.1         # N m
+    progression: float = 0.0       # 1/(N m)
+    lead_share: float | None = 1.0 / 3.0          # w; None: no compensation
+    lead: tuple = (8.0, 150.0, 120.0)             # zero, pole, low-pass (Hz)
+    split_low_pass_hz: float = 1.5
+    damping_standstill: float = 1.0e-3   # N m s/rad at the rotor
+    damping_fast: float = 3.0e-3         # N m s/rad at high speed
+    damping_filter_hz: float = 20.0      # low-pass on the rotor speed of the damping term
+    t_max: float = 5.0             # N m
+    ts: float = 1e-3               # s, the ECU task period
+    linear_speed_gain: bool = False  # the first release's gain: linear in speed to 120 km/h
+    # state
+    _next: float = field(default=0.0, repr=False)
+    _out: float = field(default=0.0, repr=False)
+    _lead: LeadFilter | None = field(default=None, repr=False)
+    _split: float | None = field(default=None, repr=False)
+    _omega_filtered: float | None = field(default=None, repr=False)
+    last_compensated: float = field(default=0.0, repr=False)
+
+    def gain(self, speed_kmh: float) -> float:
+        if self.linear_speed_gain:
+            s = min(max(speed_kmh / 120.0, 0.0), 1.0)
+            return self.gain_standstill + (self.gain_fast - self.gain_standstill) * s
+        return self.gain_fast + (self.gain_standstill - self.gain_fast) * math.exp(-max(speed_kmh, 0.0) / self.gain_speed_kmh)
+
+    def damping(self, speed_kmh: float) -> float:
+        s = 1.0 - math.exp(-max(speed_kmh, 0.0) / self.gain_speed_kmh)
+        return self.damping_standstill + (self.damping_fast - self.damping_standstill) * s
+
+    def _low_pass(self, state: float | None, x: float, hz: float) -> float:
+        if state is None:
+            return x
+        return state + (1.0 - math.exp(-2 * math.pi * hz * self.ts)) * (x - state)
+
+    def _low_pass_response(self, z, hz):
+        a = 1.0 - math.exp(-2 * math.pi * hz * self.ts)
+        return a / (1.0 - (1.0 - a) / z)
+
+    def local_gain(self, compensated: float, speed_kmh: float) -> float:
+        """d boost / d C(T_sen) at a compensated torque: 0 in the dead band or at the limit."""
+        excess = abs(compensated) - self.dead_band
+        if excess <= 0.0:
+            return 0.0
+        return self.gain(speed_kmh) * (1.0 + 2.0 * self.progression * excess)
+
+    def frequency_response(self, f, compensated: float, speed_kmh: float):
+        """The ECU's linearisation at an operating point, per sample: the responses of its
+        command to T_sen and to omega_ro at the frequencies f (Hz), z = exp(j 2 pi f ts)."""
+        z = np.exp(1j * 2 * np.pi * np.asarray(f) * self.ts)
+        if self.lead_share is None:
+            c = np.ones_like(z)
+        else:
+            lead = LeadFilter(*self.lead, ts=self.ts).frequency_response(z)
+            c = self.lead_share * lead + (1.0 - self.lead_share) * self._low_pass_response(z, self.split_low_pass_hz)
+        k = self.local_gain(compensated, speed_kmh)
+        if self._out >= self.t_max or self._out <= -self.t_max:
+            k = 0.0
+        return k * c, -self.damping(speed_kmh) * self._low_pass_response(z, self.damping_filter_hz)
+
+    def compensate(self, t_sen: float) -> float:
+        """C(T_sen): the split of lead and low-pass paths (unity at DC)."""
+        if self.lead_share is None:
+            return t_sen
+        if self._lead is None:
+            self._lead = LeadFilter(*self.lead, ts=self.ts)
+        self._split = self._low_pass(self._split, t_sen, self.split_low_pass_hz)
+        return self.lead_share * self._lead(t_sen) + (1.0 - self.lead_share) * self._split
+
+    def command(self, t_sen: float, omega_ro: float, speed_kmh: float) -> float:
+        """One ECU sample: the torque command from the sensor signals."""
+        self.last_compensated = self.compensate(t_sen)
+        torque = boost_curve(self.last_compensated, self.gain(speed_kmh), self.dead_band, self.progression)
+        self._omega_filtered = self._low_pass(self._omega_filtered, omega_ro, self.damping_filter_hz)
+        torque -= self.damping(speed_kmh) * self._omega_filtered
+        return max(-self.t_max, min(self.t_max, torque))
+
+    def __call__(self, t: float, t_sen: float, omega_ro: float, speed_kmh: float) -> float:
+        """The command in force at time t: a new sample at each multiple of ts, held between."""
+        if t >= self._next - 1e-9 * self.ts:
+            self._out = self.command(t_sen, omega_ro, speed_kmh)
+            self._next += self.ts
+        return self._out
+
+    @classmethod
+    def boost_only(cls, ts: float = 1e-3) -> "EcuAssist":
+        """The bare boost curve of the first release (no compensation or damping, gain 0.25 at
+        standstill falling linearly to 0.06 at 120 km/h, progression 0.15)."""
+        return cls(gain_standstill=0.25, gain_fast=0.06, dead_band=0.3, progression=0.15, lead_share=None, damping_standstill=0.0,
+                   damping_fast=0.0, linear_speed_gain=True, ts=ts)
 
 
 @dataclass
@@ -98,7 +247,8 @@ class SingleTrackVehicle:
     sigma_p: float = 0.3
     i_li0: float = 8.6
     i_li2: float = 229.0
-    state: np.ndarray = field(default_factory=lambda: np.zeros(5))  # beta, r, F_yf, F_yr, M_p
+    # beta, r, F_yf, F_yr, M_p, heading psi, lateral position y (for the path of a lane change)
+    state: np.ndarray = field(default_factory=lambda: np.zeros(7))
 
     def linkage(self, x_r: float) -> float:
         return self.i_li0 + self.i_li2 * x_r * x_r
@@ -115,7 +265,7 @@ class SingleTrackVehicle:
         m_p_max = 2 * (2 / 3) * self.mu * self.f_zw * r_c * self.kappa
         v = max(self.speed, 0.0)
         dt = h / substeps
-        beta, r, f_yf, f_yr, m_p = self.state
+        beta, r, f_yf, f_yr, m_p, psi, y = self.state
         alpha_f = 0.0
         for _ in range(substeps):
             if v > 0.5:
@@ -126,6 +276,8 @@ class SingleTrackVehicle:
                 target_r = max(-lim_r, min(lim_r, self.c_r * alpha_r))
                 f_yf += dt * (v / self.sigma) * (target_f - f_yf)
                 f_yr += dt * (v / self.sigma) * (target_r - f_yr)
+                y += dt * v * math.sin(psi + beta)
+                psi += dt * r
                 beta += dt * ((f_yf + f_yr) / (self.m * v) - r)
                 r += dt * (self.l_f * f_yf - self.l_r * f_yr) / self.i_z
             else:
@@ -135,12 +287,60 @@ class SingleTrackVehicle:
             sgn = math.copysign(1.0, delta_rate) if delta_rate != 0.0 else 0.0
             m_p += dt * self.k_p * delta_rate * (1.0 - sgn * m_p / m_p_max)
             m_p *= math.exp(-dt * v / self.sigma_p)
-        self.state[:] = (beta, r, f_yf, f_yr, m_p)
+        self.state[:] = (beta, r, f_yf, f_yr, m_p, psi, y)
         alpha_sl = 3 * self.mu * f_zf / self.c_f
         n_p = self.n_p0 * max(0.0, 1.0 - abs(alpha_f) / alpha_sl)
         m_kp = (self.n_c + n_p) * f_yf + self.k_w * delta
         return i_li * (m_kp + m_p)
 
     def lateral_acceleration(self) -> float:
-        beta, r, f_yf, f_yr, _ = self.state
-        return (f_yf + f_yr) / self.m
+        return (self.state[2] + self.state[3]) / self.m
+
+    def pose(self) -> tuple[float, float, float]:
+        """Heading psi (rad), course angle psi + beta (rad) and lateral position y (m)."""
+        beta, psi, y = self.state[0], self.state[5], self.state[6]
+        return psi, psi + beta, y
+
+
+@dataclass
+class RackPulse:
+    """A half-sine rack-force pulse (pothole or kickback on one wheel): `peak` N for
+    `duration` s from `start` s, added to the vehicle's rack force."""
+    peak: float = 1500.0
+    duration: float = 0.02
+    start: float = 2.0
+
+    def __call__(self, t: float) -> float:
+        if self.start <= t < self.start + self.duration:
+            return self.peak * math.sin(math.pi * (t - self.start) / self.duration)
+        return 0.0
+
+
+def lane_change_path(x: float) -> float:
+    """ISO 3888-1 double lane change: lateral offset (m) over travelled distance x (m) from the
+    entry: 0 to 3.5 m over 30 m (cosine blend), held for 25 m, back to 0 over the next 25 m."""
+    x0 = 15.0  # straight lead-in before the first section
+    def blend(u):
+        return 0.5 - 0.5 * math.cos(math.pi * min(max(u, 0.0), 1.0))
+    if x < x0 + 30.0:
+        return 3.5 * blend((x - x0) / 30.0)
+    if x < x0 + 55.0:
+        return 3.5
+    return 3.5 * (1.0 - blend((x - x0 - 55.0) / 25.0))
+
+
+@dataclass
+class PreviewDriver:
+    """A preview driver: it looks `preview` s ahead along its course and sets the steering wheel
+    angle proportional to the lateral error between the path there and where the car would be
+    (rad of steering wheel per m of error). The steering robot follows that angle."""
+    path: object = lane_change_path
+    speed: float = 22.2
+    preview: float = 1.0
+    gain: float = 0.12
+    max_angle: float = 3.0
+
+    def target(self, x: float, course: float, y: float) -> float:
+        look = self.speed * self.preview
+        error = self.path(x + look) - (y + look * math.sin(course))
+        return max(-self.max_angle, min(self.max_angle, self.gain * error))

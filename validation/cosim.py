@@ -45,6 +45,11 @@ def _extracted(path: Path):
     return _EXTRACTED[key]
 
 
+def variable_names(model: str) -> set:
+    md, _ = _extracted(fmu_path(model))
+    return {v.name for v in md.modelVariables}
+
+
 def cleanup():
     for _, d in _EXTRACTED.values():
         shutil.rmtree(d, ignore_errors=True)

@@ -1,5 +1,6 @@
 """The validation manoeuvres (shared/spec/manoeuvres.md) as co-simulations of EpsPlant and
-RackForceObserver, and the master loop that couples them."""
+RackForceObserver: the rigs around the two FMUs, the scenarios as data, and the master loop that
+couples them. The figures of a run are computed in `figures.py`."""
 from __future__ import annotations
 
 import math
@@ -10,9 +11,10 @@ from typing import Callable
 import numpy as np
 
 import cosim
-from blocks import AssistLaw, BenchSpring, MotorLoad, SingleTrackVehicle, SteeringRobot, Sweep
+from blocks import (BenchSpring, EcuAssist, MotorLoad, PreviewDriver, RackPulse, SingleTrackVehicle,
+                    SteeringRobot, Sweep)
 
-PLANT_OUTPUTS = ["phi_sw", "omega_sw", "T_sen", "x_r", "v_r", "phi_ro", "omega_ro", "T_em"]
+PLANT_OUTPUTS = ["phi_sw", "omega_sw", "T_sen", "x_r", "v_r", "phi_ro", "omega_ro", "T_em", "F_stop"]
 PLANT_INPUTS = ["T_ha", "T_em_ref", "F_r"]
 OBSERVER_INPUTS = ["T_em", "T_sen", "phi_ro", "omega_ro"]
 DEG = math.pi / 180.0
@@ -44,51 +46,88 @@ class Realism:
         return {k: OBSERVER_DEFAULTS[k] * f for k, f in MISMATCH.items()}
 
 
+# ----------------------------------------------------------------------------------------------
+# Rigs: what the master supplies around the plant. `inputs(t, y, h)` returns (T_ha, T_em_ref, F_r)
+# from the plant outputs y at t; `recorded` holds extra signals of the step (a_y, ...).
+
 @dataclass
-class Scenario:
-    name: str
-    title: str
-    duration: float
-    short_duration: float
-    # inputs(t, y, h) -> (T_ha, T_em_ref, F_r); y: the plant outputs at t
-    make_inputs: Callable[[float], Callable]
-    plant_start: dict = field(default_factory=dict)
-    extra: Callable | None = None  # records extra signals per step: (t) -> dict
+class BenchTorqueRig:
+    """Seed Fig. 4/8: free steering wheel, motor torque sweep, rack on the bench spring."""
+    sweep: Sweep
+    spring: BenchSpring = field(default_factory=BenchSpring)
+    recorded: dict = field(default_factory=dict)
+
+    def inputs(self, t, y, h):
+        return 0.0, self.sweep(t), self.spring.force(y["x_r"], y["v_r"])
 
 
-def bench_torque_sweep(duration):
-    sweep = Sweep(0.4, 0.0, 3.0, duration)
-    spring = BenchSpring()
+@dataclass
+class BenchForceRig:
+    """Seed Fig. 5: rack force sweep, the motor as spring-damper load, free steering wheel."""
+    sweep: Sweep
+    load: MotorLoad = field(default_factory=MotorLoad)
+    recorded: dict = field(default_factory=dict)
 
-    def inputs(t, y, h):
-        return 0.0, sweep(t), spring.force(y["x_r"], y["v_r"])
-    return inputs
-
-
-def bench_force_sweep(duration):
-    sweep = Sweep(750.0, 0.0, 15.0, duration)
-    load = MotorLoad()
-
-    def inputs(t, y, h):
-        return 0.0, load.torque(y["phi_ro"], y["omega_ro"]), sweep(t)
-    return inputs
+    def inputs(self, t, y, h):
+        return 0.0, self.load.torque(y["phi_ro"], y["omega_ro"]), self.sweep(t)
 
 
-def car(speed_kmh, angle: Callable[[float], float]):
-    """Steering robot on the wheel angle, boost-curve assist, single-track rack load."""
-    robot, assist = SteeringRobot(), AssistLaw()
-    vehicle = SingleTrackVehicle(speed=speed_kmh / 3.6)
+@dataclass
+class CarRig:
+    """The car: a steering robot on the steering wheel angle (from a profile, or from a preview
+    driver on a path), the ECU's assist task, and the single-track vehicle's rack force, with an
+    optional rack-force pulse on top. `injection(t)` (for loop-gain measurements) is added to the
+    ECU's command; `command` keeps the ECU's own output."""
+    speed_kmh: float
+    angle: Callable[[float], float] | None = None
+    driver: PreviewDriver | None = None
+    mu: float = 1.0
+    pulse: RackPulse | None = None
+    robot: SteeringRobot = field(default_factory=SteeringRobot)
+    ecu: EcuAssist = field(default_factory=EcuAssist)
+    injection: Callable[[float], float] | None = None
+    vehicle: SingleTrackVehicle = field(init=False)
+    recorded: dict = field(default_factory=dict)
+    command: float = 0.0
+    _last_target: float | None = None
 
-    def inputs(t, y, h):
-        target, rate = angle(t), (angle(t + 1e-4) - angle(t - 1e-4)) / 2e-4
-        t_ha = robot.torque(target, rate, y["phi_sw"], y["omega_sw"])
-        t_em_ref = assist(y["T_sen"], speed_kmh)
-        f_r = vehicle.rack_force(y["x_r"], y["v_r"], h)
-        inputs.a_y = vehicle.lateral_acceleration()
+    def __post_init__(self):
+        self.vehicle = SingleTrackVehicle(speed=self.speed_kmh / 3.6, mu=self.mu)
+
+    def target(self, t, h):
+        if self.driver is not None:
+            _, course, lateral = self.vehicle.pose()
+            target = self.driver.target(self.vehicle.speed * t, course, lateral)
+            rate = 0.0 if self._last_target is None else (target - self._last_target) / h
+            self._last_target = target
+            return target, rate
+        return self.angle(t), (self.angle(t + 1e-4) - self.angle(t - 1e-4)) / 2e-4
+
+    def inputs(self, t, y, h):
+        target, rate = self.target(t, h)
+        t_ha = self.robot.torque(target, rate, y["phi_sw"], y["omega_sw"])
+        self.command = self.ecu(t, y["T_sen"], y["omega_ro"], self.speed_kmh)
+        t_em_ref = self.command + (self.injection(t) if self.injection else 0.0)
+        f_r = self.vehicle.rack_force(y["x_r"], y["v_r"], h)
+        if self.pulse is not None:
+            f_r += self.pulse(t)
+        self.recorded["a_y"] = self.vehicle.lateral_acceleration()
+        self.recorded["phi_sw_target"] = target
         return t_ha, t_em_ref, f_r
-    inputs.a_y = 0.0
-    return inputs
 
+
+@dataclass
+class FunctionRig:
+    """A rig given as a function inputs(t, y, h) -> (T_ha, T_em_ref, F_r)."""
+    function: Callable
+    recorded: dict = field(default_factory=dict)
+
+    def inputs(self, t, y, h):
+        return self.function(t, y, h)
+
+
+# ----------------------------------------------------------------------------------------------
+# Steering-wheel angle profiles (rad over s).
 
 def sine_sweep_angle(duration):
     sweep = Sweep(15.0 * DEG, 0.1, 1.5, duration)
@@ -110,31 +149,100 @@ def parking_angle(t):
     return 380.0 * DEG * math.sin(2 * math.pi * t / 8.0)
 
 
-SCENARIOS = {
-    "bench_torque_sweep": Scenario(
-        "bench_torque_sweep", "Bench, motor torque sweep 0-3 Hz, 0.4 N m (seed Fig. 4, 8)",
-        30.0, 6.0, bench_torque_sweep),
-    "bench_force_sweep": Scenario(
-        "bench_force_sweep", "Bench, rack force sweep 0-15 Hz, 750 N (seed Fig. 5)",
-        150.0, 15.0, bench_force_sweep),
-    "car_sine_sweep_70": Scenario(
-        "car_sine_sweep_70", "Car at 70 km/h, sine-sweep steering wheel angle (seed Fig. 9)",
-        30.0, 6.0, lambda d: car(70.0, sine_sweep_angle(d))),
-    "iso7401_step_80": Scenario(
-        "iso7401_step_80", "ISO 7401 step steer at 80 km/h", 5.0, 2.5, lambda d: car(80.0, step_angle)),
-    "iso13674_weave_100": Scenario(
-        "iso13674_weave_100", "ISO 13674-1 weave at 100 km/h, 0.2 Hz", 15.0, 6.0, lambda d: car(100.0, weave_angle)),
-    "parking": Scenario(
-        "parking", "Parking at standstill, lock to lock", 12.0, 3.0, lambda d: car(0.0, parking_angle)),
-}
+def ramp_angle(t):
+    # Ramp steer: 0 at first, then 20 deg/s from t = 0.5 s, up to 140 deg and held.
+    return min(max(t - 0.5, 0.0) * 20.0, 140.0) * DEG
 
+
+def hold_straight(t):
+    return 0.0
+
+
+def end_stop_angle(t):
+    # From the centre at 180 deg/s (cosine blend) to 10 deg beyond the lock (540 deg at the
+    # nominal x_r_max 75 mm and i_pi), held for 1.5 s, then back to 360 deg.
+    lock_plus = 550.0
+    ramp = lock_plus / 180.0
+
+    def blend(u):
+        return 0.5 - 0.5 * math.cos(math.pi * min(max(u, 0.0), 1.0))
+    if t < 0.3 + 1.5 * ramp:
+        return lock_plus * DEG * blend((t - 0.3) / (1.5 * ramp))
+    hold_end = 0.3 + 1.5 * ramp + 1.5
+    return (lock_plus - 190.0 * blend((t - hold_end) / 1.2)) * DEG
+
+
+# ----------------------------------------------------------------------------------------------
+# Scenarios as data.
+
+@dataclass
+class Scenario:
+    name: str
+    title: str
+    duration: float
+    short_duration: float
+    # make_rig(duration) -> a rig (or a function inputs(t, y, h) -> (T_ha, T_em_ref, F_r))
+    make_rig: Callable[[float], object]
+    plant_start: dict = field(default_factory=dict)
+    # car scenarios: where the assist loop's margins are measured (s), and special figures
+    operating_points: tuple = ()
+    special: str | None = None
+
+    @property
+    def is_car(self) -> bool:
+        return bool(self.operating_points)
+
+    def rig(self, duration):
+        rig = self.make_rig(duration)
+        return rig if hasattr(rig, "inputs") else FunctionRig(rig)
+
+
+def bench_torque_sweep(duration):
+    return BenchTorqueRig(Sweep(0.4, 0.0, 3.0, duration))
+
+
+def bench_force_sweep(duration):
+    return BenchForceRig(Sweep(750.0, 0.0, 15.0, duration))
+
+
+SCENARIOS = {s.name: s for s in [
+    Scenario("bench_torque_sweep", "Bench, motor torque sweep 0-3 Hz, 0.4 N m (seed Fig. 4, 8)",
+             30.0, 6.0, bench_torque_sweep),
+    Scenario("bench_force_sweep", "Bench, rack force sweep 0-15 Hz, 750 N (seed Fig. 5)",
+             150.0, 15.0, bench_force_sweep),
+    Scenario("car_sine_sweep_70", "Car at 70 km/h, sine-sweep steering wheel angle (seed Fig. 9)",
+             30.0, 6.0, lambda d: CarRig(70.0, sine_sweep_angle(d)), operating_points=(2.0, 4.5)),
+    Scenario("iso7401_step_80", "ISO 7401 step steer at 80 km/h", 5.0, 2.5,
+             lambda d: CarRig(80.0, step_angle), operating_points=(1.5,)),
+    Scenario("iso13674_weave_100", "ISO 13674-1 weave at 100 km/h, 0.2 Hz", 15.0, 6.0,
+             lambda d: CarRig(100.0, weave_angle), operating_points=(2.5, 3.75)),
+    Scenario("parking", "Parking at standstill, lock to lock", 12.0, 3.0,
+             lambda d: CarRig(0.0, parking_angle), operating_points=(0.5, 1.0, 2.0)),
+    Scenario("ramp_steer_low_mu_80", "Ramp steer at 80 km/h on a low-friction road (mu 0.3): grip loss",
+             8.0, 6.0, lambda d: CarRig(80.0, ramp_angle, mu=0.3), operating_points=(1.5, 4.5), special="grip_loss"),
+    Scenario("kickback_50", "Road disturbance at 50 km/h: 1.5 kN, 20 ms rack-force pulse at t = 2 s",
+             4.0, 3.0, lambda d: CarRig(50.0, hold_straight, pulse=RackPulse()), operating_points=(1.0,),
+             special="pulse"),
+    Scenario("iso3888_dlc_80", "ISO 3888-1 double lane change at 80 km/h, preview driver", 7.0, 5.0,
+             lambda d: CarRig(80.0, driver=PreviewDriver(speed=80.0 / 3.6)), operating_points=(1.5, 2.5)),
+    Scenario("parking_end_stop", "Parking into the end stop: rack at x_r_max for 1.5 s", 9.0, 6.5,
+             lambda d: CarRig(0.0, end_stop_angle), operating_points=(1.5,), special="end_stop"),
+]}
+
+
+def car_scenarios():
+    return [s for s in SCENARIOS.values() if s.is_car]
+
+
+# ----------------------------------------------------------------------------------------------
+# The master loop.
 
 def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = None,
-          plant_start=None, observer_start=None):
+          plant_start=None, observer_start=None, rig=None):
     """Runs the plant and the observer coupled at step h; yields (t, inputs, plant outputs,
-    F_r_est, T_f_est, a_y, plant) once per step, before the plant steps."""
+    F_r_est, T_f_est, rig, plant) once per step, before the plant steps."""
     duration = duration or scenario.duration
-    inputs = scenario.make_inputs(duration)
+    rig = rig or scenario.rig(duration)
     plant = cosim.plant(dict(scenario.plant_start, **(plant_start or {})))
     obs_start = dict(realism.observer_start() if realism else {}, **(observer_start or {}))
     observer = cosim.observer(obs_start)
@@ -143,7 +251,7 @@ def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = N
         for k in range(int(round(duration / h))):
             t = k * h
             y = dict(zip(PLANT_OUTPUTS, plant.get(*PLANT_OUTPUTS)))
-            u = inputs(t, y, h)
+            u = rig.inputs(t, y, h)
             plant.set_reals(PLANT_INPUTS, list(u))
             phi, omega, t_sen = y["phi_ro"], y["omega_ro"], y["T_sen"]
             if realism:
@@ -155,36 +263,34 @@ def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = N
             observer.set_reals(OBSERVER_INPUTS, [t_em_known, t_sen, phi, omega])
             observer.step(h)
             f_est, t_f = observer.get("F_r_est", "T_f_est")
-            yield t, u, y, f_est, t_f, getattr(inputs, "a_y", 0.0), plant
+            yield t, u, y, f_est, t_f, rig, plant
             plant.step(h)
     finally:
         plant.free()
         observer.free()
 
 
+RECORDED = ["time", *PLANT_INPUTS, *PLANT_OUTPUTS, "F_r_est", "T_f_est", "a_y"]
+
+
 def cosimulate(scenario: Scenario, h=1e-3, duration=None, **kw):
     """The coupled run of `steps`, recorded: a dict of arrays and the wall time."""
     duration = duration or scenario.duration
     n = int(round(duration / h))
-    rec = {k: np.zeros(n) for k in ["time", *PLANT_INPUTS, *PLANT_OUTPUTS, "F_r_est", "T_f_est", "a_y"]}
+    rec = {k: np.zeros(n) for k in RECORDED}
     wall = time.perf_counter()
-    for k, (t, u, y, f_est, t_f, a_y, _) in enumerate(steps(scenario, h, duration, **kw)):
+    for k, (t, u, y, f_est, t_f, rig, _) in enumerate(steps(scenario, h, duration, **kw)):
         rec["time"][k] = t
         rec["T_ha"][k], rec["T_em_ref"][k], rec["F_r"][k] = u
         for name in PLANT_OUTPUTS:
             rec[name][k] = y[name]
-        rec["F_r_est"][k], rec["T_f_est"][k], rec["a_y"][k] = f_est, t_f, a_y
+        rec["F_r_est"][k], rec["T_f_est"][k] = f_est, t_f
+        rec["a_y"][k] = rig.recorded.get("a_y", 0.0)
     rec["wall_time"] = time.perf_counter() - wall
     return rec
 
 
 def error_figures(rec, skip=0.2):
-    """RMS and maximum of F_r_est - F_r after the first `skip` seconds (observer start-up)."""
-    m = rec["time"] >= skip
-    err = rec["F_r_est"][m] - rec["F_r"][m]
-    rms_f = float(np.sqrt(np.mean(rec["F_r"][m] ** 2)))
-    rms_e = float(np.sqrt(np.mean(err ** 2)))
-    max_e = float(np.max(np.abs(err)))
-    return {"rms_F_r": rms_f, "rms_err": rms_e, "max_err": max_e,
-            "rms_rel": rms_e / rms_f if rms_f > 0 else float("nan"),
-            "max_rel": max_e / rms_f if rms_f > 0 else float("nan")}
+    """Kept for callers of the first release: the RMS and maximum error (see figures.py)."""
+    import figures
+    return figures.error_figures(rec, skip)

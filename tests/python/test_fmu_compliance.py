@@ -2,6 +2,7 @@
 binary agreeing, documentation inside the FMU."""
 import subprocess
 import sys
+import re
 import zipfile
 from pathlib import Path
 
@@ -68,7 +69,10 @@ def test_every_start_value_reads_back_and_every_value_reference_is_known(model):
             checked += 1
         assert v.unit is not None or v.type != "Real" or v.causality == "local", f"{v.name} has no unit"
         assert v.description, f"{v.name} has no description"
-    assert checked >= 20
+    # The README's count ("N + M variables", plant + observer) is this model's.
+    claim = re.search(r"\| (\d+) \+ (\d+) variables \|", (ROOT / "README.md").read_text())
+    assert claim and len(md.modelVariables) == int(claim.group(1 + MODELS.index(model))), model
+    assert checked == sum(v.start is not None for v in md.modelVariables) > 20
     s.fmu.exitInitializationMode()
     s.free()
 

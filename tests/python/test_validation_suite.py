@@ -1,5 +1,6 @@
 """The validation master: every scenario in short form with a stated error bound, its outputs,
 and clear errors for misuse of the command line."""
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -7,31 +8,134 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import figures as F
 import scenarios as S
+import stability as ST
+from blocks import EcuAssist
 
 ROOT = Path(__file__).resolve().parents[2]
 RUN = [sys.executable, str(ROOT / "validation" / "run.py")]
+PLANT = ST.plant_parameters()
 
-# RMS error bounds (fraction of RMS F_r) of the short forms, nominal sensors. Measured values
-# are in the README's table; each bound leaves about 30 % margin. The rack-force sweep is the
-# estimator's bandwidth at work: at 15 Hz the 50 Hz observer lags.
-BOUNDS = {
-    "bench_torque_sweep": 0.085,
-    "bench_force_sweep": 0.42,
-    "car_sine_sweep_70": 0.13,
-    "iso7401_step_80": 0.045,
-    "iso13674_weave_100": 0.11,
-    "parking": 0.065,
-}
+SHORT = json.loads((Path(__file__).parent / "short_runs.json").read_text())
+# Bound on the RMS error of each short form (fraction of RMS F_r, nominal sensors): the figure
+# measured when the observer last changed (short_runs.json, `validation/run.py all --short`),
+# plus 30 %. A regression of the estimate by a third crosses it; the rounding of a changed
+# integrator or master does not.
+MARGIN = 1.3
 
 
-@pytest.mark.parametrize("name", list(S.SCENARIOS))
+@pytest.mark.parametrize("name", [n for n in S.SCENARIOS if n != "kickback_50"])
 def test_short_scenario_error_stays_below_its_bound(name):
     sc = S.SCENARIOS[name]
-    fig = S.error_figures(S.cosimulate(sc, duration=sc.short_duration))
+    fig = F.all_figures(S.cosimulate(sc, duration=sc.short_duration))
     print(f"{name}: RMS error {fig['rms_rel']:.4f} of RMS F_r {fig['rms_F_r']:.0f} N")
-    assert np.isfinite(fig["rms_err"]) and fig["rms_F_r"] > 100.0
-    assert fig["rms_rel"] < BOUNDS[name], fig
+    assert all_finite(fig), fig
+    assert fig["rms_F_r"] > 100.0
+    assert fig["rms_rel"] < MARGIN * SHORT[name]["rms_rel"], fig
+
+
+def all_finite(fig):
+    """Every figure is finite, but for the reversal window's error where a run has no reversal."""
+    skip = {"rms_rel_reversals"} if fig["reversals"] == 0 else set()
+    return all(np.isfinite(v) for k, v in fig.items() if k not in skip)
+
+
+def car_run(name, **kw):
+    sc = S.SCENARIOS[name]
+    rig = sc.rig(sc.short_duration)
+    for key, value in kw.items():
+        setattr(rig, key, value)
+    rec = S.cosimulate(sc, duration=sc.short_duration, rig=rig)
+    return rec, F.all_figures(rec, sc.special, getattr(rig, "pulse", None))
+
+
+@pytest.mark.parametrize("name", [s.name for s in S.car_scenarios()])
+def test_car_scenarios_show_no_sustained_oscillation(name):
+    # The issue's time-domain criterion: below 3 % of T_sen's spectral power above 5 Hz; for the
+    # kickback, T_sen settles instead: from 0.5 s after the pulse on, its deviation from the
+    # value it settles at stays below 10 % of its peak (the settled value, the torsion bar held
+    # twisted by the rack's static friction, is reported beside it in the summary).
+    rec, fig = car_run(name)
+    assert all_finite(fig), fig
+    if name == "kickback_50":
+        assert fig["T_sen_decay"] < 0.10, fig
+        # The estimate sees the pulse: its peak within 10 % of the pulse's, at most 15 ms late.
+        assert abs(fig["pulse_peak_est"] - fig["pulse_peak_true"]) < 0.1 * fig["pulse_peak_true"], fig
+        assert 0.0 <= fig["pulse_delay"] <= 0.015, fig
+    else:
+        assert fig["T_sen_hf_share"] < 0.03, fig
+
+
+def test_the_bare_boost_curve_oscillates_at_standstill_and_the_ecu_does_not():
+    # Without the ECU's compensation the parking loop is a limit cycle near 16 Hz (the first
+    # release's parking run: 91 % of T_sen's power above 5 Hz, +-35 N m).
+    _, bare = car_run("parking", ecu=EcuAssist.boost_only())
+    _, ecu = car_run("parking")
+    assert bare["T_sen_hf_share"] > 0.5 and bare["T_sen_peak"] > 20.0, bare
+    assert ecu["T_sen_hf_share"] < 0.03 and ecu["T_sen_peak"] < 8.0, ecu
+
+
+@pytest.mark.parametrize("name,band", [("parking", (3.0, 8.0)), ("iso13674_weave_100", (1.0, 3.0))])
+def test_driver_torque_lies_in_the_band_of_real_cars(name, band):
+    _, fig = car_run(name)
+    assert band[0] <= fig["T_sen_peak"] <= band[1], fig
+
+
+def test_grip_loss_shows_in_the_estimate():
+    # Ramp steer on mu 0.3: the true rack force peaks and falls while the angle still grows;
+    # the estimate must show the same peak (within 5 %), at most 20 ms late, and fall too.
+    rec, fig = car_run("ramp_steer_low_mu_80")
+    assert fig["F_fall_after_peak"] > 0.2 * abs(fig["F_peak_true"]), fig
+    assert abs(fig["F_peak_est"] - fig["F_peak_true"]) < 0.05 * abs(fig["F_peak_true"]), fig
+    assert 0.0 <= fig["peak_delay"] <= 0.02, fig
+    assert abs(rec["F_r_est"][-1]) < abs(fig["F_peak_est"]) - 0.15 * abs(fig["F_peak_true"])
+
+
+def test_end_stop_force_is_what_the_estimate_sees_there():
+    # In the end stop the stop's force acts on the rack beside F_r: the estimate follows the
+    # sum (within 2 % of RMS F_r), not F_r alone (off by more than 4 %).
+    _, fig = car_run("parking_end_stop")
+    assert fig["t_in_stop"] > 1.0 and fig["F_stop_max"] > 200.0, fig
+    assert fig["rms_rel_in_stop_vs_total"] < 0.02 < 0.04 < fig["rms_rel_in_stop"], fig
+
+
+@pytest.mark.parametrize("name", [s.name for s in S.car_scenarios()])
+def test_assist_loop_margins_of_the_linearised_chain(name):
+    # Margins from the linearised chain (validation/stability.py: the plant's parameters read
+    # from the FMU, driver robot, rack load at two stiffnesses, motor dead time and lag, the
+    # ECU's filters and hold) at each operating point of the scenario.
+    for t, k, m in ST.scenario_margins(S.SCENARIOS[name], PLANT):
+        assert m["gain_margin_db"] >= ST.GAIN_MARGIN_DB, (name, t, k, m)
+        assert m["phase_margin_deg"] >= ST.PHASE_MARGIN_DEG, (name, t, k, m)
+        assert m["gain_reduction_margin_db"] >= ST.GAIN_MARGIN_DB, (name, t, k, m)
+
+
+def test_measured_loop_gain_through_the_fmu_matches_the_linearised_chain():
+    # Parking at 1 s (rack sliding at about 25 mm/s, the highest assist gain): the loop gain
+    # measured through the plant FMU (state save and restore, a pulse on the motor command)
+    # agrees with the linear model within 0.5 dB and 3 deg from 10 to 120 Hz (measured: 0.02 dB,
+    # 0.2 deg near the crossover), and so do the margins (GM 6 dB, PM 30 deg required).
+    sc = S.SCENARIOS["parking"]
+    f, measured = ST.measured_loop(sc, 1.0)
+    model = ST.linear_loop(ST.operating_point(sc, 1.0), f, PLANT, 0.0)
+    band = (f >= 10.0) & (f <= 120.0)
+    db = 20 * np.log10(np.abs(measured[band]) / np.abs(model[band]))
+    deg = np.degrees(np.angle(measured[band] / model[band]))
+    assert np.max(np.abs(db)) < 0.5 and np.max(np.abs(deg)) < 3.0, (np.max(np.abs(db)), np.max(np.abs(deg)))
+    m = ST.margins(f, measured)
+    assert m["gain_margin_db"] >= ST.GAIN_MARGIN_DB and m["phase_margin_deg"] >= ST.PHASE_MARGIN_DEG, m
+    # A smaller pulse gives the same response: the measurement is linear here.
+    f2, small = ST.measured_loop(sc, 1.0, pulse=0.005)
+    assert np.max(np.abs(small[band] / measured[band] - 1.0)) < 0.02
+
+
+def test_readme_validation_tables_are_current():
+    # The README's tables are `validation/run.py all` (full length, every case) verbatim; this
+    # reruns it (about 35 s on two cores).
+    out = subprocess.run([*RUN, "all", "--check-readme", "--out", str(ROOT / "target" / "readme-check")],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr[-2000:]
 
 
 def test_run_writes_plots_csv_and_summary(tmp_path):

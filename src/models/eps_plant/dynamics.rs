@@ -50,6 +50,12 @@ fn end_stop(p: &Params, x: f64, v: f64) -> Option<(f64, f64)> {
     Some((s, push.max(0.0)))
 }
 
+/// The end stop's force on the rack with the sign convention of F_r (positive pushes the rack
+/// toward negative x_r), N; zero off the stop.
+pub fn end_stop_force(p: &Params, x: f64, v: f64) -> f64 {
+    end_stop(p, x, v).map_or(0.0, |(s, push)| s * push)
+}
+
 /// f = sum of the forces of eq. 2a-2d on each body, including the Lagrange term
 /// -1/2 m_2'(x_2) v_2^2 of the position-dependent rack mass (eq. 1e).
 pub fn body_forces(p: &Params, rigid: &RigidCouplings, m: &Motion, u: &Inputs, with_jacobian: bool) -> BodyForces {

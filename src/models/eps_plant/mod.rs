@@ -76,6 +76,7 @@ fn write_outputs(values: &mut Values, o: &BodyOutputs, w_in: f64, w_diss: f64, s
         (V::omega_ro, o.vel[3]),
         (V::T_em, o.t_em),
         (V::E_stored, o.energy),
+        (V::F_stop, o.f_stop),
         (V::W_in, w_in),
         (V::W_diss, w_diss),
         (V::solver_steps, steps as f64),

@@ -17,7 +17,9 @@ use std::cell::Cell;
 
 use nalgebra::{SMatrix, SVector, Vector4};
 
-use super::dynamics::{body_forces, powers, powers_with_friction, stored_energy, Inputs, Motion, RigidCouplings};
+use super::dynamics::{
+    body_forces, end_stop_force, powers, powers_with_friction, stored_energy, Inputs, Motion, RigidCouplings,
+};
 use super::params::{Params, TORSION_BAR};
 use crate::numerics::lu::Lu;
 use crate::numerics::rosenbrock::{self, LinearSolve, StiffOde, Tolerances};
@@ -235,6 +237,8 @@ pub struct BodyOutputs {
     pub t_em: f64,
     pub t_sen: f64,
     pub energy: f64,
+    /// End-stop force on the rack, signed like F_r (N).
+    pub f_stop: f64,
 }
 
 /// State and integrator of one model order: N coordinates, S = 2 N + 1 states.
@@ -321,6 +325,7 @@ impl<const N: usize, const S: usize> Chain<N, S> {
             t_em: m.t_em,
             t_sen,
             energy: stored_energy(p, &self.lump.rigid, &m),
+            f_stop: end_stop_force(p, m.pos[1], m.vel[1]),
         }
     }
 

@@ -73,4 +73,6 @@ model_variables! {
     omega_s_ro: Real Parameter Fixed = 12.0, "rad/s", "Stribeck velocity of the rotor (eq. 4)", min = 0.0;
     omega_96_ro: Real Parameter Fixed = 1.2, "rad/s", "Speed at 96 % of dry friction of the rotor (eq. 4)", min = 0.0;
     b_ro: Real Parameter Fixed = 5.0e-5, "N.m.s/rad", "Viscous friction of the rotor (eq. 4)", min = 0.0;
+    // Outputs added after the first release (appended, so earlier value references stay)
+    F_stop: Real Output Continuous = 0.0, "N", "End-stop force on the rack beyond |x_r| > x_r_max, signed like F_r (positive pushes the rack toward negative x_r); 0 off the stop";
 }

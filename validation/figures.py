@@ -1,0 +1,174 @@
+"""Every figure of a validation run, computed in one place from a recorded run (a dict of arrays
+with time, F_r, F_r_est, T_sen, v_r, x_r, F_stop, ...): the estimate's error overall, around
+velocity reversals and elsewhere, its lag, and the steering feel (driver torque peak, share of
+T_sen's power above 5 Hz). Scenario-specific figures: the grip-loss peak, the kickback pulse and
+the end stop."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+SKIP = 0.2              # s: observer start-up excluded from every figure
+REVERSAL_WINDOW = 0.05  # s either side of a sign change of the rack speed
+REVERSAL_SPEED = 1e-3   # m/s: the rack speed must exceed this on both sides to count as a reversal
+MAX_LAG = 0.2           # s: the cross-correlation is searched within +-MAX_LAG
+HF_LIMIT = 5.0          # Hz
+
+
+def _window(rec, skip=SKIP):
+    return rec["time"] >= skip
+
+
+def error_figures(rec, skip=SKIP):
+    """RMS and maximum of F_r_est - F_r after the first `skip` seconds, absolute and relative to
+    the RMS of F_r."""
+    m = _window(rec, skip)
+    err = rec["F_r_est"][m] - rec["F_r"][m]
+    rms_f = float(np.sqrt(np.mean(rec["F_r"][m] ** 2)))
+    rms_e = float(np.sqrt(np.mean(err ** 2)))
+    max_e = float(np.max(np.abs(err)))
+    return {"rms_F_r": rms_f, "rms_err": rms_e, "max_err": max_e,
+            "rms_rel": rms_e / rms_f if rms_f > 0 else float("nan"),
+            "max_rel": max_e / rms_f if rms_f > 0 else float("nan")}
+
+
+def reversal_mask(rec, skip=SKIP, window=REVERSAL_WINDOW, speed=REVERSAL_SPEED):
+    """Samples within `window` s of a reversal of the rack: the rack speed changes sign between
+    two instants where it exceeds `speed` (so creeping at rest is not a reversal)."""
+    t, v = rec["time"], rec["v_r"]
+    moving = np.abs(v) > speed
+    idx = np.flatnonzero(moving)
+    mask = np.zeros(len(t), dtype=bool)
+    if len(idx) < 2:
+        return mask
+    signs = np.sign(v[idx])
+    for a, b in zip(idx[:-1][signs[:-1] != signs[1:]], idx[1:][signs[:-1] != signs[1:]]):
+        centre = 0.5 * (t[a] + t[b])
+        mask |= np.abs(t - centre) <= window + 0.5 * (t[b] - t[a])
+    return mask & _window(rec, skip)
+
+
+def reversal_figures(rec, skip=SKIP):
+    """RMS error within the reversal windows and elsewhere, each relative to the RMS of F_r over
+    the whole run, and the number of reversals."""
+    m = _window(rec, skip)
+    rms_f = float(np.sqrt(np.mean(rec["F_r"][m] ** 2)))
+    near = reversal_mask(rec, skip)
+    far = m & ~near
+    err = rec["F_r_est"] - rec["F_r"]
+
+    def rel(sel):
+        return float(np.sqrt(np.mean(err[sel] ** 2)) / rms_f) if sel.any() and rms_f > 0 else float("nan")
+    t = rec["time"]
+    starts = np.flatnonzero(near[1:] & ~near[:-1]) + 1
+    n = len(starts) + (1 if near[0] else 0)
+    return {"rms_rel_reversals": rel(near), "rms_rel_elsewhere": rel(far), "reversals": int(n),
+            "reversal_share": float(near.sum() / max(m.sum(), 1)), "dt": float(t[1] - t[0])}
+
+
+def lag(rec, skip=SKIP, max_lag=MAX_LAG):
+    """Lag of F_r_est behind F_r (s): the shift that maximises their cross-correlation (means
+    removed), within +-max_lag; positive when the estimate is late."""
+    m = _window(rec, skip)
+    a = rec["F_r"][m] - np.mean(rec["F_r"][m])
+    b = rec["F_r_est"][m] - np.mean(rec["F_r_est"][m])
+    h = rec["time"][1] - rec["time"][0]
+    n = int(round(max_lag / h))
+    if len(a) <= 2 * n + 1 or not np.any(a):
+        return float("nan")
+    best, best_k = -math.inf, 0
+    for k in range(-n, n + 1):
+        if k >= 0:
+            c = float(np.dot(a[: len(a) - k], b[k:]))
+        else:
+            c = float(np.dot(a[-k:], b[: len(b) + k]))
+        if c > best:
+            best, best_k = c, k
+    return best_k * h
+
+
+def steering_feel(rec, skip=SKIP, limit=HF_LIMIT):
+    """Peak driver torque at the sensor |T_sen| and the share of T_sen's spectral power above
+    `limit` Hz (of its total power, the mean included)."""
+    m = _window(rec, skip)
+    x = rec["T_sen"][m]
+    h = rec["time"][1] - rec["time"][0]
+    power = np.abs(np.fft.rfft(x)) ** 2
+    f = np.fft.rfftfreq(len(x), h)
+    total = float(power.sum())
+    return {"T_sen_peak": float(np.max(np.abs(x))),
+            "T_sen_hf_share": float(power[f > limit].sum() / total) if total > 0 else 0.0}
+
+
+def grip_loss(rec, skip=SKIP):
+    """Ramp steer on a low-mu road: time of the true and of the estimated rack-force peak (the
+    grip loss), the force fall after the peak, and the estimate's delay."""
+    m = _window(rec, skip)
+    t, f, e = rec["time"][m], rec["F_r"][m], rec["F_r_est"][m]
+    k_true, k_est = int(np.argmax(np.abs(f))), int(np.argmax(np.abs(e)))
+    fall = float(abs(f[k_true]) - abs(f[-1]))
+    return {"t_peak_true": float(t[k_true]), "t_peak_est": float(t[k_est]),
+            "peak_delay": float(t[k_est] - t[k_true]), "F_peak_true": float(f[k_true]),
+            "F_peak_est": float(e[k_est]), "F_fall_after_peak": fall}
+
+
+def pulse_response(rec, start, duration, settle=0.5, final=0.3):
+    """Kickback: peak of the true and estimated force over the pulse's own window (+0.1 s), the
+    delay of the estimated peak, and the decay of T_sen after it: its largest deviation from
+    the settled value (the mean over the last `final` s of the run) from start + settle on, as a
+    fraction of its peak deviation. The settled value itself (`T_sen_offset`: the torsion bar
+    held twisted by the rack's static friction, the vehicle's aligning moment pulling it back
+    slowly) and the decay against the level before the pulse (`T_sen_decay_absolute`) are
+    reported beside it."""
+    t = rec["time"]
+    w = (t >= start) & (t <= start + duration + 0.1)
+    before = (t >= start - 0.2) & (t < start)
+    base_f, base_e = float(np.mean(rec["F_r"][before])), float(np.mean(rec["F_r_est"][before]))
+    f, e = rec["F_r"][w] - base_f, rec["F_r_est"][w] - base_e
+    k_f, k_e = int(np.argmax(np.abs(f))), int(np.argmax(np.abs(e)))
+    base_s = float(np.mean(rec["T_sen"][before]))
+    settled = float(np.mean(rec["T_sen"][t >= t[-1] - final]))
+    after, late = t >= start, t >= start + settle
+    dev = np.abs(rec["T_sen"] - settled)
+    peak = float(np.max(dev[after]))
+    absolute = np.abs(rec["T_sen"] - base_s)
+    peak_abs = float(np.max(absolute[after]))
+    return {"pulse_peak_true": float(f[k_f]), "pulse_peak_est": float(e[k_e]),
+            "pulse_delay": float(t[w][k_e] - t[w][k_f]), "T_sen_pulse_peak": peak_abs,
+            "T_sen_offset": settled - base_s,
+            "T_sen_decay": float(np.max(dev[late])) / peak if peak > 0 else 0.0,
+            "T_sen_decay_absolute": float(np.max(absolute[late])) / peak_abs if peak_abs > 0 else 0.0}
+
+
+def end_stop(rec, skip=SKIP):
+    """Parking into the end stop: the time the rack spends in the stop, the largest stop force,
+    and the estimate's error there against F_r and against F_r + F_stop (what the rack's sensors
+    actually feel), relative to the RMS of F_r; the error elsewhere."""
+    m = _window(rec, skip)
+    stop = m & (np.abs(rec["F_stop"]) > 0)
+    rms_f = float(np.sqrt(np.mean(rec["F_r"][m] ** 2)))
+    err = rec["F_r_est"] - rec["F_r"]
+    err_total = rec["F_r_est"] - rec["F_r"] - rec["F_stop"]
+    h = rec["time"][1] - rec["time"][0]
+
+    def rel(e, sel):
+        return float(np.sqrt(np.mean(e[sel] ** 2)) / rms_f) if sel.any() else float("nan")
+    return {"t_in_stop": float(stop.sum() * h), "F_stop_max": float(np.max(np.abs(rec["F_stop"][m]))),
+            "rms_rel_in_stop": rel(err, stop), "rms_rel_in_stop_vs_total": rel(err_total, stop),
+            "rms_rel_off_stop": rel(err, m & ~stop)}
+
+
+def all_figures(rec, special=None, pulse=None):
+    """Every figure of one run, as one flat dict."""
+    out = dict(error_figures(rec))
+    out.update(reversal_figures(rec))
+    out["lag"] = lag(rec)
+    out.update(steering_feel(rec))
+    if special == "grip_loss":
+        out.update(grip_loss(rec))
+    elif special == "pulse" and pulse is not None:
+        out.update(pulse_response(rec, pulse.start, pulse.duration))
+    elif special == "end_stop":
+        out.update(end_stop(rec))
+    return out
