@@ -44,11 +44,12 @@ fn plant(order: f64, rel_tol: f64, seconds: f64) -> (f64, f64) {
     (elapsed / seconds, i.values().get(V::solver_steps) / seconds)
 }
 
-fn observer_step_ns(steps: usize) -> f64 {
+fn observer_step_ns(model: f64, steps: usize) -> f64 {
     use rack_force_observer::variables::V;
     let mut i = Instance::new(&rack_force_observer::INFO, "bench", Box::new(Quiet), false);
     i.setup_experiment(None, 0.0, None);
     i.enter_initialization_mode();
+    set(&mut i, VarType::Integer, V::observer_model, model);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
     let h = 1e-3;
     let clock = Instant::now();
@@ -76,10 +77,12 @@ fn main() {
             println!("| {order} | {rel_tol:e} | {:.3} | {:.0} | {:.0} |", cost * 1e3, 1.0 / cost, steps);
         }
     }
-    observer_step_ns(10_000);
-    let ns = observer_step_ns(1_000_000);
-    println!(
-        "RackForceObserver: {ns:.0} ns per 1 ms step (set 3 inputs + fmi2DoStep, in process); ECU budget 1 ms: {:.0}x",
-        1e6 / ns
-    );
+    for (model, name) in [(1.0, "paper's, sec. 3"), (2.0, "extended")] {
+        observer_step_ns(model, 10_000);
+        let ns = observer_step_ns(model, 1_000_000);
+        println!(
+            "RackForceObserver, observer_model {model} ({name}): {ns:.0} ns per 1 ms step (set 3 inputs + fmi2DoStep, in process); ECU budget 1 ms: {:.0}x",
+            1e6 / ns
+        );
+    }
 }

@@ -9,10 +9,20 @@
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
+    <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="N.s/rad"><BaseUnit kg="1" m="1" s="-1" rad="-1"/></Unit>
+    <Unit name="N/(s.rad)"><BaseUnit kg="1" m="1" s="-3" rad="-1"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
     <Unit name="N/rad"><BaseUnit kg="1" m="1" s="-2" rad="-1"/></Unit>
+    <Unit name="N/s"><BaseUnit kg="1" m="1" s="-3"/></Unit>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="mm" factor="1000"/></Unit>
+    <Unit name="m.s/rad"><BaseUnit m="1" s="1" rad="-1"/></Unit>
+    <Unit name="m/(s.rad)"><BaseUnit m="1" s="-1" rad="-1"/></Unit>
+    <Unit name="m/rad"><BaseUnit m="1" rad="-1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/><DisplayUnit name="mm/s" factor="1000"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
     <Unit name="rad/m"><BaseUnit rad="1" m="-1"/></Unit>
     <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
@@ -198,6 +208,214 @@
     <ScalarVariable name="sigma_v_omega" valueReference="42" causality="parameter" variability="fixed" description="LQE weight: measurement noise (standard deviation) of the speed sensor">
       <Real start="0.05" unit="rad/s" displayUnit="deg/s" min="0"/>
     </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="observer_model" valueReference="43" causality="parameter" variability="fixed" description="Observer structure: 1 = the paper's (sec. 3: friction compensation, LDO on the 1-mass model); 2 = extended (2-mass model with ball-screw compliance, rate state on F_r, friction at the estimated speeds)">
+      <Integer start="2" min="1" max="2"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="c_sc" valueReference="44" causality="parameter" variability="fixed" description="Ball-screw axial stiffness (model 2)">
+      <Real start="50000000" unit="N/m" min="0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="b_sc" valueReference="45" causality="parameter" variability="fixed" description="Ball-screw damping (model 2)">
+      <Real start="8700" unit="N.s/m" min="0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="c_be" valueReference="46" causality="parameter" variability="fixed" description="Belt stiffness referred to the nut side (model 2)">
+      <Real start="10000" unit="N.m/rad" min="0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="b_be" valueReference="47" causality="parameter" variability="fixed" description="Belt damping referred to the nut side (model 2)">
+      <Real start="0.3" unit="N.m.s/rad" min="0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="F_c_r" valueReference="48" causality="parameter" variability="fixed" description="Coulomb friction of the rack (eq. 5; model 2)">
+      <Real start="200" unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="F_s_r" valueReference="49" causality="parameter" variability="fixed" description="Static friction of the rack (eq. 5; model 2)">
+      <Real start="300" unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="v_s_r" valueReference="50" causality="parameter" variability="fixed" description="Stribeck velocity of the rack (eq. 5; model 2)">
+      <Real start="0.005" unit="m/s" displayUnit="mm/s" min="0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="v_96_r" valueReference="51" causality="parameter" variability="fixed" description="Speed at 96 % of dry friction of the rack (eq. 5; model 2)">
+      <Real start="0.0005" unit="m/s" displayUnit="mm/s" min="0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="b_r" valueReference="52" causality="parameter" variability="fixed" description="Viscous friction of the rack (eq. 5; model 2)">
+      <Real start="300" unit="N.s/m" min="0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="T_c_ba" valueReference="53" causality="parameter" variability="fixed" description="Coulomb friction of the ball nut (eq. 4; model 2)">
+      <Real start="0.05" unit="N.m" min="0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="T_s_ba" valueReference="54" causality="parameter" variability="fixed" description="Static friction of the ball nut (eq. 4; model 2)">
+      <Real start="0.07" unit="N.m" min="0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="omega_s_ba" valueReference="55" causality="parameter" variability="fixed" description="Stribeck velocity of the ball nut (eq. 4; model 2)">
+      <Real start="4.5" unit="rad/s" displayUnit="deg/s" min="0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="omega_96_ba" valueReference="56" causality="parameter" variability="fixed" description="Speed at 96 % of dry friction of the ball nut (eq. 4; model 2)">
+      <Real start="0.45" unit="rad/s" displayUnit="deg/s" min="0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="b_ba" valueReference="57" causality="parameter" variability="fixed" description="Viscous friction of the ball nut (eq. 4; model 2)">
+      <Real start="0.0001" unit="N.m.s/rad" min="0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="T_c_ro" valueReference="58" causality="parameter" variability="fixed" description="Coulomb friction of the rotor (eq. 4; model 2)">
+      <Real start="0.02" unit="N.m" min="0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="T_s_ro" valueReference="59" causality="parameter" variability="fixed" description="Static friction of the rotor (eq. 4; model 2)">
+      <Real start="0.03" unit="N.m" min="0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="omega_s_ro" valueReference="60" causality="parameter" variability="fixed" description="Stribeck velocity of the rotor (eq. 4; model 2)">
+      <Real start="12" unit="rad/s" displayUnit="deg/s" min="0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="omega_96_ro" valueReference="61" causality="parameter" variability="fixed" description="Speed at 96 % of dry friction of the rotor (eq. 4; model 2)">
+      <Real start="1.2" unit="rad/s" displayUnit="deg/s" min="0"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="b_ro" valueReference="62" causality="parameter" variability="fixed" description="Viscous friction of the rotor (eq. 4; model 2)">
+      <Real start="0.00005" unit="N.m.s/rad" min="0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="sigma_w_xm" valueReference="63" causality="parameter" variability="fixed" description="Model 2 LQE weight: process noise per sample of the rotor-side position (at the rack)">
+      <Real start="0.000000001" unit="m" displayUnit="mm" min="0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="sigma_w_vm" valueReference="64" causality="parameter" variability="fixed" description="Model 2 LQE weight: process noise per sample of the rotor-side speed (at the rack)">
+      <Real start="0.00001" unit="m/s" displayUnit="mm/s" min="0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="sigma_w_xr" valueReference="65" causality="parameter" variability="fixed" description="Model 2 LQE weight: process noise per sample of the rack position">
+      <Real start="0.000000001" unit="m" displayUnit="mm" min="0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="sigma_w_vr" valueReference="66" causality="parameter" variability="fixed" description="Model 2 LQE weight: process noise per sample of the rack speed">
+      <Real start="0.00001" unit="m/s" displayUnit="mm/s" min="0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="sigma_w_Fr" valueReference="67" causality="parameter" variability="fixed" description="Model 2 LQE weight: process noise per sample of the rack force">
+      <Real start="3" unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="sigma_w_dFr" valueReference="68" causality="parameter" variability="fixed" description="Model 2 LQE weight: process noise per sample of the rack force's rate">
+      <Real start="1000" unit="N/s" min="0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="sigma_v_omega_2" valueReference="69" causality="parameter" variability="fixed" description="Model 2 LQE weight: measurement noise of the speed sensor">
+      <Real start="0.5" unit="rad/s" displayUnit="deg/s" min="0"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="adapt_friction" valueReference="70" causality="parameter" variability="fixed" description="Model 2: adapt the friction levels online from the estimate's jumps at rack reversals">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="adapt_rate" valueReference="71" causality="parameter" variability="fixed" description="Model 2: rate of the friction adaptation (normalised gradient law)">
+      <Real start="2" unit="1/s" min="0"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="adapt_high_pass" valueReference="72" causality="parameter" variability="fixed" description="Model 2: high-pass corner that separates the friction's flips at reversals from the smooth rack force">
+      <Real start="2" unit="Hz" min="0"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="v_r_est" valueReference="73" causality="output" variability="continuous" initial="calculated" description="Estimated rack speed (model 1: rotor speed / i_APA)">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="x_r_est" valueReference="74" causality="output" variability="continuous" initial="calculated" description="Estimated rack position (model 1: rotor angle / i_APA)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="F_f_est" valueReference="75" causality="output" variability="continuous" initial="calculated" description="Model 2: rack friction force at the estimated rack speed (eq. 5, scaled); model 1: T_f_est i_APA">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="friction_scale" valueReference="76" causality="output" variability="continuous" initial="calculated" description="Friction level in use relative to the parameters (1 unless adapt_friction)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="L2_xm_phi" valueReference="77" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 Kalman gain while sliding: rotor-side position row, angle measurement">
+      <Real unit="m/rad"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="L2_vm_phi" valueReference="78" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 Kalman gain while sliding: rotor-side speed row, angle measurement">
+      <Real unit="m/(s.rad)"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="L2_xr_phi" valueReference="79" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 Kalman gain while sliding: rack position row, angle measurement">
+      <Real unit="m/rad"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="L2_vr_phi" valueReference="80" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 Kalman gain while sliding: rack speed row, angle measurement">
+      <Real unit="m/(s.rad)"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="L2_F_phi" valueReference="81" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 Kalman gain while sliding: rack force row, angle measurement">
+      <Real unit="N/rad"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="L2_dF_phi" valueReference="82" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 Kalman gain while sliding: rack force rate row, angle measurement">
+      <Real unit="N/(s.rad)"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="L2_xm_omega" valueReference="83" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 Kalman gain while sliding: rotor-side position row, speed measurement">
+      <Real unit="m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="L2_vm_omega" valueReference="84" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 Kalman gain while sliding: rotor-side speed row, speed measurement">
+      <Real unit="m/rad"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="L2_xr_omega" valueReference="85" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 Kalman gain while sliding: rack position row, speed measurement">
+      <Real unit="m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="L2_vr_omega" valueReference="86" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 Kalman gain while sliding: rack speed row, speed measurement">
+      <Real unit="m/rad"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="L2_F_omega" valueReference="87" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 Kalman gain while sliding: rack force row, speed measurement">
+      <Real unit="N.s/rad"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="L2_dF_omega" valueReference="88" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 Kalman gain while sliding: rack force rate row, speed measurement">
+      <Real unit="N/rad"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="pole2_1" valueReference="89" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 error dynamics while sliding: slowest pole, |ln z| / (2 pi T_s)">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="pole2_2" valueReference="90" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 error dynamics while sliding: second pole">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="pole2_3" valueReference="91" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 error dynamics while sliding: third pole">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="pole2_4" valueReference="92" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 error dynamics while sliding: fourth pole">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="pole2_5" valueReference="93" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 error dynamics while sliding: fifth pole">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="pole2_6" valueReference="94" causality="calculatedParameter" variability="fixed" initial="calculated" description="Model 2 error dynamics while sliding: fastest pole">
+      <Real unit="Hz"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -205,23 +423,49 @@
       <Unknown index="6" dependencies=""/>
       <Unknown index="7" dependencies=""/>
       <Unknown index="8" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="5" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="6" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="7" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="8" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="9" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="10" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="11" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="12" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="13" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="14" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="15" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="16" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="17" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="18" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="19" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="5" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="6" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="7" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="8" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="9" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="10" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="11" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="12" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="13" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="14" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="15" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="16" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="17" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="18" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="19" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="74" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="75" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="76" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="77" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="78" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="79" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="80" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="81" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="82" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="83" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="84" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="85" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="86" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="87" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="88" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="89" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="90" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="91" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="92" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="93" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="94" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="95" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

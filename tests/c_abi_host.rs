@@ -358,3 +358,79 @@ fn sixteen_parallel_instances_of_each_fmu_match_sequential_runs() {
     });
     assert_eq!(sequential, parallel);
 }
+
+/// Drives an observer with varying inputs (a torque that changes every step, so the motor
+/// path's delay line and lag hold information) and returns its outputs' bits per step.
+fn drive_observer(i: &Instance, from: usize, n: usize, h: f64) -> Vec<u64> {
+    let inputs = [vr(O::T_em), vr(O::T_sen), vr(O::phi_ro), vr(O::omega_ro)];
+    let outputs = [vr(O::F_r_est), vr(O::omega_ro_est), vr(O::T_f_est), vr(O::friction_scale), vr(O::v_r_est)];
+    let mut out = Vec::new();
+    for k in from..from + n {
+        let t = k as f64 * h;
+        let omega = 30.0 * (7.0 * t).sin();
+        let u = [2.0 * (11.0 * t).sin(), 1.5 * (3.0 * t).cos(), -30.0 / 7.0 * (7.0 * t).cos(), omega];
+        assert_eq!(i.set_real(&inputs, &u), OK);
+        assert_eq!(i.do_step(t, h), OK, "{:?}", i.messages());
+        out.extend(i.get_real(&outputs).1.iter().map(|x| x.to_bits()));
+    }
+    out
+}
+
+#[test]
+fn observer_state_restores_bit_identically_with_its_motor_path_in_both_structures() {
+    // A restored or deserialised observer continues exactly as the uninterrupted one: the
+    // estimate, the motor path's delay line and lag, and the extended observer's friction
+    // adaptation are all in the state (a restore without the motor path is off by hundreds of N).
+    let fmu = Fmu::load("RackForceObserver");
+    for (model, adapt) in [(1, 0), (2, 0), (2, 1)] {
+        let setup = |i: &Instance| {
+            assert_eq!(i.setup(0.0), OK);
+            assert_eq!(i.enter_init(), OK);
+            assert_eq!(i.set_integer(&[vr(O::observer_model)], &[model]), OK);
+            assert_eq!(i.set_boolean(&[vr(O::adapt_friction)], &[adapt]), OK);
+            assert_eq!(i.exit_init(), OK, "{:?}", i.messages());
+        };
+        let h = 1e-3;
+        let a = fmu.instantiate(OBSERVER_GUID);
+        setup(&a);
+        drive_observer(&a, 0, 400, h);
+        let (s, state) = a.get_state();
+        assert_eq!(s, OK);
+        let bytes = a.serialize(state);
+        let first = drive_observer(&a, 400, 300, h);
+        assert_eq!(a.set_state(state), OK);
+        assert_eq!(drive_observer(&a, 400, 300, h), first, "model {model}: restored run differs");
+        let b = fmu.instantiate(OBSERVER_GUID);
+        setup(&b);
+        let (s, state_b) = b.deserialize(&bytes);
+        assert_eq!(s, OK, "{:?}", b.messages());
+        assert_eq!(b.set_state(state_b), OK, "{:?}", b.messages());
+        assert_eq!(drive_observer(&b, 400, 300, h), first, "model {model}: deserialised run differs");
+        assert_eq!(a.free_state(state), OK);
+        assert_eq!(b.free_state(state_b), OK);
+    }
+}
+
+#[test]
+fn extended_observer_refuses_bad_parameters_with_their_names() {
+    let fmu = Fmu::load("RackForceObserver");
+    for (name, vr_, value, expected) in [
+        ("c_sc", vr(O::c_sc), 0.0, "c_sc = 0 must be positive"),
+        ("c_be", vr(O::c_be), -1.0, "c_be = -1 must be positive"),
+        ("sigma_w_Fr", vr(O::sigma_w_Fr), 0.0, "sigma_w_Fr = 0 must be positive"),
+        ("F_s_r", vr(O::F_s_r), 100.0, "F_s_r = 100 is below the Coulomb friction F_c_r = 200"),
+    ] {
+        let i = fmu.instantiate(OBSERVER_GUID);
+        assert_eq!(i.setup(0.0), OK);
+        assert_eq!(i.enter_init(), OK);
+        assert_eq!(i.set_real(&[vr_], &[value]), OK);
+        assert_eq!(i.exit_init(), ERROR, "{name} accepted");
+        assert!(i.last_message().contains(expected), "{name}: {}", i.last_message());
+    }
+    let i = fmu.instantiate(OBSERVER_GUID);
+    assert_eq!(i.setup(0.0), OK);
+    assert_eq!(i.enter_init(), OK);
+    assert_eq!(i.set_integer(&[vr(O::observer_model)], &[3]), OK);
+    assert_eq!(i.exit_init(), ERROR);
+    assert!(i.last_message().contains("observer_model = 3 must be 1"), "{}", i.last_message());
+}

@@ -40,6 +40,7 @@ OBSERVER_PARAMETERS = ["m_r", "J_wh", "i_li0", "J_ba", "i_sc", "J_ro", "i_be", "
 PLANT_FRICTION = {"rack": ["F_c_r", "F_s_r", "v_s_r", "v_96_r"], "nut": ["T_c_ba", "T_s_ba", "omega_s_ba", "omega_96_ba"],
                   "rotor": ["T_c_ro", "T_s_ro", "omega_s_ro", "omega_96_ro"]}
 RECORDED = ["F_r", "F_r_est", "T_em_ref", "T_sen", "phi_ro", "omega_ro", "v_r", "omega_ba"]
+PAPER = {"observer_model": 1}  # the budget is the paper's observer's (sec. 3)
 
 
 def dry_friction(w, coulomb, static, stribeck_speed, speed_96):
@@ -56,14 +57,14 @@ def record(model_order=4, duration=30.0):
     recorded signals, the observer's parameters and the plant's friction parameters."""
     rec = {k: [] for k in ["time", *RECORDED]}
     for t, u, y, f_est, _, _, plant in S.steps(S.SCENARIOS["bench_torque_sweep"], duration=duration,
-                                               plant_start={"model_order": model_order}):
+                                               plant_start={"model_order": model_order}, observer_start=PAPER):
         omega_ba = plant.get("omega_ba")[0]
         for k, v in zip(rec, [t, u[2], f_est, u[1], y["T_sen"], y["phi_ro"], y["omega_ro"], y["v_r"], omega_ba]):
             rec[k].append(v)
         if t == 0.0:
             friction = {body: plant.get(*names) for body, names in PLANT_FRICTION.items()}
             i_be, i_sc, t_em_max = plant.get("i_be", "i_sc", "T_em_max")
-    obs = cosim.observer()
+    obs = cosim.observer(PAPER)
     params = dict(zip(OBSERVER_PARAMETERS, obs.get(*OBSERVER_PARAMETERS)))
     obs.free()
     rec = {k: np.array(v) for k, v in rec.items()}

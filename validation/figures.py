@@ -159,6 +159,44 @@ def end_stop(rec, skip=SKIP):
             "rms_rel_off_stop": rel(err, m & ~stop)}
 
 
+def estimate_response(rec, skip=1.0, lo=0.2, hi=30.0, bands=60):
+    """Frequency response F_r_est / F_r of a rack-force sweep: per band (log-spaced), the ratio of
+    the cross-spectrum to F_r's auto-spectrum; gain (dB) and phase (deg)."""
+    m = rec["time"] >= skip
+    h = rec["time"][1] - rec["time"][0]
+    u, y = np.fft.rfft(rec["F_r"][m]), np.fft.rfft(rec["F_r_est"][m])
+    f = np.fft.rfftfreq(int(m.sum()), h)
+    edges = np.geomspace(lo, hi, bands + 1)
+    centre, ratio = [], []
+    for a, b in zip(edges[:-1], edges[1:]):
+        sel = (f >= a) & (f < b)
+        if sel.any():
+            centre.append(math.sqrt(a * b))
+            ratio.append(np.sum(y[sel] * np.conj(u[sel])) / np.sum(np.abs(u[sel]) ** 2))
+    return np.array(centre), np.array(ratio)
+
+
+def response_figures(freqs, ratio):
+    """The -3 dB bandwidth (first band whose gain leaves +-3 dB), the phase (deg, negative when
+    the estimate lags) at 5, 10 and 15 Hz, and the worst gain error and phase lag up to 10 Hz."""
+    gain = 20 * np.log10(np.abs(ratio))
+    phase = np.degrees(np.unwrap(np.angle(ratio)))
+    out_of_band = np.flatnonzero(np.abs(gain) > 3.0)
+    up_to_10 = freqs <= 10.0
+    at = {f: float(np.interp(f, freqs, phase)) for f in (5.0, 10.0, 15.0)}
+    return {"bandwidth_3db": float(freqs[out_of_band[0]]) if len(out_of_band) else float(freqs[-1]),
+            "phase_5": at[5.0], "phase_10": at[10.0], "phase_15": at[15.0],
+            "gain_15_db": float(np.interp(15.0, freqs, gain)),
+            "max_gain_error_10_db": float(np.max(np.abs(gain[up_to_10]))),
+            "max_phase_lag_10": float(max(0.0, -np.min(phase[up_to_10])))}
+
+
+def estimate_noise(rec, skip=0.5):
+    """RMS of F_r_est about its mean at standstill (F_r constant), N."""
+    m = rec["time"] >= skip
+    return float(np.std(rec["F_r_est"][m]))
+
+
 def all_figures(rec, special=None, pulse=None):
     """Every figure of one run, as one flat dict."""
     out = dict(error_figures(rec))

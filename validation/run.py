@@ -151,17 +151,79 @@ def parameter_set(name: str, model_variables: set) -> dict:
     return out
 
 
+PAPER = {"observer_model": 1}
+ADAPT = {"adapt_friction": True}
+
+
 def cases(sc: S.Scenario, realism: bool):
-    """(case label, cosimulate keywords) of a scenario: nominal first."""
-    out = [("nominal", {})]
+    """(case label, cosimulate keywords) of a scenario: nominal (the extended observer, the
+    default) first, the paper's observer beside it, then sensors + mismatch, the plant parameter
+    sets with the observer on nominal parameters."""
+    out = [("nominal", {}), ("paper observer", {"observer_start": PAPER})]
     if realism:
         out.append(("sensors + mismatch", {"realism": S.Realism()}))
+        out.append(("paper observer, sensors + mismatch", {"realism": S.Realism(), "observer_start": PAPER}))
     plant_names = cosim.variable_names("EpsPlant")
     for name in PLANT_SETS:
         out.append((f"plant {name}", {"plant_start": parameter_set(name, plant_names)}))
+    out.append(("plant worn_gear, adaptation on", {"plant_start": parameter_set("worn_gear", plant_names),
+                                                   "observer_start": ADAPT}))
     if sc.name == "parking":
         out.append(("bare boost curve (first release)", {"ecu": EcuAssist.boost_only()}))
     return out
+
+
+def estimate_tasks(out, h, short):
+    """The estimate's frequency response on the bench and its noise at standstill, per observer."""
+    tasks = []
+    for label, start in (("extended (observer_model 2)", {}), ("paper (observer_model 1)", PAPER)):
+        tasks.append(("bench_force_sweep_30", label, {"observer_start": start}, out, h, short))
+        tasks.append(("standstill", label, {"observer_start": start, "realism": S.Realism()}, out, h, short))
+    return tasks
+
+
+def run_estimate(task):
+    name, label, kw, out, h, short = task
+    sc = S.ESTIMATE_RUNS[name]
+    rec = S.cosimulate(sc, h=h, duration=sc.short_duration if short else sc.duration, **kw)
+    cosim.cleanup()
+    if name == "standstill":
+        return label, {"noise": F.estimate_noise(rec)}
+    freqs, ratio = F.estimate_response(rec)
+    return label, {"response": (freqs, ratio), **F.response_figures(freqs, ratio)}
+
+
+def plot_estimate_response(path: Path, responses: dict):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    f, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+    for label, (freqs, ratio) in responses.items():
+        ax[0].semilogx(freqs, 20 * np.log10(np.abs(ratio)), label=label)
+        ax[1].semilogx(freqs, np.degrees(np.unwrap(np.angle(ratio))), label=label)
+    for y in (-3, 3):
+        ax[0].axhline(y, color="k", lw=0.5, ls=":")
+    ax[0].set_ylabel("|F_r_est / F_r| / dB")
+    ax[1].set_ylabel("phase / deg")
+    ax[1].set_xlabel("frequency / Hz")
+    ax[0].set_title("Estimate's frequency response, bench rack-force sweep 0.2-30 Hz, 750 N")
+    for a in ax:
+        a.grid(alpha=0.3, which="both")
+        a.legend()
+    f.tight_layout()
+    f.savefig(path, dpi=90)
+    plt.close(f)
+
+
+def estimate_table(estimates: dict):
+    lines = ["| observer | -3 dB bandwidth (Hz) | worst gain error to 10 Hz (dB) | worst phase lag to 10 Hz (deg) | "
+             "phase at 5 / 10 / 15 Hz (deg) | gain at 15 Hz (dB) | RMS of F_r_est at standstill, sensors + mismatch (N) |",
+             "|---|---|---|---|---|---|---|"]
+    for label, e in estimates.items():
+        lines.append(f"| {label} | {e['bandwidth_3db']:.1f} | {e['max_gain_error_10_db']:.2f} | "
+                     f"{e['max_phase_lag_10']:.1f} | {e['phase_5']:.1f} / {e['phase_10']:.1f} / {e['phase_15']:.1f} | "
+                     f"{e['gain_15_db']:.2f} | {e['noise']:.1f} |")
+    return "\n".join(lines)
 
 
 def run_case(task):
@@ -255,7 +317,7 @@ def margins_table(margins):
     return "\n".join(lines)
 
 
-def summary(rows, margins, h):
+def summary(rows, margins, h, estimates=None):
     note = (f"Communication step {h * 1e3:g} ms. Errors exclude the first 0.2 s (observer start-up) and are "
             "relative to the RMS of F_r over the run; 'near reversals': within 50 ms of a sign change of the rack "
             "speed (beyond 1 mm/s on both sides). Lag: the shift of the largest cross-correlation of F_r_est "
@@ -268,7 +330,8 @@ def summary(rows, margins, h):
         "### Scenario figures\n\n" + special_table(rows),
         "### Assist loop margins (linearised chain at each operating point, see validation/stability.py)\n\n"
         + margins_table(margins),
-    ])
+    ] + (["### The estimate's frequency response (bench, 0.2-30 Hz) and noise (standstill)\n\n"
+          + estimate_table(estimates)] if estimates else []))
 
 
 def readme_check(readme: Path, table: str, write: bool) -> bool:
@@ -333,18 +396,26 @@ def main(argv=None):
                 i = order[done - 1]
                 print(f"[{done}/{len(tasks)}] {tasks[i][0]}: {tasks[i][1]}", flush=True)
                 results.append((i, result))
+            estimates = {}
+            if args.scenario == "all":
+                for label, figures in pool.imap(run_estimate, estimate_tasks(args.out, args.step, args.short)):
+                    estimates.setdefault(label, {}).update(figures)
+                print("estimate's frequency response and noise: done", flush=True)
     except cosim.FmuError as e:
         print(f"error: {e}", file=sys.stderr)
         return 1
     finally:
         cosim.cleanup()
+    if estimates:
+        plot_estimate_response(args.out / "estimate_response.png",
+                               {label: e["response"] for label, e in estimates.items()})
     results.sort(key=lambda r: r[0])
     rows = [row for _, (rs, _) in results for row in rs]
     margins = [(tasks[i][0], extras["margins"]) for i, (_, extras) in results if "margins" in extras]
     loops = [extras["loop"] for _, (_, extras) in results if "loop" in extras]
     if loops:
         plot_loops(args.out / "assist_loop_bode.png", loops)
-    table = summary(rows, margins, args.step)
+    table = summary(rows, margins, args.step, estimates)
     walls = "\n".join(f"| {name} | {case} | {wall:.2f} |" for name, case, _, wall in rows)
     (args.out / "summary.md").write_text("# Rack force estimation: validation summary\n\n" + table +
                                          "\n\n### Wall time per case (s)\n\n| scenario | case | wall time (s) |\n"

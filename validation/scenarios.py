@@ -20,11 +20,17 @@ OBSERVER_INPUTS = ["T_em", "T_sen", "phi_ro", "omega_ro"]
 DEG = math.pi / 180.0
 T_EM_MAX = 5.0
 
-# Parameters that a parameter mismatch scales (observer side), and by how much.
+# Parameters that a parameter mismatch scales (observer side), and by how much: inertias and
+# masses, and friction levels up and damping down by 10 %, of both observer structures (the
+# 1-mass model's friction and the extended observer's plant-named friction).
 MISMATCH = {"J_ro": 1.10, "J_ba": 1.10, "m_r": 0.90, "J_wh": 1.10,
-            "T_c_1m": 1.10, "T_s_1m": 1.10, "b_1m": 0.90}
+            "T_c_1m": 1.10, "T_s_1m": 1.10, "b_1m": 0.90,
+            "F_c_r": 1.10, "F_s_r": 1.10, "T_c_ba": 1.10, "T_s_ba": 1.10, "T_c_ro": 1.10, "T_s_ro": 1.10,
+            "b_r": 0.90, "b_ba": 0.90, "b_ro": 0.90}
 OBSERVER_DEFAULTS = {"J_ro": 1.5e-4, "J_ba": 7e-4, "m_r": 5.0, "J_wh": 2.0,
-                     "T_c_1m": 0.119206, "T_s_1m": 0.176991, "b_1m": 1.1246e-4}
+                     "T_c_1m": 0.119206, "T_s_1m": 0.176991, "b_1m": 1.1246e-4,
+                     "F_c_r": 200.0, "F_s_r": 300.0, "T_c_ba": 0.05, "T_s_ba": 0.07, "T_c_ro": 0.02, "T_s_ro": 0.03,
+                     "b_r": 300.0, "b_ba": 1e-4, "b_ro": 5e-5}
 
 
 @dataclass
@@ -228,6 +234,17 @@ SCENARIOS = {s.name: s for s in [
     Scenario("parking_end_stop", "Parking into the end stop: rack at x_r_max for 1.5 s", 9.0, 6.5,
              lambda d: CarRig(0.0, end_stop_angle), operating_points=(1.5,), special="end_stop"),
 ]}
+
+# Runs for the estimate's own figures, not validation scenarios of their own: its frequency
+# response on the bench (rack-force sweep 0.2-30 Hz) and its noise at standstill.
+ESTIMATE_RUNS = {
+    "bench_force_sweep_30": Scenario(
+        "bench_force_sweep_30", "Bench, rack force sweep 0.2-30 Hz, 750 N (estimate's frequency response)", 60.0, 20.0,
+        lambda d: BenchForceRig(Sweep(750.0, 0.2, 30.0, d))),
+    "standstill": Scenario(
+        "standstill", "Standstill, steering wheel held at the centre (estimate's noise)", 3.0, 2.0,
+        lambda d: CarRig(0.0, hold_straight)),
+}
 
 
 def car_scenarios():

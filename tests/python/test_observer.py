@@ -8,6 +8,7 @@ import cosim
 import scenarios as S
 import error_budget as EB  # its one_mass: J_1m, i_APA, A_d, B_d by scipy's expm, not the FMU's closed form
 
+PAPER = EB.PAPER
 GAIN_NAMES = [["L_phi_phi", "L_phi_omega"], ["L_omega_phi", "L_omega_omega"], ["L_F_phi", "L_F_omega"]]
 WEIGHTS = ["sigma_w_phi", "sigma_w_omega", "sigma_w_F", "sigma_v_phi", "sigma_v_omega"]
 
@@ -24,7 +25,7 @@ def defaults(slave):
     ({}, True),
 ])
 def test_gain_matches_scipy_riccati(weights, angle_only):
-    obs = cosim.observer(dict(weights, angle_only=angle_only))
+    obs = cosim.observer(dict(weights, angle_only=angle_only, **PAPER))
     o = defaults(obs)
     j, i_apa, ad, _ = EB.one_mass(o)
     c = np.array([[1.0, 0.0, 0.0]]) if angle_only else np.eye(2, 3)
@@ -49,7 +50,7 @@ def test_gain_matches_scipy_riccati(weights, angle_only):
 def test_rack_force_step_on_its_own_model_has_no_steady_state_error():
     # The 1-mass model of the observer (friction and motor lag off), simulated exactly here:
     # F_r steps from 0 to 800 N at 0.1 s while 0.2 N m of motor torque acts.
-    start = {"T_c_1m": 0.0, "T_s_1m": 0.0, "tau_em": 0.0, "T_t": 0.0}
+    start = {"T_c_1m": 0.0, "T_s_1m": 0.0, "tau_em": 0.0, "T_t": 0.0, **PAPER}
     obs = cosim.observer(start)
     o = defaults(obs)
     _, _, ad, bd = EB.one_mass(o)
@@ -75,8 +76,11 @@ def test_rack_force_step_on_its_own_model_has_no_steady_state_error():
     obs.free()
 
 
-def bench(duration=30.0, **kw):
-    return S.error_figures(S.cosimulate(S.SCENARIOS["bench_torque_sweep"], duration=duration, **kw))
+def bench(duration=30.0, observer_start=None, **kw):
+    """The paper's observer (observer_model 1) on the coupled bench torque sweep."""
+    start = dict(PAPER, **(observer_start or {}))
+    return S.error_figures(S.cosimulate(S.SCENARIOS["bench_torque_sweep"], duration=duration,
+                                        observer_start=start, **kw))
 
 
 def test_coupled_bench_sweep_tracks_and_friction_compensation_matters():
@@ -106,7 +110,7 @@ def test_estimate_converges_as_the_sample_period_shrinks():
     errs = []
     for ts in (1e-3, 0.5e-3, 0.25e-3):
         scale = np.sqrt(ts / 1e-3)
-        start = {"T_s": ts, "T_c_1m": 0.0, "T_s_1m": 0.0, "sigma_w_phi": 1e-6 * scale,
+        start = {**PAPER, "T_s": ts, "T_c_1m": 0.0, "T_s_1m": 0.0, "sigma_w_phi": 1e-6 * scale,
                  "sigma_w_omega": 1e-3 * scale, "sigma_w_F": 1.0 * scale}
         errs.append(S.error_figures(S.cosimulate(S.SCENARIOS["bench_torque_sweep"], h=ts, duration=6.0,
                                                  plant_start=nofric, observer_start=start))["rms_rel"])
@@ -127,3 +131,32 @@ def test_error_budget_replica_reproduces_the_fmu():
     assert np.max(np.abs(rec["oracle_friction"][moving] - rigid_like[moving])) < 1e-3
     # Away from reversals the plant's friction is the 1-mass law's sum; at a reversal it is not.
     assert np.max(np.abs(rec["oracle_friction"] - rigid_like)) > 0.05
+
+
+@pytest.mark.parametrize("name", [n for n in S.SCENARIOS if n != "kickback_50"])
+def test_extended_observer_beats_the_papers_on_every_short_scenario(name):
+    # observer_model 2 (the default) against observer_model 1 on the same coupled run, nominal
+    # sensors: the extended observer's RMS error is below the paper's in every scenario (the
+    # kickback, whose F_r is a pulse on nothing, is judged by its pulse figures instead).
+    sc = S.SCENARIOS[name]
+    ext = S.error_figures(S.cosimulate(sc, duration=sc.short_duration))
+    paper = S.error_figures(S.cosimulate(sc, duration=sc.short_duration, observer_start=PAPER))
+    assert ext["rms_rel"] < paper["rms_rel"], (ext, paper)
+
+
+def test_extended_observer_recovers_a_rack_force_step_on_a_frictionless_plant():
+    # The 4-mass plant without friction on the bench, held by the motor as a spring-damper: a
+    # rack-force step of 500 N is recovered within 2.4 % after 0.1 s and 1 % at 0.4 s (measured 1.8 % and 0.7 %: the
+    # step rings the bench's 1 Hz mode and the column's 11 Hz mode, which the observer sees only
+    # through T_sen, and its rack mass leaves out the linkage's growth with x_r).
+    from blocks import MotorLoad
+    load = MotorLoad()
+    nofric = {k: 0.0 for k in ["T_c_sw", "T_s_sw", "F_c_r", "F_s_r", "T_c_ba", "T_s_ba", "T_c_ro", "T_s_ro"]}
+    step = S.Scenario("step", "step", 0.6, 0.6, lambda d: (
+        lambda t, y, h: (0.0, load.torque(y["phi_ro"], y["omega_ro"]), 500.0 if t >= 0.2 else 0.0)))
+    observer = {k: 0.0 for k in ["F_c_r", "F_s_r", "T_c_ba", "T_s_ba", "T_c_ro", "T_s_ro"]}
+    rec = S.cosimulate(step, duration=0.6, plant_start=nofric, observer_start=observer)
+    after = rec["time"] >= 0.3
+    print("step error after 0.1 s:", np.max(np.abs(rec["F_r_est"][after] - 500.0)), "at the end:", rec["F_r_est"][-1] - 500.0)
+    assert np.max(np.abs(rec["F_r_est"][after] - 500.0)) < 12.0, rec["F_r_est"][after][:5]
+    assert abs(rec["F_r_est"][-1] - 500.0) < 5.0

@@ -20,6 +20,7 @@
 
 pub mod ldo;
 pub mod motor;
+pub mod two_mass;
 pub mod variables;
 
 use nalgebra::Vector3;
@@ -28,6 +29,7 @@ use crate::fmi2::{Model, ModelInfo, Values};
 use crate::models::eps_plant::friction::Friction;
 use ldo::{Ldo, OneMass, Sensors, Weights};
 use motor::MotorPath;
+use two_mass::TwoMass;
 use variables::{V, VARIABLES};
 
 pub static INFO: ModelInfo = ModelInfo {
@@ -56,6 +58,8 @@ struct Design {
     ts: f64,
     ldo: Ldo,
     motor: MotorPath,
+    /// observer_model = 2
+    extended: Option<TwoMass>,
 }
 
 /// Observer state between samples.
@@ -66,6 +70,8 @@ struct Estimate {
     t_f: f64,
     /// The torque path's delay line and lag state.
     motor: motor::MotorState,
+    /// The extended observer's state (observer_model = 2).
+    two: two_mass::Estimate,
     /// Time of sample 0 and the index of the next sample.
     t0: f64,
     next: u64,
@@ -150,6 +156,11 @@ fn design(v: &Values) -> Result<Design, String> {
         return Err("the LQE design is not finite for these parameters and weights".into());
     }
     let motor = MotorPath::new(v.get(V::T_t), v.get(V::tau_em), ts)?;
+    let model = v.get(V::observer_model);
+    if model != 1.0 && model != 2.0 {
+        return Err(format!("parameter observer_model = {model} must be 1 (the paper's) or 2 (extended)"));
+    }
+    let extended = if model == 2.0 { Some(extended_design(v, i_apa, ts)?) } else { None };
     Ok(Design {
         one_mass,
         sensor_ratio: v.get(V::i_pi) / i_apa,
@@ -165,15 +176,139 @@ fn design(v: &Values) -> Result<Design, String> {
         ts,
         ldo,
         motor,
+        extended,
     })
+}
+
+/// The extended observer's design from the plant-named parameters (see [`two_mass`]).
+fn extended_design(v: &Values, i_apa: f64, ts: f64) -> Result<TwoMass, String> {
+    let positive = [
+        V::c_sc,
+        V::c_be,
+        V::v_s_r,
+        V::v_96_r,
+        V::omega_s_ba,
+        V::omega_96_ba,
+        V::omega_s_ro,
+        V::omega_96_ro,
+        V::sigma_w_xm,
+        V::sigma_w_vm,
+        V::sigma_w_xr,
+        V::sigma_w_vr,
+        V::sigma_w_Fr,
+        V::sigma_w_dFr,
+        V::sigma_v_omega_2,
+        V::adapt_high_pass,
+    ];
+    for vr in positive {
+        if !(v.get(vr) > 0.0) {
+            return Err(format!("parameter {vr:?} = {} must be positive", v.get(vr)));
+        }
+    }
+    let non_negative = [
+        V::b_sc,
+        V::b_be,
+        V::F_c_r,
+        V::F_s_r,
+        V::b_r,
+        V::T_c_ba,
+        V::T_s_ba,
+        V::b_ba,
+        V::T_c_ro,
+        V::T_s_ro,
+        V::b_ro,
+        V::adapt_rate,
+    ];
+    for vr in non_negative {
+        if !(v.get(vr) >= 0.0) {
+            return Err(format!("parameter {vr:?} = {} must not be negative", v.get(vr)));
+        }
+    }
+    for (s, c) in [(V::F_s_r, V::F_c_r), (V::T_s_ba, V::T_c_ba), (V::T_s_ro, V::T_c_ro)] {
+        if v.get(s) < v.get(c) {
+            return Err(format!(
+                "static friction {s:?} = {} is below the Coulomb friction {c:?} = {}",
+                v.get(s),
+                v.get(c)
+            ));
+        }
+    }
+    let friction = |c, s, vs, v96, b| Friction {
+        coulomb: v.get(c),
+        stiction: v.get(s),
+        stribeck_speed: v.get(vs),
+        speed_96: v.get(v96),
+        viscous: v.get(b),
+    };
+    let (i_sc, i_be) = (v.get(V::i_sc), v.get(V::i_be));
+    // Ball screw and belt in series, at the rack; dampers weighted by each spring's compliance share.
+    let c_belt = v.get(V::c_be) * i_sc * i_sc;
+    let stiffness = 1.0 / (1.0 / v.get(V::c_sc) + 1.0 / c_belt);
+    let damping = v.get(V::b_sc) * (stiffness / v.get(V::c_sc)).powi(2)
+        + v.get(V::b_be) * i_sc * i_sc * (stiffness / c_belt).powi(2);
+    let phys = two_mass::Physical {
+        i_apa,
+        i_pi: v.get(V::i_pi),
+        i_be,
+        rotor_mass: (v.get(V::J_ro) + v.get(V::J_ba) / (i_be * i_be)) * i_apa * i_apa,
+        rack_mass: v.get(V::m_r) + v.get(V::i_li0).powi(2) * v.get(V::J_wh),
+        stiffness,
+        damping,
+        rack: friction(V::F_c_r, V::F_s_r, V::v_s_r, V::v_96_r, V::b_r),
+        nut: friction(V::T_c_ba, V::T_s_ba, V::omega_s_ba, V::omega_96_ba, V::b_ba),
+        rotor: friction(V::T_c_ro, V::T_s_ro, V::omega_s_ro, V::omega_96_ro, V::b_ro),
+    };
+    if ![phys.rotor_mass, phys.rack_mass, phys.stiffness, phys.damping].iter().all(|x| x.is_finite()) {
+        return Err(
+            "the parameters make the 2-mass model's masses or stiffness non-finite; some value is far out of range"
+                .into(),
+        );
+    }
+    let weights = two_mass::Weights {
+        process: [
+            v.get(V::sigma_w_xm),
+            v.get(V::sigma_w_vm),
+            v.get(V::sigma_w_xr),
+            v.get(V::sigma_w_vr),
+            v.get(V::sigma_w_Fr),
+            v.get(V::sigma_w_dFr),
+        ],
+        measurement: [v.get(V::sigma_v_phi), v.get(V::sigma_v_omega_2)],
+    };
+    let adapt = (v.get(V::adapt_friction) != 0.0).then(|| two_mass::Adaptation {
+        rate: v.get(V::adapt_rate),
+        high_pass: v.get(V::adapt_high_pass),
+        ts,
+        min: 0.2,
+        max: 5.0,
+    });
+    TwoMass::design(phys, ts, &weights, adapt).map_err(|e| format!("extended observer (observer_model 2): {e}"))
 }
 
 impl RackForceObserver {
     fn write_outputs(&self, v: &mut Values) {
-        v.set(V::phi_ro_est, self.est.x[0]);
-        v.set(V::omega_ro_est, self.est.x[1]);
-        v.set(V::F_r_est, self.est.x[2]);
-        v.set(V::T_f_est, self.est.t_f);
+        let Some(d) = &self.design else { return };
+        let i_apa = d.one_mass.i_apa;
+        if d.extended.is_some() {
+            let e = &self.est.two;
+            v.set(V::phi_ro_est, e.x[0] * i_apa);
+            v.set(V::omega_ro_est, e.x[1] * i_apa);
+            v.set(V::F_r_est, e.x[4]);
+            v.set(V::T_f_est, e.rotor_friction + e.rack_friction / i_apa);
+            v.set(V::x_r_est, e.x[2]);
+            v.set(V::v_r_est, e.x[3]);
+            v.set(V::F_f_est, e.rack_friction);
+            v.set(V::friction_scale, e.scale);
+        } else {
+            v.set(V::phi_ro_est, self.est.x[0]);
+            v.set(V::omega_ro_est, self.est.x[1]);
+            v.set(V::F_r_est, self.est.x[2]);
+            v.set(V::T_f_est, self.est.t_f);
+            v.set(V::x_r_est, self.est.x[0] / i_apa);
+            v.set(V::v_r_est, self.est.x[1] / i_apa);
+            v.set(V::F_f_est, self.est.t_f * i_apa);
+            v.set(V::friction_scale, 1.0);
+        }
     }
 }
 
@@ -188,6 +323,7 @@ impl Model for RackForceObserver {
         self.est = Estimate {
             x: Vector3::new(v.get(V::phi_ro), v.get(V::omega_ro), 0.0),
             motor: d.motor.initial(),
+            two: d.extended.as_ref().map(|t| t.initial(v.get(V::phi_ro), v.get(V::omega_ro))).unwrap_or_default(),
             ..Default::default()
         };
         v.set(V::J_1m, d.one_mass.inertia);
@@ -208,6 +344,27 @@ impl Model for RackForceObserver {
         v.set(V::pole_1, poles[0]);
         v.set(V::pole_2, poles[1]);
         v.set(V::pole_3, poles[2]);
+        if let Some(t) = &d.extended {
+            let g = t.sliding_gain();
+            let rows = [
+                [V::L2_xm_phi, V::L2_xm_omega],
+                [V::L2_vm_phi, V::L2_vm_omega],
+                [V::L2_xr_phi, V::L2_xr_omega],
+                [V::L2_vr_phi, V::L2_vr_omega],
+                [V::L2_F_phi, V::L2_F_omega],
+                [V::L2_dF_phi, V::L2_dF_omega],
+            ];
+            for (i, row) in rows.iter().enumerate() {
+                v.set(row[0], g[(i, 0)]);
+                v.set(row[1], g[(i, 1)]);
+            }
+            let poles = t.sliding_poles(d.ts);
+            for (vr, p) in
+                [V::pole2_1, V::pole2_2, V::pole2_3, V::pole2_4, V::pole2_5, V::pole2_6].into_iter().zip(poles)
+            {
+                v.set(vr, p);
+            }
+        }
         self.write_outputs(v);
     }
 
@@ -223,6 +380,9 @@ impl Model for RackForceObserver {
             est.next = 0;
             est.x[0] = v.get(V::phi_ro);
             est.x[1] = v.get(V::omega_ro);
+            if let Some(t) = &d.extended {
+                est.two = t.initial(v.get(V::phi_ro), v.get(V::omega_ro));
+            }
         }
         let end = t + h;
         if h / d.ts > MAX_SAMPLES_PER_STEP {
@@ -236,6 +396,18 @@ impl Model for RackForceObserver {
         let eps = 1e-6 * d.ts;
         let (t_em, t_sen, phi, omega) = (v.get(V::T_em), v.get(V::T_sen), v.get(V::phi_ro), v.get(V::omega_ro));
         // The inputs are constant over the step, so is the compensation (eq. 9a).
+        if let Some(t) = &d.extended {
+            while est.t0 + est.next as f64 * d.ts < end - eps {
+                let t_motor = d.motor.sample(&mut est.motor, t_em);
+                t.sample(&mut est.two, [phi, omega], t_motor, t_sen);
+                est.next += 1;
+            }
+            if !est.two.x.iter().all(|x| x.is_finite()) {
+                return Err("the estimate is no longer finite".into());
+            }
+            self.write_outputs(v);
+            return Ok(());
+        }
         est.t_f = if d.compensate { d.friction.eval(dead_zone(omega, d.dead_zone)).0 } else { 0.0 };
         while est.t0 + est.next as f64 * d.ts < end - eps {
             let t_motor = d.motor.sample(&mut est.motor, t_em);
@@ -254,6 +426,7 @@ impl Model for RackForceObserver {
         let e = &self.est;
         out.extend([e.x[0], e.x[1], e.x[2], e.t_f, e.t0, e.next as f64, e.started as u8 as f64]);
         e.motor.save(out);
+        e.two.save(out);
     }
 
     fn load_state(&mut self, data: &[f64]) -> Result<(), String> {
@@ -262,7 +435,10 @@ impl Model for RackForceObserver {
             return Err(format!("observer state: {} words, expected at least 7", data.len()));
         };
         let d = self.design.as_ref().ok_or("not configured")?;
+        let split = motor_words.len().saturating_sub(two_mass::Estimate::WORDS);
+        let (motor_words, two_words) = motor_words.split_at(split);
         let motor = d.motor.load(motor_words)?;
+        let two = two_mass::Estimate::load(two_words)?;
         if !(next.fract() == 0.0 && *next >= 0.0) || ![x0, x1, x2, t_f, t0].iter().all(|x| x.is_finite()) {
             return Err("observer state: invalid values".into());
         }
@@ -270,6 +446,7 @@ impl Model for RackForceObserver {
             x: Vector3::new(*x0, *x1, *x2),
             t_f: *t_f,
             motor,
+            two,
             t0: *t0,
             next: *next as u64,
             started: *started != 0.0,
