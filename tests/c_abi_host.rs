@@ -35,8 +35,6 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
     let cases = [
         ("host", 1, "{not-a-guid}", Some("file:///tmp"), "unknown fmuGUID"),
         ("host", 0, EPS_PLANT_GUID, Some("file:///tmp"), "Co-Simulation only"),
-        ("host", 1, EPS_PLANT_GUID, None, "fmuResourceLocation is a null pointer"),
-        ("host", 1, EPS_PLANT_GUID, Some(""), "fmuResourceLocation is empty"),
         ("", 1, EPS_PLANT_GUID, Some("file:///tmp"), "instanceName is null or empty"),
     ];
     for (name, ty, guid, res, expected) in cases {
@@ -45,9 +43,50 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
         let log = log.lock().unwrap();
         assert!(log.iter().any(|(s, _, m)| *s == ERROR && m.contains(expected)), "{expected}: {log:?}");
     }
-    // The same library serves the observer's GUID.
-    let obs = fmu.instantiate(OBSERVER_GUID);
-    obs.initialize();
+    // Each FMU's library carries its own model only: the plant's refuses the observer's GUID,
+    // and the other way round.
+    let (inst, log) = fmu.instantiate_with("host", 1, OBSERVER_GUID, None);
+    assert!(inst.is_none());
+    assert!(log.lock().unwrap().iter().any(|(_, _, m)| m.contains("this library implements EpsPlant")), "{log:?}");
+    let obs = Fmu::load("RackForceObserver");
+    let (inst, _) = obs.instantiate_with("host", 1, EPS_PLANT_GUID, None);
+    assert!(inst.is_none());
+}
+
+#[test]
+fn each_packaged_binary_holds_its_own_model_only_and_is_stripped() {
+    // No code or variable name of the other model, no debug info (a supplier hands over the
+    // observer alone without the plant inside it).
+    let plant_only = ["x_r_start", "solver_steps", "E_stored", "EpsPlant has"];
+    let observer_only = ["F_r_est", "sigma_w_Fr", "observer_model", "RackForceObserver has"];
+    for (id, foreign) in [("EpsPlant", observer_only), ("RackForceObserver", plant_only)] {
+        let bytes = std::fs::read(packaged_library(id)).unwrap();
+        let contains = |needle: &str| bytes.windows(needle.len()).any(|w| w == needle.as_bytes());
+        for name in foreign {
+            assert!(!contains(name), "{id}'s binary contains {name}");
+        }
+        assert!(contains(if id == "EpsPlant" { "x_r_start" } else { "F_r_est" }), "{id} lacks its own names");
+        let sections = std::process::Command::new("readelf").arg("-S").arg(packaged_library(id)).output().expect("readelf");
+        let sections = String::from_utf8_lossy(&sections.stdout);
+        assert!(sections.contains(".dynsym") && !sections.contains(".debug_") && !sections.contains(".symtab"), "{id}: {sections}");
+        assert!(bytes.len() < 2_000_000, "{id}: {} bytes", bytes.len());
+    }
+}
+
+#[test]
+fn instantiate_accepts_null_empty_and_both_file_uri_forms_as_resource_location() {
+    // FMI 2.0 lets an importer pass a null location for an FMU without resources (fmusim does);
+    // both file:///abs/path and file:/abs/path are mandatory forms. Neither FMU reads resources.
+    for id in ["EpsPlant", "RackForceObserver"] {
+        let fmu = Fmu::load(id);
+        let guid = if id == "EpsPlant" { EPS_PLANT_GUID } else { OBSERVER_GUID };
+        for res in [None, Some(""), Some("file:///tmp/eps-fmu/resources"), Some("file:/tmp/eps-fmu/resources")] {
+            let (inst, log) = fmu.instantiate_with("host", 1, guid, res);
+            let inst = inst.unwrap_or_else(|| panic!("{id} refused {res:?}: {:?}", log.lock().unwrap()));
+            inst.initialize();
+            assert_eq!(inst.do_step(0.0, 1e-3), OK, "{id} {res:?}");
+        }
+    }
 }
 
 #[test]
@@ -174,7 +213,8 @@ fn restoring_a_state_gives_bit_identical_results_also_in_another_instance() {
         assert_eq!(s, ERROR);
         assert!(b.last_message().contains("fmi2DeSerializeFMUstate: refused"), "{}", b.last_message());
     }
-    let obs = fmu.instantiate(OBSERVER_GUID);
+    let observer = Fmu::load("RackForceObserver");
+    let obs = observer.instantiate(OBSERVER_GUID);
     let (s, _) = obs.deserialize(&bytes);
     assert_eq!(s, ERROR);
     assert!(obs.last_message().contains("belongs to another model"), "{}", obs.last_message());
@@ -332,13 +372,14 @@ fn rollback_with_a_smaller_step_equals_taking_it_first() {
 #[test]
 fn sixteen_parallel_instances_of_each_fmu_match_sequential_runs() {
     let fmu = Fmu::load("EpsPlant");
+    let observer = Fmu::load("RackForceObserver");
     let run = |k: usize| -> Vec<u64> {
         if k % 2 == 0 {
             let i = fmu.instantiate(EPS_PLANT_GUID);
             i.initialize();
             drive(&i, 0, 300, 1e-3)
         } else {
-            let i = fmu.instantiate(OBSERVER_GUID);
+            let i = observer.instantiate(OBSERVER_GUID);
             i.initialize();
             let mut out = Vec::new();
             for s in 0..300 {

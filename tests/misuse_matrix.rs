@@ -226,8 +226,6 @@ fn misuse_matrix() {
     for (situation, ty, guid, res) in [
         ("wrong fmuType (Model Exchange)", 0u32, EPS_PLANT_GUID, Some("file:///tmp")),
         ("unknown GUID", 1, "{00000000-0000-0000-0000-000000000000}", Some("file:///tmp")),
-        ("null resource location", 1, EPS_PLANT_GUID, None),
-        ("empty resource location", 1, EPS_PLANT_GUID, Some("")),
     ] {
         let (inst, log) = fmu.instantiate_with("host", ty, guid, res);
         assert!(inst.is_none());

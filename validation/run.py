@@ -132,10 +132,10 @@ def plot_loops(path: Path, loops: list):
     plt.close(f)
 
 
-def parameter_set(name: str, model_variables: set) -> dict:
-    """The start values of a packaged parameter set (target/fmu/parameter-sets/<name>.ssv) that
-    the model has."""
-    path = cosim.package_dir() / "parameter-sets" / f"{name}.ssv"
+def parameter_set(name: str, model_variables: set, model: str = "EpsPlant") -> dict:
+    """The start values of a packaged parameter set for one model
+    (target/fmu/parameter-sets/<name>/<model>.ssv)."""
+    path = cosim.package_dir() / "parameter-sets" / name / f"{model}.ssv"
     if not path.is_file():
         raise cosim.FmuError(f"parameter set not found: {path} (build it with `make fmus`)")
     ns = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}

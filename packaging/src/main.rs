@@ -2,7 +2,7 @@
 //!
 //! * checks that `modelDescription/<Model>.xml` equals what the variable table generates
 //!   (`--write-model-descriptions` rewrites them instead);
-//! * builds `libeps_fmu.so` in release mode;
+//! * builds the library once per model in release mode (a cargo feature per model) and strips it;
 //! * writes `target/fmu/<Model>.fmu` with modelDescription.xml, binaries/linux64/<Model>.so and
 //!   documentation/index.html;
 //! * writes `target/fmu/EpsRackForceEstimation.ssp` and `target/fmu/parameter-sets/*.ssv`;
@@ -33,18 +33,43 @@ fn target_dir() -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"))
 }
 
-fn build_library() -> Result<PathBuf, String> {
+/// The cargo feature that holds a model's code.
+fn feature(info: &ModelInfo) -> &'static str {
+    match info.model_identifier {
+        "EpsPlant" => "eps-plant",
+        "RackForceObserver" => "rack-force-observer",
+        other => panic!("no feature for {other}"),
+    }
+}
+
+/// Builds the shared library with `info`'s model alone (its cargo feature, no default
+/// features), so the FMU carries neither the other model's code nor its variable names, and
+/// strips it (`strip --strip-unneeded` keeps the dynamic symbol table, the fmi2* exports).
+/// Returns the stripped copy, `target/fmu/lib/<Model>.so`.
+fn build_library(info: &ModelInfo) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let status = Command::new(cargo)
-        .args(["build", "--release", "--lib", "-p", "eps-fmu"])
+        .args(["build", "--release", "--lib", "-p", "eps-fmu", "--no-default-features", "--features", feature(info)])
         .current_dir(root())
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
-        return Err("cargo build of the shared library failed".into());
+        return Err(format!("cargo build of the {} library failed", info.model_identifier));
     }
-    let lib = target_dir().join("release").join("libeps_fmu.so");
-    lib.exists().then_some(lib.clone()).ok_or_else(|| format!("{} not found after the build", lib.display()))
+    let built = target_dir().join("release").join("libeps_fmu.so");
+    let dir = target_dir().join("fmu").join("lib");
+    fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    let lib = dir.join(format!("{}.so", info.model_identifier));
+    fs::copy(&built, &lib).map_err(|e| format!("{}: {e}", built.display()))?;
+    let status = Command::new("strip")
+        .arg("--strip-unneeded")
+        .arg(&lib)
+        .status()
+        .map_err(|e| format!("cannot run strip (binutils): {e}"))?;
+    if !status.success() {
+        return Err(format!("strip {} failed", lib.display()));
+    }
+    Ok(lib)
 }
 
 fn check_model_description(info: &ModelInfo, write: bool) -> Result<String, String> {
@@ -102,9 +127,13 @@ fn write_ssp(fmus: &[(&'static ModelInfo, PathBuf); 2]) -> Result<PathBuf, Strin
         entries.push((format!("resources/{}.fmu", info.model_identifier), fs::read(path).map_err(|e| e.to_string())?));
     }
     for set in ssp::PARAMETER_SETS {
-        let text = ssp::ssv(&models, set);
-        fs::write(sets_dir.join(format!("{}.ssv", set.name)), &text).map_err(|e| e.to_string())?;
-        entries.push((format!("resources/{}.ssv", set.name), text.into_bytes()));
+        fs::create_dir_all(sets_dir.join(set.name)).map_err(|e| e.to_string())?;
+        for model in models {
+            let text = ssp::ssv(&models, model, set);
+            let path = ssp::ssv_path(set, model);
+            fs::write(sets_dir.join(&path), &text).map_err(|e| e.to_string())?;
+            entries.push((format!("resources/{path}"), text.into_bytes()));
+        }
     }
     let path = dir.join(format!("{}.ssp", ssp::SSP_NAME));
     zip_files(&path, &entries)?;
@@ -115,9 +144,9 @@ fn run() -> Result<(), String> {
     let write = std::env::args().any(|a| a == "--write-model-descriptions");
     let xmls = shipped().map(|info| check_model_description(info, write));
     let xmls: Vec<String> = xmls.into_iter().collect::<Result<_, _>>()?;
-    let library = build_library()?;
     let mut fmus = Vec::new();
     for (info, xml) in shipped().iter().zip(&xmls) {
+        let library = build_library(info)?;
         let path = write_fmu(info, xml, &library)?;
         println!("packaged {}", path.display());
         fmus.push((*info, path));

@@ -1,8 +1,11 @@
 //! The coupled system as an SSP 1.0 package, `target/fmu/EpsRackForceEstimation.ssp`:
 //! `SystemStructure.ssd` with both FMUs as components, the plant-to-observer connections and the
 //! system connectors T_ha, T_em_ref, F_r (inputs) and F_r_est (output); the FMUs and the named
-//! parameter sets (SSV) under `resources/`. The ssd binds the nominal set to both components:
-//! the observer's physical parameters carry the plant's names, so one set serves both.
+//! parameter sets (SSV) under `resources/`. Each set is one SSV per component,
+//! `resources/<set>/<Model>.ssv`, holding only that component's names: an SSP importer may treat
+//! a bound parameter that the component lacks as an error (OMSimulator does). The observer's
+//! physical parameters carry the plant's names and defaults, so both files of a set agree where
+//! they overlap.
 
 use std::fmt::Write as _;
 
@@ -102,8 +105,15 @@ pub fn parameters(models: &[&'static ModelInfo], set: &ParameterSet) -> Vec<(&'s
     out
 }
 
-pub fn ssv(models: &[&'static ModelInfo], set: &ParameterSet) -> String {
-    let params = parameters(models, set);
+/// The path of a set's SSV for one component, inside the SSP and under parameter-sets/.
+pub fn ssv_path(set: &ParameterSet, model: &ModelInfo) -> String {
+    format!("{}/{}.ssv", set.name, model.model_identifier)
+}
+
+/// The SSV of one component: the parameters `model` has, with the set's values.
+pub fn ssv(models: &[&'static ModelInfo], model: &'static ModelInfo, set: &ParameterSet) -> String {
+    let params: Vec<_> =
+        parameters(models, set).into_iter().filter(|(v, _)| model.variables.iter().any(|m| m.name == v.name)).collect();
     let mut x = String::new();
     writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
     writeln!(
@@ -144,6 +154,7 @@ fn variable(info: &ModelInfo, name: &str) -> &'static Variable {
 }
 
 pub fn ssd(plant: &'static ModelInfo, observer: &'static ModelInfo) -> String {
+    let nominal = &PARAMETER_SETS[0];
     let components = [("plant", plant), ("observer", observer)];
     let mut units: Vec<&'static str> = Vec::new();
     let mut x = String::new();
@@ -208,7 +219,8 @@ pub fn ssd(plant: &'static ModelInfo, observer: &'static ModelInfo) -> String {
         writeln!(x, "        <ssd:ParameterBindings>").unwrap();
         writeln!(
             x,
-            r#"          <ssd:ParameterBinding type="application/x-ssp-parameter-set" source="resources/nominal.ssv"/>"#
+            r#"          <ssd:ParameterBinding type="application/x-ssp-parameter-set" source="resources/{}"/>"#,
+            ssv_path(nominal, info)
         )
         .unwrap();
         writeln!(x, "        </ssd:ParameterBindings>").unwrap();

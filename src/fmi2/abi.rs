@@ -281,14 +281,19 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 info.model_identifier
             ));
         }
-        match text(resource_location) {
-            None => return refuse("fmuResourceLocation is a null pointer".into()),
-            Some("") => return refuse("fmuResourceLocation is empty".into()),
-            Some(_) => {}
-        }
+        // Neither model reads resources (the FMUs have no resources/ folder), so the location
+        // may be null or empty, as importers such as fmusim pass for such FMUs; a given one may
+        // be a file:///abs/path or file:/abs/path URI (both mandatory forms of the standard).
+        let resources = text(resource_location).unwrap_or("");
         let sink = HostLogger { logger, environment: env, instance_name: c_text(name) };
         let instance = Instance::new(info, name, Box::new(sink), logging_on != 0);
-        instance.calls(|| format!("fmi2Instantiate: {} instance \"{name}\"", info.model_identifier));
+        instance.calls(|| {
+            format!(
+                "fmi2Instantiate: {} instance \"{name}\" (fmuResourceLocation {}, not used)",
+                info.model_identifier,
+                if resource_location.is_null() { "null".to_string() } else { format!("\"{resources}\"") }
+            )
+        });
         Some(Box::into_raw(Box::new(Component { magic: COMPONENT_MAGIC, instance })) as fmi2Component)
     });
     result.ok().flatten().unwrap_or(std::ptr::null_mut())

@@ -1,15 +1,24 @@
 //! The models this library implements; fmi2Instantiate picks one by GUID.
+//!
+//! Each model is a cargo feature (`eps-plant`, `rack-force-observer`, both by default): the
+//! packaged FMUs are built with one feature each, so an FMU's binary carries its own model's code
+//! and variable names only.
 
+#[cfg(feature = "eps-plant")]
 pub mod eps_plant;
+pub mod friction;
 #[cfg(feature = "panic-probe")]
 pub mod panic_probe;
+#[cfg(feature = "rack-force-observer")]
 pub mod rack_force_observer;
 
 use crate::fmi2::ModelInfo;
 
-/// Every model of the library (the panic probe only in its test-only build).
+/// Every model of this build of the library (the panic probe only in its test-only build).
 pub static ALL: &[&ModelInfo] = &[
+    #[cfg(feature = "eps-plant")]
     &eps_plant::INFO,
+    #[cfg(feature = "rack-force-observer")]
     &rack_force_observer::INFO,
     #[cfg(feature = "panic-probe")]
     &panic_probe::INFO,

@@ -25,28 +25,48 @@ def test_ssd_and_ssv_validate_against_the_ssp_schema():
     assert {c.name: c.kind for c in system.connectors} == {
         "T_ha": "input", "T_em_ref": "input", "F_r": "input", "F_r_est": "output"}
     assert [e.name for e in system.elements] == ["plant", "observer"]
+    models = {"plant": "EpsPlant", "observer": "RackForceObserver"}
     for element in system.elements:
-        assert [b.source for b in element.parameterBindings] == ["resources/nominal.ssv"]
+        assert [b.source for b in element.parameterBindings] == [f"resources/nominal/{models[element.name]}.ssv"]
     pairs = {(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in system.connections}
     for a, b in [("T_sen", "T_sen"), ("phi_ro", "phi_ro"), ("omega_ro", "omega_ro")]:
         assert ("plant", a, "observer", b) in pairs
     assert (None, "T_em_ref", "observer", "T_em") in pairs
     assert ("observer", "F_r_est", None, "F_r_est") in pairs
     for name in ("nominal", "suv_heavy_rack", "worn_gear"):
-        ps = read_ssv(str(SETS / f"{name}.ssv"))  # validates against the SSV schema
+        ps = read_ssv(str(SETS / name / "EpsPlant.ssv"))  # validates against the SSV schema
         values = {p.name: p for p in ps.parameters}
         assert values["J_sw"].unit == "kg.m2" and values["c_sen"].unit == "N.m/rad"
-    nominal = {p.name: p.value for p in read_ssv(str(SETS / "nominal.ssv")).parameters}
+    nominal = {p.name: p.value for p in read_ssv(str(SETS / "nominal" / "RackForceObserver.ssv")).parameters}
     assert float(nominal["m_r"]) == 5.0 and float(nominal["T_s"]) == 1e-3
+
+
+def test_every_binding_holds_only_names_its_component_has():
+    # OMSimulator refuses a bound parameter that the component lacks ("Unknown signal"): each
+    # component's SSV, in the package and beside it, names only that component's parameters,
+    # and together the two files of a set cover every parameter of both FMUs.
+    import zipfile
+    from fmpy import read_model_description
+    with zipfile.ZipFile(SSP) as z:
+        for element in read_ssd(str(SSP)).system.elements:
+            fmu = {"plant": "EpsPlant", "observer": "RackForceObserver"}[element.name]
+            md = read_model_description(str(cosim.fmu_path(fmu)))
+            parameters = {v.name for v in md.modelVariables if v.causality == "parameter"}
+            for set_name in ("nominal", "suv_heavy_rack", "worn_gear"):
+                inside = z.read(f"resources/{set_name}/{fmu}.ssv")
+                beside = (SETS / set_name / f"{fmu}.ssv").read_bytes()
+                assert inside == beside
+                names = {p.name for p in read_ssv(str(SETS / set_name / f"{fmu}.ssv")).parameters}
+                assert names == parameters, (fmu, set_name, names ^ parameters)
 
 
 def prefixed(component_variables: dict, set_name: str) -> ParameterSet:
     """The set as fmpy's simulate_ssp applies it: names prefixed with the component. Booleans as
     1.0 / 0.0, because fmpy 0.3.32 compares the literal with 0.0 (so "false" would set true)."""
-    ps = read_ssv(str(SETS / f"{set_name}.ssv"))
     out = ParameterSet(name=set_name)
     for component, names in component_variables.items():
-        for p in ps.parameters:
+        model = {"plant": "EpsPlant", "observer": "RackForceObserver"}[component]
+        for p in read_ssv(str(SETS / set_name / f"{model}.ssv")).parameters:
             if p.name in names:
                 value = {"true": 1.0, "false": 0.0}.get(p.value, p.value) if p.type == "Boolean" else p.value
                 out.parameters.append(Parameter(name=f"{component}.{p.name}", type=p.type, value=value))

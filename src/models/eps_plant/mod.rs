@@ -10,7 +10,7 @@
 
 pub mod dead_time;
 pub mod dynamics;
-pub mod friction;
+pub use super::friction;
 pub mod params;
 pub mod reduced;
 pub mod variables;

@@ -26,7 +26,7 @@ pub mod variables;
 use nalgebra::Vector3;
 
 use crate::fmi2::{Model, ModelInfo, Values};
-use crate::models::eps_plant::friction::Friction;
+use crate::models::friction::Friction;
 use ldo::{Ldo, OneMass, Sensors, Weights};
 use motor::MotorPath;
 use two_mass::TwoMass;

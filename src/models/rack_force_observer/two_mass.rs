@@ -36,7 +36,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::models::eps_plant::friction::Friction;
+use crate::models::friction::Friction;
 use crate::numerics::dare::{filter_gain, solve_filter_dare};
 
 pub const N: usize = 6;

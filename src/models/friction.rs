@@ -1,4 +1,5 @@
-//! Friction of one body: Coulomb, static (Stribeck) and viscous parts (eq. 4 and 5).
+//! Friction of one body: Coulomb, static (Stribeck) and viscous parts (eq. 4 and 5); the law of
+//! the plant's bodies and of the observers' friction compensation.
 
 /// T_f(w) = (T_c + (T_s - T_c) exp(-|w| / w_s)) tanh(2 w / w_96) + b w.
 #[derive(Clone, Copy, Debug, PartialEq)]
