@@ -66,9 +66,13 @@ fn each_packaged_binary_holds_its_own_model_only_and_is_stripped() {
             assert!(!contains(name), "{id}'s binary contains {name}");
         }
         assert!(contains(if id == "EpsPlant" { "x_r_start" } else { "F_r_est" }), "{id} lacks its own names");
-        let sections = std::process::Command::new("readelf").arg("-S").arg(packaged_library(id)).output().expect("readelf");
+        let sections =
+            std::process::Command::new("readelf").arg("-S").arg(packaged_library(id)).output().expect("readelf");
         let sections = String::from_utf8_lossy(&sections.stdout);
-        assert!(sections.contains(".dynsym") && !sections.contains(".debug_") && !sections.contains(".symtab"), "{id}: {sections}");
+        assert!(
+            sections.contains(".dynsym") && !sections.contains(".debug_") && !sections.contains(".symtab"),
+            "{id}: {sections}"
+        );
         assert!(bytes.len() < 2_000_000, "{id}: {} bytes", bytes.len());
     }
 }

@@ -120,6 +120,27 @@ mod tests {
     }
 
     #[test]
+    fn the_observers_riccati_solutions_hold_the_equation_to_machine_precision() {
+        // The paper observer's discretised 1-mass model at the default, a wide and a very small
+        // set of weights: the doubling runs to a relative change of 1e-15, so the residual sits at
+        // rounding (measured at most 1.5e-16 of |P|). With the convergence test loosened to 1e-4
+        // the small weights stop one doubling early: 1.2e-14 of |P|, which the bound catches.
+        use crate::models::rack_force_observer::ldo::{discretise, OneMass};
+        use nalgebra::{Matrix2x3, Matrix3};
+        let (ad, _) = discretise(&OneMass { inertia: 2.6766e-4, damping: 1.1246e-4, i_apa: 2468.4 }, 1e-3);
+        let c = Matrix2x3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+        for (q, r) in
+            [((1e-6, 1e-3, 1.0), (5e-5, 0.05)), ((1e-5, 0.02, 20.0), (2e-4, 0.3)), ((1e-9, 1e-7, 1e-4), (5e-5, 0.05))]
+        {
+            let qm = Matrix3::from_diagonal(&nalgebra::Vector3::new(q.0 * q.0, q.1 * q.1, q.2 * q.2));
+            let rm = Matrix2::new(r.0 * r.0, 0.0, 0.0, r.1 * r.1);
+            let p = solve_filter_dare(&ad, &c, &qm, &rm).unwrap();
+            let residual = filter_dare_residual(&ad, &c, &qm, &rm, &p);
+            assert!(residual <= 1e-15 * p.norm(), "residual {residual:e} of |P| {:e}", p.norm());
+        }
+    }
+
+    #[test]
     fn undetectable_unstable_pair_is_refused() {
         // The second state grows and is not measured: no stabilising solution.
         let a = Matrix2::new(0.5, 0.0, 0.0, 1.5);

@@ -181,6 +181,39 @@ mod tests {
         assert!(fine < coarse / 50.0, "tighter tolerance did not help: {coarse} -> {fine}");
     }
 
+    /// y' = lambda y for both components, lambda very negative.
+    struct Decay(f64);
+
+    impl StiffOde<2> for Decay {
+        type Linear = Dense<2>;
+        fn rhs(&self, y: &Vector2<f64>) -> Vector2<f64> {
+            y * self.0
+        }
+        fn linearize(&self, y: &Vector2<f64>, gh: f64) -> (Vector2<f64>, Option<Dense<2>>) {
+            (self.rhs(y), Dense::new(&(Matrix2::identity() * self.0), gh))
+        }
+    }
+
+    #[test]
+    fn one_step_on_a_very_stiff_decay_is_l_stable() {
+        // L-stability: the stability function R(z) = y1 / y0 vanishes as z = h lambda -> -inf.
+        // For ROS2 R(z) = (1 + (1 - 2g) z + (g^2 - 2g + 1/2) z^2) / (1 - g z)^2, and the z^2 term
+        // vanishes only at g = 1 + 1/sqrt(2): then |R(-1e6)| = 8.3e-7. A gamma 1 % off leaves
+        // R(-inf) = (g^2 - 2g + 1/2) / g^2 = 8e-3.
+        let ode = Decay(-1e9);
+        let mut y = Vector2::new(1.0, -2.0);
+        let mut h = 1e-3;
+        let tol = Tolerances { rtol: 1e12, atol: Vector2::new(1e12, 1e12), h_max: 1e-3, max_steps: 1 };
+        let stats = integrate(&ode, &mut y, 1e-3, &mut h, &tol, |_, _, _| {}).unwrap();
+        assert_eq!(stats, Stats { accepted: 1, rejected: 0 });
+        let g = GAMMA;
+        let z = -1e6;
+        let r = (1.0 + (1.0 - 2.0 * g) * z + (g * g - 2.0 * g + 0.5) * z * z) / ((1.0 - g * z) * (1.0 - g * z));
+        assert!((y[0] - r).abs() < 1e-12 && (y[1] + 2.0 * r).abs() < 1e-12, "{y:?} vs R = {r}");
+        assert!(y[0].abs() < 1e-6, "|R(-1e6)| = {}", y[0].abs());
+        assert!((g - (1.0 + std::f64::consts::FRAC_1_SQRT_2)).abs() < 1e-15);
+    }
+
     #[test]
     fn stiff_decay_is_damped_in_few_steps() {
         // An overdamped mode with time constant 1e-7 s: an explicit method needs 1e7 steps.

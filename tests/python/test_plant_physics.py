@@ -215,3 +215,59 @@ def test_reduced_models_agree_at_low_frequency_and_depart_near_the_modes_they_ne
     assert ratio[11.0][1] < 0.5 and all(abs(ratio[11.0][o] - 1) < 0.25 for o in (3, 2)), ratio[11.0]
     assert ratio[97.0][3] < 0.2, ratio[97.0]
     assert abs(np.log(ratio[766.0][2])) > 3 * abs(np.log(ratio[766.0][3])), ratio[766.0]
+
+
+FRICTION_LAWS = {  # body: (Coulomb, static, Stribeck speed, speed at 96 %, viscous) names, ratio to the rack
+    "column": (("T_c_sw", "T_s_sw", "omega_s_sw", "omega_96_sw", "b_sw"), 125.66),
+    "rack": (("F_c_r", "F_s_r", "v_s_r", "v_96_r", "b_r"), 1.0),
+    "nut": (("T_c_ba", "T_s_ba", "omega_s_ba", "omega_96_ba", "b_ba"), 897.6),
+    "rotor": (("T_c_ro", "T_s_ro", "omega_s_ro", "omega_96_ro", "b_ro"), 2.75 * 897.6),
+}
+
+
+def friction_law(w, coulomb, static, stribeck, speed_96, viscous):
+    """Eq. 4 / 5, written here from the paper."""
+    return (coulomb + (static - coulomb) * np.exp(-np.abs(w) / stribeck)) * np.tanh(2.0 * w / speed_96) + viscous * w
+
+
+@pytest.mark.parametrize("body", list(FRICTION_LAWS))
+def test_each_bodys_friction_law_is_eq_4_5_with_its_parameters(body):
+    # Rigid chain (model_order 1), every friction off but one body's, with its viscous part
+    # raised so that it matters at the speeds reached; no end stop, constant rack mass. A slow
+    # motor-torque sine moves the chain through sticking, Stribeck, Coulomb and viscous speeds.
+    # Then W_diss grows by that body's friction power only: per 0.2 ms step, dW/h must equal
+    # F_b(w) w at the step's mean body speed w from eq. 4-5 and the body's own parameters.
+    # Measured: within 5e-4 of each step's power away from the reversals (4 speeds at 96 %: the
+    # mean-speed rule's error, which falls with h^2);
+    # wiring the static level to the Coulomb level, or dropping the viscous term, is off by
+    # 10-60 % at some samples.
+    names, ratio = FRICTION_LAWS[body]
+    start = {n: 0.0 for law, _ in FRICTION_LAWS.values() for n in (law[0], law[1], law[4])}
+    plant = cosim.plant({"model_order": 1, "x_r_max": 100.0, "i_li2": 0.0, "rel_tol": 1e-9})
+    defaults = dict(zip(names, plant.get(*names)))
+    plant.free()
+    law = dict(defaults)
+    law[names[4]] = defaults[names[4]] * 20.0
+    p = cosim.plant(dict(start, model_order=1, x_r_max=100.0, i_li2=0.0, rel_tol=1e-9, **law))
+    h, n = 2e-4, 20000
+    speed, work = np.zeros(n + 1), np.zeros(n + 1)
+    speed[0], work[0] = p.get("v_r")[0], p.get("W_diss")[0]
+    for k in range(n):
+        p.set_reals(["T_em_ref"], [3.0 * np.sin(2 * np.pi * 0.5 * k * h)])
+        p.step(h)
+        speed[k + 1], work[k + 1] = p.get("v_r", "W_diss")
+    p.free()
+    w = ratio * 0.5 * (speed[1:] + speed[:-1])  # the body's mean speed over each step
+    power = np.diff(work) / h
+    expected = friction_law(w, *(law[k] for k in names)) * w
+    moving = np.abs(w) > 4 * law[names[3]]
+    scale = np.max(np.abs(expected))
+    assert moving.sum() > 0.5 * n and scale > 0.0
+    err = np.max(np.abs(power[moving] - expected[moving]) / np.maximum(np.abs(expected[moving]), 1e-4 * scale))
+    print(f"{body}: worst relative deviation {err:.2e} (largest friction power {scale:.1f} W)")
+    assert err < 1e-3
+    # The regimes were visited: the Stribeck range (w near the Stribeck speed) and the
+    # viscous range (the viscous part above a fifth of the Coulomb level).
+    stribeck = moving & (np.abs(w) < 3 * law[names[2]])
+    assert stribeck.sum() >= 10
+    assert np.max(np.abs(w)) * law[names[4]] > 0.2 * law[names[0]]
