@@ -8,8 +8,13 @@ use std::fmt::Write;
 use crate::fmi2::logger::LAYER_CATEGORIES;
 use crate::fmi2::{Causality, ModelInfo, VarType, Variability, Variable};
 
+/// Exponents of the SI base units (kg, m, s, rad) of a unit.
+pub type BaseUnits = &'static [(&'static str, i32)];
+/// A display unit: name and factor.
+pub type DisplayUnit = Option<(&'static str, f64)>;
+
 /// SI base-unit exponents (kg, m, s, rad) and the display unit of each unit the models use.
-pub fn unit_definition(unit: &str) -> (&'static [(&'static str, i32)], Option<(&'static str, f64)>) {
+pub fn unit_definition(unit: &str) -> (BaseUnits, DisplayUnit) {
     const DEG: f64 = 180.0 / std::f64::consts::PI;
     match unit {
         "N.m" | "J" => (&[("kg", 1), ("m", 2), ("s", -2)], None),

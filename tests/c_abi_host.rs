@@ -105,7 +105,8 @@ fn misuse_is_refused_with_a_message_and_changes_nothing() {
     assert_eq!(i.exit_init(), ERROR);
     i.initialize();
     let before = i.get_real(&[vr(P::x_r), vr(P::T_ha)]).1;
-    let checks: Vec<(Box<dyn Fn() -> Status>, &str)> = vec![
+    type Check<'a> = (Box<dyn Fn() -> Status + 'a>, &'static str);
+    let checks: Vec<Check> = vec![
         (Box::new(|| i.set_real(&[vr(P::x_r)], &[1.0])), "x_r (value reference 6) is an output"),
         (Box::new(|| i.set_real(&[vr(P::J_sw)], &[1.0])), "fixed parameter"),
         (Box::new(|| i.set_real(&[9999], &[1.0])), "unknown value reference 9999"),
@@ -378,7 +379,7 @@ fn sixteen_parallel_instances_of_each_fmu_match_sequential_runs() {
     let fmu = Fmu::load("EpsPlant");
     let observer = Fmu::load("RackForceObserver");
     let run = |k: usize| -> Vec<u64> {
-        if k % 2 == 0 {
+        if k.is_multiple_of(2) {
             let i = fmu.instantiate(EPS_PLANT_GUID);
             i.initialize();
             drive(&i, 0, 300, 1e-3)

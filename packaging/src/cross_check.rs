@@ -34,11 +34,14 @@ fn plant_inputs(t: f64) -> Vec<(&'static str, f64)> {
     ]
 }
 
-/// Runs `info` with `inputs(k, t)` over the experiment; returns input and output tables.
+/// Column names and rows of a table.
+type Table = (Vec<String>, Vec<Vec<f64>>);
+
+/// Runs `info` with `inputs(k, t)` over the experiment; returns the input and the output table.
 fn simulate(
     info: &'static ModelInfo,
     inputs: &dyn Fn(usize, f64) -> Vec<(&'static str, f64)>,
-) -> Result<(Vec<String>, Vec<Vec<f64>>, Vec<String>, Vec<Vec<f64>>), String> {
+) -> Result<(Table, Table), String> {
     let vr =
         |name: &str| info.variables.iter().position(|v| v.name == name).map(|i| i as u32).ok_or(format!("no {name}"));
     let outputs: Vec<(u32, &str)> = info
@@ -80,7 +83,7 @@ fn simulate(
         t += STEP;
         record(&inst, t, &mut outs);
     }
-    Ok((input_names, ins, outputs.iter().map(|(_, n)| n.to_string()).collect(), outs))
+    Ok(((input_names, ins), (outputs.iter().map(|(_, n)| n.to_string()).collect(), outs)))
 }
 
 fn csv(names: &[String], rows: &[Vec<f64>]) -> String {
@@ -127,7 +130,7 @@ fn write_model(
 pub fn write(root: &Path, fmus: &[(&'static ModelInfo, PathBuf); 2]) -> Result<Vec<PathBuf>, String> {
     let base = root.join("fmus/2.0/cs/linux64/eps-fmu").join(env!("CARGO_PKG_VERSION"));
     let (plant, observer) = (&fmus[0], &fmus[1]);
-    let (pin, pins, pout, pouts) = simulate(plant.0, &|_, t| plant_inputs(t))?;
+    let ((pin, pins), (pout, pouts)) = simulate(plant.0, &|_, t| plant_inputs(t))?;
     // The observer sees the plant's run: commanded torque, torque sensor, rotor angle and speed.
     let column = |name: &str| pout.iter().position(|n| n == name).unwrap() + 1;
     let (c_sen, c_phi, c_omega) = (column("T_sen"), column("phi_ro"), column("omega_ro"));
@@ -136,7 +139,7 @@ pub fn write(root: &Path, fmus: &[(&'static ModelInfo, PathBuf); 2]) -> Result<V
         let t_em = plant_inputs(t)[1].1;
         vec![("T_em", t_em), ("T_sen", row[c_sen]), ("phi_ro", row[c_phi]), ("omega_ro", row[c_omega])]
     };
-    let (oin, oins, oout, oouts) = simulate(observer.0, &observer_inputs)?;
+    let ((oin, oins), (oout, oouts)) = simulate(observer.0, &observer_inputs)?;
     let plant_dir = base.join(plant.0.model_identifier);
     let observer_dir = base.join(observer.0.model_identifier);
     write_model(&plant_dir, plant.0, &plant.1, (&pin, &pins), (&pout, &pouts),

@@ -60,6 +60,9 @@ impl<const S: usize> Lu<S> {
     }
 
     /// Solves A x = b.
+    // The triangular solves read row i of the factors and x by the same index j; an iterator
+    // over one of them would hide the textbook form.
+    #[allow(clippy::needless_range_loop)]
     pub fn solve(&self, b: &SVector<f64, S>) -> SVector<f64, S> {
         let mut x = [0.0; S];
         for i in 0..S {

@@ -1,5 +1,8 @@
 //! The plant's parameters, read from the variable values and checked once at initialisation.
 
+// NaN-aware checks: `!(x > 0.0)` also refuses NaN, which `x <= 0.0` would let through.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use super::friction::Friction;
 use super::variables::V;
 use crate::fmi2::Values;

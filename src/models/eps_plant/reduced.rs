@@ -13,6 +13,9 @@
 //! rho_b f_b with M_k = sum rho_b^2 m_b, the exact reduction of eq. 2 (the forces of a rigid
 //! link cancel). State y = [q, q', T_em] of dimension S = 2 N + 1; eq. 2e closes it.
 
+// NaN-aware checks: `!(x > 0.0)` also refuses NaN, which `x <= 0.0` would let through.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use std::cell::Cell;
 
 use nalgebra::{SMatrix, SVector, Vector4};
@@ -373,9 +376,9 @@ mod tests {
         let ode = ChainOde { p: &p, lump: &lump, u, quadrature: Cell::default() };
         let mut y = SVector::<f64, S>::zeros();
         let to_rack = p.rigid_ratios();
-        for b in 0..4 {
+        for (b, rack_ratio) in to_rack.iter().enumerate() {
             let k = lump.group[b];
-            let q = to_rack[b] / lump.ratio[b];
+            let q = rack_ratio / lump.ratio[b];
             y[k] = 0.0123 * q * (1.0 + 1e-4 * b as f64);
             y[N + k] = 0.0371 * q * (1.0 - 2e-4 * b as f64);
         }

@@ -18,6 +18,9 @@
 //! * [`variables`]: the variable table; [`ldo`]: discretisation, gain, update;
 //!   [`motor`]: the torque path.
 
+// NaN-aware checks: `!(x > 0.0)` also refuses NaN, which `x <= 0.0` would let through.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod ldo;
 pub mod motor;
 pub mod two_mass;
@@ -439,7 +442,7 @@ impl Model for RackForceObserver {
         let (motor_words, two_words) = motor_words.split_at(split);
         let motor = d.motor.load(motor_words)?;
         let two = two_mass::Estimate::load(two_words)?;
-        if !(next.fract() == 0.0 && *next >= 0.0) || ![x0, x1, x2, t_f, t0].iter().all(|x| x.is_finite()) {
+        if !(next.fract() == 0.0 && *next >= 0.0 && [x0, x1, x2, t_f, t0].iter().all(|x| x.is_finite())) {
             return Err("observer state: invalid values".into());
         }
         self.est = Estimate {
