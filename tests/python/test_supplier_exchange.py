@@ -99,14 +99,64 @@ def test_simulate_ssp_matches_the_validation_master():
     assert np.max(np.abs(est_ssp - est_master)) < 1e-9 * span, np.max(np.abs(est_ssp - est_master))
 
 
-def test_parameter_sets_change_the_plant_as_documented():
+def plant_on(set_name):
     variables = {"plant": set(cosim.plant().variables)}
-    for name, check in [("suv_heavy_rack", ("m_r", 7.0)), ("worn_gear", ("F_c_r", 400.0))]:
-        ps = prefixed(variables, name)
-        start = {p.name.split(".", 1)[1]: float(p.value) for p in ps.parameters if p.type == "Real"}
-        plant = cosim.plant(start)
-        assert plant.get(check[0])[0] == check[1]
-        plant.free()
+    ps = prefixed(variables, set_name)
+    return {p.name.split(".", 1)[1]: float(p.value) for p in ps.parameters if p.type == "Real"}
+
+
+def breakaway_torque(start):
+    """Motor torque at which the rack starts to slide (|v_r| > 1 mm/s) under a slow ramp."""
+    p = cosim.plant(start)
+    try:
+        h = 1e-3
+        for k in range(4000):
+            torque = 0.5 * k * h
+            p.set_reals(["T_em_ref"], [torque])
+            p.step(h)
+            if abs(p.get("v_r")[0]) > 1e-3:
+                return torque
+        raise AssertionError("the rack never broke away")
+    finally:
+        p.free()
+
+
+def ball_screw_mode(start):
+    """Frequency (Hz) of the ringing of the ball screw's and belt's deflection (the rotor angle
+    referred to the rack, less the rack position) after a motor torque step: the ball-screw mode
+    (97 Hz nominal)."""
+    p = cosim.plant(dict(start, rel_tol=1e-8))
+    try:
+        i_apa = start["i_be"] * start["i_sc"]
+        h, n = 1e-4, 4000
+        w = np.zeros(n)
+        for k in range(n):
+            p.set_reals(["T_em_ref"], [2.0])
+            p.step(h)
+            phi, x_r = p.get("phi_ro", "x_r")
+            w[k] = phi / i_apa - x_r
+    finally:
+        p.free()
+    x = w[100:] - np.mean(w[100:])
+    f = np.fft.rfftfreq(len(x), h)
+    spectrum = np.abs(np.fft.rfft(x * np.hanning(len(x))))
+    band = (f > 40) & (f < 200)
+    return f[band][np.argmax(spectrum[band])]
+
+
+def test_parameter_sets_behave_as_documented():
+    # Checked by what each set claims, through the plant FMU: the worn gear's doubled friction
+    # raises the motor torque at which the rack breaks away (about twice), and the SUV's heavier
+    # rack and wheels lower the ball-screw mode (the rack side's mass grows by 40 %).
+    nominal, worn, suv = plant_on("nominal"), plant_on("worn_gear"), plant_on("suv_heavy_rack")
+    b_nominal, b_worn = breakaway_torque(nominal), breakaway_torque(worn)
+    assert 1.6 * b_nominal < b_worn < 2.4 * b_nominal, (b_nominal, b_worn)
+    f_nominal, f_suv = ball_screw_mode(nominal), ball_screw_mode(suv)
+    print(f"breakaway {b_nominal:.3f} / {b_worn:.3f} N m; ball-screw mode {f_nominal:.1f} / {f_suv:.1f} Hz")
+    # 97 Hz for the undamped linear chain; damping and the rack's friction during the step move
+    # the ringing down (measured 82 Hz nominal, 67 Hz for the SUV set).
+    assert 70.0 < f_nominal < 105.0, f_nominal
+    assert f_suv < f_nominal - 5.0, (f_nominal, f_suv)
 
 
 def read_table(path: Path):
