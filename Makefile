@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all setup system-deps fmus demo test test-rust test-python bench error-budget model-descriptions panic-probe memcheck clean
+.PHONY: all setup system-deps fmus demo test test-rust test-python bench error-budget model-descriptions panic-probe memcheck mutants clean
 
 all: demo
 
@@ -51,6 +51,17 @@ bench: fmus
 # Why the bench torque sweep misses 3 %: the observer's error budget (printed, results/error_budget.md).
 error-budget: fmus
 	$(PY) validation/error_budget.py
+
+# Mutation testing of the models and numerics against the fast Rust unit tests (the integration
+# tests load the packaged FMUs, which cargo-mutants does not rebuild), time-boxed: MUTANTS_MINUTES
+# (default 30) on this 2-core machine, in cargo-mutants' shuffled order so that a time-boxed run is a
+# random sample; prints the score and the missed mutants.
+MUTANTS_MINUTES ?= 30
+mutants: setup
+	command -v cargo-mutants >/dev/null 2>&1 || $(CARGO) install --locked cargo-mutants
+	-timeout $$(( $(MUTANTS_MINUTES) * 60 )) $(CARGO) mutants -f 'src/models/**/*.rs' -f 'src/numerics/*.rs' \
+		--timeout 120 -- --lib
+	$(PY) tools/mutants-score.py mutants.out
 
 # Rewrites modelDescription/*.xml from the variable tables (packaging checks they agree).
 model-descriptions: setup
