@@ -37,6 +37,18 @@ pub fn tanh(x: f64) -> f64 {
 }
 
 impl Friction {
+    /// The law read from a model's values by the value references of its Coulomb level, static
+    /// level, Stribeck speed, speed at 96 % and viscous coefficient (one body's parameters).
+    pub fn from_values<R: Into<usize> + Copy>(values: &crate::fmi2::Values, [c, s, vs, v96, b]: [R; 5]) -> Friction {
+        Friction {
+            coulomb: values.get(c),
+            stiction: values.get(s),
+            stribeck_speed: values.get(vs),
+            speed_96: values.get(v96),
+            viscous: values.get(b),
+        }
+    }
+
     /// Friction torque or force at speed `w` and its derivative d/dw (eq. 4, 5).
     #[inline]
     pub fn eval(&self, w: f64) -> (f64, f64) {

@@ -164,13 +164,7 @@ impl Params {
                 v.get(V::i_li2)
             ));
         }
-        let friction = |c, s, vs, v96, b| Friction {
-            coulomb: v.get(c),
-            stiction: v.get(s),
-            stribeck_speed: v.get(vs),
-            speed_96: v.get(v96),
-            viscous: v.get(b),
-        };
+        let friction = |c, s, vs, v96, b| Friction::from_values(v, [c, s, vs, v96, b]);
         let (i_pi, i_sc, i_be) = (v.get(V::i_pi), v.get(V::i_sc), v.get(V::i_be));
         let params = Params {
             model_order: order as usize,

@@ -236,13 +236,7 @@ fn extended_design(v: &Values, i_apa: f64, ts: f64) -> Result<TwoMass, String> {
             ));
         }
     }
-    let friction = |c, s, vs, v96, b| Friction {
-        coulomb: v.get(c),
-        stiction: v.get(s),
-        stribeck_speed: v.get(vs),
-        speed_96: v.get(v96),
-        viscous: v.get(b),
-    };
+    let friction = |c, s, vs, v96, b| Friction::from_values(v, [c, s, vs, v96, b]);
     let (i_sc, i_be) = (v.get(V::i_sc), v.get(V::i_be));
     // Ball screw and belt in series, at the rack; dampers weighted by each spring's compliance share.
     let c_belt = v.get(V::c_be) * i_sc * i_sc;
