@@ -37,11 +37,23 @@ def write_csv(path: Path, rec: dict, names: list[str]):
     np.savetxt(path, data, delimiter=",", header=",".join(["time", *names]), comments="", fmt="%.10g")
 
 
-def plot_time(path: Path, title: str, rec: dict, fig: dict):
+def figure(rows, cols, **kw):
+    """A matplotlib figure for a file (no display)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    f, ax = plt.subplots(4, 1, figsize=(11, 10), sharex=True)
+    return plt.subplots(rows, cols, **kw)
+
+
+def save(f, path: Path):
+    import matplotlib.pyplot as plt
+    f.tight_layout()
+    f.savefig(path, dpi=90)
+    plt.close(f)
+
+
+def plot_time(path: Path, title: str, rec: dict, fig: dict):
+    f, ax = figure(4, 1, figsize=(11, 10), sharex=True)
     t = rec["time"]
     ax[0].plot(t, rec["F_r"] / 1e3, label="F_r (plant)")
     ax[0].plot(t, rec["F_r_est"] / 1e3, "--", label="F_r_est (observer)")
@@ -69,9 +81,7 @@ def plot_time(path: Path, title: str, rec: dict, fig: dict):
     ax[3].legend(loc="upper right")
     for a in ax:
         a.grid(alpha=0.3)
-    f.tight_layout()
-    f.savefig(path, dpi=90)
-    plt.close(f)
+    save(f, path)
 
 
 def frequency_response(rec, name, skip=1.0, lo=0.3, hi=15.0, n=80):
@@ -90,10 +100,7 @@ def frequency_response(rec, name, skip=1.0, lo=0.3, hi=15.0, n=80):
 
 
 def plot_bode(path: Path, responses: dict):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    f, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+    f, ax = figure(2, 1, figsize=(9, 7), sharex=True)
     for order, (fr, mag_x, mag_est) in responses.items():
         ax[0].semilogy(fr, mag_x * 1e6, label=f"{order}-mass")
         ax[1].plot(fr, mag_est, label=f"{order}-mass")
@@ -104,17 +111,12 @@ def plot_bode(path: Path, responses: dict):
     for a in ax:
         a.grid(alpha=0.3, which="both")
         a.legend()
-    f.tight_layout()
-    f.savefig(path, dpi=90)
-    plt.close(f)
+    save(f, path)
 
 
 def plot_loops(path: Path, loops: list):
     """Bode plot of the assist loop gain at each car scenario's first operating point."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    f, ax = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    f, ax = figure(2, 1, figsize=(10, 7), sharex=True)
     for label, freqs, loop in loops:
         ax[0].semilogx(freqs, 20 * np.log10(np.abs(loop)), label=label, lw=1)
         ax[1].semilogx(freqs, np.degrees(np.unwrap(np.angle(loop))), lw=1)
@@ -127,9 +129,7 @@ def plot_loops(path: Path, loops: list):
     ax[0].legend(fontsize=7, ncol=2)
     for a in ax:
         a.grid(alpha=0.3, which="both")
-    f.tight_layout()
-    f.savefig(path, dpi=90)
-    plt.close(f)
+    save(f, path)
 
 
 def parameter_set(name: str, model_variables: set, model: str = "EpsPlant") -> dict:
@@ -194,10 +194,7 @@ def run_estimate(task):
 
 
 def plot_estimate_response(path: Path, responses: dict):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    f, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+    f, ax = figure(2, 1, figsize=(9, 7), sharex=True)
     for label, (freqs, ratio) in responses.items():
         ax[0].semilogx(freqs, 20 * np.log10(np.abs(ratio)), label=label)
         ax[1].semilogx(freqs, np.degrees(np.unwrap(np.angle(ratio))), label=label)
@@ -210,9 +207,7 @@ def plot_estimate_response(path: Path, responses: dict):
     for a in ax:
         a.grid(alpha=0.3, which="both")
         a.legend()
-    f.tight_layout()
-    f.savefig(path, dpi=90)
-    plt.close(f)
+    save(f, path)
 
 
 def estimate_table(estimates: dict):
