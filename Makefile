@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all setup system-deps fmus demo test test-rust test-python bench error-budget model-descriptions panic-probe memcheck mutants clean
+.PHONY: all setup system-deps fmus platform-hosts demo test test-rust test-python bench error-budget model-descriptions panic-probe memcheck mutants clean
 
 all: demo
 
@@ -22,6 +22,11 @@ setup: system-deps $(VENV)/.installed
 fmus: setup
 	$(CARGO) run --release --quiet -p packaging
 
+# The replay host (examples/replay_host.rs) for each platform the FMUs carry, which the platform
+# tests run natively, under Wine and under qemu-aarch64.
+platform-hosts: fmus
+	$(CARGO) run --release --quiet -p packaging -- --platform-hosts
+
 # The coupled validation: every scenario, its table and plots under results/.
 demo: fmus
 	$(PY) validation/run.py all --write-readme
@@ -35,7 +40,7 @@ panic-probe: setup
 test-rust: setup panic-probe
 	$(CARGO) test --workspace
 
-test-python: fmus
+test-python: fmus platform-hosts
 	$(PY) -m pytest tests/python -q
 
 # valgrind memcheck over a coupled run and 1,000 instantiate/free cycles of each packaged FMU.

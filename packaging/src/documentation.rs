@@ -31,7 +31,8 @@ fn bounds(v: &Variable) -> String {
     }
 }
 
-pub fn page(info: &ModelInfo) -> String {
+/// The page of `info`'s FMU, which carries binaries for `platforms` (folders under `binaries/`).
+pub fn page(info: &ModelInfo, platforms: &[&str]) -> String {
     let mut rows = String::new();
     for (vr, v) in info.variables.iter().enumerate() {
         let start = if v.is_calculated() { "computed".to_string() } else { start_text(v) };
@@ -54,7 +55,7 @@ table{{border-collapse:collapse;font-size:90%}}td,th{{border:1px solid #bbb;padd
 code,pre{{background:#f4f4f4}}</style></head><body>
 <h1>{name}</h1>
 <p>{description}</p>
-<p>FMI 2.0 Co-Simulation, linux64. GUID <code>{guid}</code>. Default experiment: {start} s to {stop} s,
+<p>FMI 2.0 Co-Simulation; binaries for {platforms}. GUID <code>{guid}</code>. Default experiment: {start} s to {stop} s,
 communication step {step} s.</p>
 {prose}
 <h2>Variables</h2>
@@ -71,5 +72,6 @@ Parameters are fixed: they can be set before <code>fmi2ExitInitializationMode</c
         stop = info.default_experiment.1,
         step = info.default_experiment.3,
         prose = prose(info.model_identifier),
+        platforms = platforms.join(", "),
     )
 }

@@ -2,9 +2,10 @@
 //!
 //! * checks that `modelDescription/<Model>.xml` equals what the variable table generates
 //!   (`--write-model-descriptions` rewrites them instead);
-//! * builds the library once per model in release mode (a cargo feature per model) and strips it;
-//! * writes `target/fmu/<Model>.fmu` with modelDescription.xml, binaries/linux64/<Model>.so and
-//!   documentation/index.html;
+//! * builds the library once per model and platform in release mode (a cargo feature per model;
+//!   linux64, win64 and aarch64-linux, see `platforms`) and strips it;
+//! * writes `target/fmu/<Model>.fmu` with modelDescription.xml, binaries/<platform>/<Model>.<ext>
+//!   and documentation/index.html;
 //! * writes `target/fmu/EpsRackForceEstimation.ssp` and `target/fmu/parameter-sets/*.ssv`;
 //! * writes the cross-check references under `target/cross-check/`.
 
@@ -18,7 +19,10 @@ use eps_fmu::model_description::model_description_xml;
 
 mod cross_check;
 mod documentation;
+mod platforms;
 mod ssp;
+
+use platforms::{Platform, PLATFORMS};
 
 /// The FMUs this project ships (the library may hold test-only models besides).
 pub fn shipped() -> [&'static ModelInfo; 2] {
@@ -27,6 +31,12 @@ pub fn shipped() -> [&'static ModelInfo; 2] {
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()
+}
+
+/// Where `fmu/` and `cross-check/` go: `EPS_FMU_OUT` if set (a test packages into a scratch
+/// folder with it), else the target folder.
+fn out_dir() -> PathBuf {
+    std::env::var_os("EPS_FMU_OUT").map(PathBuf::from).unwrap_or_else(target_dir)
 }
 
 fn target_dir() -> PathBuf {
@@ -43,31 +53,34 @@ fn feature(info: &ModelInfo) -> &'static str {
 }
 
 /// Builds the shared library with `info`'s model alone (its cargo feature, no default
-/// features), so the FMU carries neither the other model's code nor its variable names, and
-/// strips it (`strip --strip-unneeded` keeps the dynamic symbol table, the fmi2* exports).
-/// Returns the stripped copy, `target/fmu/lib/<Model>.so`.
-fn build_library(info: &ModelInfo) -> Result<PathBuf, String> {
+/// features) for `platform`, so the FMU carries neither the other model's code nor its variable
+/// names, and strips it (`--strip-unneeded` keeps the exports: the dynamic symbol table of an ELF
+/// library, the export table of a DLL). Returns the stripped copy,
+/// `target/fmu/lib/<folder>/<Model>.<ext>`.
+fn build_library(info: &ModelInfo, platform: &Platform) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let status = Command::new(cargo)
-        .args(["build", "--release", "--lib", "-p", "eps-fmu", "--no-default-features", "--features", feature(info)])
-        .current_dir(root())
-        .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    if !status.success() {
-        return Err(format!("cargo build of the {} library failed", info.model_identifier));
+    let mut command = Command::new(cargo);
+    command.args(["build", "--release", "--lib", "-p", "eps-fmu", "--no-default-features", "--features", feature(info)]);
+    if let Some(triple) = platform.triple {
+        command.args(["--target", triple]);
     }
-    let built = target_dir().join("release").join("libeps_fmu.so");
-    let dir = target_dir().join("fmu").join("lib");
+    command.envs(platform.cargo_env(&root()));
+    let status = command.current_dir(root()).status().map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !status.success() {
+        return Err(format!("cargo build of the {} library for {} failed", info.model_identifier, platform.folder));
+    }
+    let built = platform.built_path(&target_dir());
+    let dir = out_dir().join("fmu").join("lib").join(platform.folder);
     fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-    let lib = dir.join(format!("{}.so", info.model_identifier));
+    let lib = dir.join(format!("{}.{}", info.model_identifier, platform.extension));
     fs::copy(&built, &lib).map_err(|e| format!("{}: {e}", built.display()))?;
-    let status = Command::new("strip")
+    let status = Command::new(platform.strip)
         .arg("--strip-unneeded")
         .arg(&lib)
         .status()
-        .map_err(|e| format!("cannot run strip (binutils): {e}"))?;
+        .map_err(|e| format!("cannot run {} (binutils): {e}", platform.strip))?;
     if !status.success() {
-        return Err(format!("strip {} failed", lib.display()));
+        return Err(format!("{} {} failed", platform.strip, lib.display()));
     }
     Ok(lib)
 }
@@ -90,16 +103,18 @@ fn check_model_description(info: &ModelInfo, write: bool) -> Result<String, Stri
     Ok(xml)
 }
 
-fn write_fmu(info: &ModelInfo, xml: &str, library: &Path) -> Result<PathBuf, String> {
-    let dir = target_dir().join("fmu");
+/// Writes the FMU with one binary per built platform: `(folder, library)`.
+fn write_fmu(info: &ModelInfo, xml: &str, libraries: &[(&Platform, PathBuf)]) -> Result<PathBuf, String> {
+    let dir = out_dir().join("fmu");
     fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let path = dir.join(format!("{}.fmu", info.model_identifier));
-    let binary = fs::read(library).map_err(|e| e.to_string())?;
-    let entries = [
-        ("modelDescription.xml".to_string(), xml.as_bytes().to_vec()),
-        (format!("binaries/linux64/{}.so", info.model_identifier), binary),
-        ("documentation/index.html".to_string(), documentation::page(info).into_bytes()),
-    ];
+    let mut entries = vec![("modelDescription.xml".to_string(), xml.as_bytes().to_vec())];
+    for (platform, library) in libraries {
+        let binary = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
+        entries.push((format!("binaries/{}/{}.{}", platform.folder, info.model_identifier, platform.extension), binary));
+    }
+    let folders: Vec<&str> = libraries.iter().map(|(p, _)| p.folder).collect();
+    entries.push(("documentation/index.html".to_string(), documentation::page(info, &folders).into_bytes()));
     zip_files(&path, &entries)?;
     Ok(path)
 }
@@ -118,7 +133,7 @@ fn zip_files(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<(), String> {
 
 /// The SSP package and the parameter sets as separate SSV files beside it.
 fn write_ssp(fmus: &[(&'static ModelInfo, PathBuf); 2]) -> Result<PathBuf, String> {
-    let dir = target_dir().join("fmu");
+    let dir = out_dir().join("fmu");
     let models = [fmus[0].0, fmus[1].0];
     let sets_dir = dir.join("parameter-sets");
     fs::create_dir_all(&sets_dir).map_err(|e| e.to_string())?;
@@ -140,20 +155,82 @@ fn write_ssp(fmus: &[(&'static ModelInfo, PathBuf); 2]) -> Result<PathBuf, Strin
     Ok(path)
 }
 
+/// `--platform-hosts`: builds `examples/replay_host` for every platform this machine can build
+/// (the tests run each under its platform: natively, Wine, qemu-aarch64) and prints where.
+fn build_platform_hosts() -> Result<(), String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    for platform in &PLATFORMS {
+        if let Err(why) = platform.available() {
+            println!("skipped the {} host: {why}", platform.folder);
+            continue;
+        }
+        let mut command = Command::new(&cargo);
+        command.args(["build", "--quiet", "--example", "replay_host"]);
+        if let Some(triple) = platform.triple {
+            command.args(["--target", triple]);
+        }
+        command.envs(platform.cargo_env(&root()));
+        let status = command.current_dir(root()).status().map_err(|e| format!("cannot run cargo: {e}"))?;
+        if !status.success() {
+            return Err(format!("cargo build of the replay host for {} failed", platform.folder));
+        }
+        let dir = match platform.triple {
+            Some(triple) => target_dir().join(triple).join("debug/examples"),
+            None => target_dir().join("debug/examples"),
+        };
+        if platform.folder == "win64" {
+            build_wine_prng(&dir)?;
+        }
+        let exe = if platform.extension == "dll" { "replay_host.exe" } else { "replay_host" };
+        println!("replay host for {}: {}", platform.folder, dir.join(exe).display());
+    }
+    Ok(())
+}
+
+/// The test-only stand-in for bcryptprimitives.dll beside the Windows host (see
+/// `tests/wine/bcryptprimitives.c`): Wine 8 lacks that DLL, which Rust's std imports.
+fn build_wine_prng(dir: &Path) -> Result<(), String> {
+    let status = Command::new("x86_64-w64-mingw32-gcc")
+        .args(["-shared", "-O2", "-o"])
+        .arg(dir.join("bcryptprimitives.dll"))
+        .arg(root().join("tests/wine/bcryptprimitives.c"))
+        .arg("-ladvapi32")
+        .status()
+        .map_err(|e| format!("cannot run x86_64-w64-mingw32-gcc: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err("building the bcryptprimitives.dll stand-in failed".into())
+    }
+}
+
 fn run() -> Result<(), String> {
+    if std::env::args().any(|a| a == "--platform-hosts") {
+        return build_platform_hosts();
+    }
     let write = std::env::args().any(|a| a == "--write-model-descriptions");
     let xmls = shipped().map(|info| check_model_description(info, write));
     let xmls: Vec<String> = xmls.into_iter().collect::<Result<_, _>>()?;
+    let mut platforms = Vec::new();
+    for platform in &PLATFORMS {
+        match platform.available() {
+            Ok(()) => platforms.push(platform),
+            Err(why) => println!("skipped {}: {why} (`make setup` installs it on Debian)", platform.folder),
+        }
+    }
     let mut fmus = Vec::new();
     for (info, xml) in shipped().iter().zip(&xmls) {
-        let library = build_library(info)?;
-        let path = write_fmu(info, xml, &library)?;
+        let mut libraries = Vec::new();
+        for platform in &platforms {
+            libraries.push((*platform, build_library(info, platform)?));
+        }
+        let path = write_fmu(info, xml, &libraries)?;
         println!("packaged {}", path.display());
         fmus.push((*info, path));
     }
     let fmus: [(&'static ModelInfo, PathBuf); 2] = [fmus[0].clone(), fmus[1].clone()];
     println!("packaged {}", write_ssp(&fmus)?.display());
-    for dir in cross_check::write(&target_dir().join("cross-check"), &fmus)? {
+    for dir in cross_check::write(&out_dir().join("cross-check"), &fmus)? {
         println!("cross-check reference in {}", dir.display());
     }
     Ok(())

@@ -34,7 +34,8 @@ pub struct Callbacks {
 pub type Log = Mutex<Vec<(Status, String, String)>>;
 
 /// The host's logger. FMI declares it variadic; the FMU passes no extra arguments, so a
-/// non-variadic function with the five fixed parameters receives them correctly on x86-64.
+/// non-variadic function with the five fixed parameters receives them correctly on x86-64 (System V
+/// and Windows) and on AArch64 Linux, where a variadic callee's fixed arguments are passed alike.
 unsafe extern "C" fn record(
     env: *mut c_void,
     _name: *const c_char,
@@ -50,25 +51,42 @@ unsafe extern "C" fn record(
 
 static EXTRACTING: Mutex<()> = Mutex::new(());
 
-/// Extracts `binaries/linux64/<id>.so` from `target/fmu/<id>.fmu` (once per process and id;
-/// tests run in parallel threads, so extraction is serialised and the file appears whole).
-pub fn packaged_library(id: &str) -> PathBuf {
+/// The folder under `binaries/` and the library extension of the platform this host runs on.
+pub const PLATFORM: (&str, &str) = if cfg!(windows) {
+    ("win64", "dll")
+} else if cfg!(target_arch = "aarch64") {
+    ("aarch64-linux", "so")
+} else {
+    ("linux64", "so")
+};
+
+/// Extracts this platform's `binaries/<platform>/<id>.<ext>` from the FMU at `fmu` into `dir`
+/// (once per process and id; tests run in parallel threads, so extraction is serialised and the
+/// file appears whole).
+pub fn extract_library(fmu: &Path, id: &str, dir: &Path) -> PathBuf {
     let _guard = EXTRACTING.lock().unwrap_or_else(|e| e.into_inner());
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let fmu = root.join("target/fmu").join(format!("{id}.fmu"));
-    let file = std::fs::File::open(&fmu).unwrap_or_else(|e| panic!("{}: {e}; run `make fmus` first", fmu.display()));
+    let (folder, ext) = PLATFORM;
+    let file = std::fs::File::open(fmu).unwrap_or_else(|e| panic!("{}: {e}; run `make fmus` first", fmu.display()));
     let mut zip = zip::ZipArchive::new(file).expect("FMU is a zip");
-    let mut entry = zip.by_name(&format!("binaries/linux64/{id}.so")).expect("binary in the FMU");
-    let dir = std::env::temp_dir().join(format!("eps-fmu-host-{}-{id}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(format!("{id}.so"));
+    let name = format!("binaries/{folder}/{id}.{ext}");
+    let mut entry = zip.by_name(&name).unwrap_or_else(|e| panic!("{name} in {}: {e}", fmu.display()));
+    std::fs::create_dir_all(dir).unwrap();
+    let path = dir.join(format!("{id}.{ext}"));
     if !path.exists() {
-        let partial = dir.join(format!("{id}.so.partial"));
+        let partial = dir.join(format!("{id}.{ext}.partial"));
         let mut out = std::fs::File::create(&partial).unwrap();
         std::io::copy(&mut entry, &mut out).unwrap();
         std::fs::rename(&partial, &path).unwrap();
     }
     path
+}
+
+/// Extracts this platform's library from `target/fmu/<id>.fmu`.
+pub fn packaged_library(id: &str) -> PathBuf {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let fmu = root.join("target/fmu").join(format!("{id}.fmu"));
+    let dir = std::env::temp_dir().join(format!("eps-fmu-host-{}-{id}", std::process::id()));
+    extract_library(&fmu, id, &dir)
 }
 
 /// One loaded FMU library.
