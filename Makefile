@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all setup system-deps fmus platform-hosts demo test test-rust test-python bench error-budget model-descriptions panic-probe memcheck mutants clean
+.PHONY: all setup system-deps fmus platform-hosts spread spread-scaling demo test test-rust test-python bench error-budget model-descriptions panic-probe memcheck mutants clean
 
 all: demo
 
@@ -48,6 +48,17 @@ memcheck: fmus
 	$(CARGO) build --quiet --example memcheck_host
 	valgrind --quiet --error-exitcode=3 --leak-check=full --show-leak-kinds=definite,indirect \
 		--errors-for-leak-kinds=definite,indirect target/debug/examples/memcheck_host
+
+# The parameter-spread study on Dask (validation/spread.py): SPREAD_SAMPLES samples of the plant's
+# tolerances (validation/tolerances.toml), every scenario at full length, both observers; a
+# LocalCluster with one worker per core. Summary and plots in results/spread/ and the README.
+SPREAD_SAMPLES ?= 200
+spread: fmus
+	$(PY) validation/spread.py --samples $(SPREAD_SAMPLES) --write-readme
+
+# Runs per second of a 10-sample study on 1 and 2 workers (README).
+spread-scaling: fmus
+	$(PY) validation/spread.py --samples 10 --scaling --write-readme
 
 # Speed figures (printed; nothing is asserted on time).
 bench: fmus

@@ -255,14 +255,26 @@ def car_scenarios():
 # The master loop.
 
 def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = None,
-          plant_start=None, observer_start=None, rig=None):
+          plant_start=None, observer_start=None, rig=None, also: dict | None = None):
     """Runs the plant and the observer coupled at step h; yields (t, inputs, plant outputs,
-    F_r_est, T_f_est, rig, plant) once per step, before the plant steps."""
+    F_r_est, T_f_est, rig, plant) once per step, before the plant steps. `also` = {label: start
+    values}: further observers fed the same signals (one plant run serves several observer
+    configurations); their F_r_est goes into rig.recorded["F_r_est " + label]."""
     duration = duration or scenario.duration
     rig = rig or scenario.rig(duration)
     plant = cosim.plant(dict(scenario.plant_start, **(plant_start or {})))
     obs_start = dict(realism.observer_start() if realism else {}, **(observer_start or {}))
     observer = cosim.observer(obs_start)
+    others = {}
+    try:
+        for label, start in (also or {}).items():
+            others[label] = cosim.observer(dict(realism.observer_start() if realism else {}, **start), name=label)
+    except BaseException:
+        plant.free()
+        observer.free()
+        for o in others.values():
+            o.free()
+        raise
     last_angle = None
     try:
         for k in range(int(round(duration / h))):
@@ -280,11 +292,17 @@ def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = N
             observer.set_reals(OBSERVER_INPUTS, [t_em_known, t_sen, phi, omega])
             observer.step(h)
             f_est, t_f = observer.get("F_r_est", "T_f_est")
+            for label, other in others.items():
+                other.set_reals(OBSERVER_INPUTS, [t_em_known, t_sen, phi, omega])
+                other.step(h)
+                rig.recorded["F_r_est " + label] = other.get("F_r_est")[0]
             yield t, u, y, f_est, t_f, rig, plant
             plant.step(h)
     finally:
         plant.free()
         observer.free()
+        for other in others.values():
+            other.free()
 
 
 RECORDED = ["time", *PLANT_INPUTS, *PLANT_OUTPUTS, "F_r_est", "T_f_est", "a_y"]
@@ -295,6 +313,9 @@ def cosimulate(scenario: Scenario, h=1e-3, duration=None, **kw):
     duration = duration or scenario.duration
     n = int(round(duration / h))
     rec = {k: np.zeros(n) for k in RECORDED}
+    extra = ["F_r_est " + label for label in kw.get("also") or {}]
+    for k in extra:
+        rec[k] = np.zeros(n)
     wall = time.perf_counter()
     for k, (t, u, y, f_est, t_f, rig, _) in enumerate(steps(scenario, h, duration, **kw)):
         rec["time"][k] = t
@@ -303,6 +324,8 @@ def cosimulate(scenario: Scenario, h=1e-3, duration=None, **kw):
             rec[name][k] = y[name]
         rec["F_r_est"][k], rec["T_f_est"][k] = f_est, t_f
         rec["a_y"][k] = rig.recorded.get("a_y", 0.0)
+        for name in extra:
+            rec[name][k] = rig.recorded[name]
     rec["wall_time"] = time.perf_counter() - wall
     return rec
 

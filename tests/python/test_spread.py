@@ -1,0 +1,61 @@
+"""The parameter-spread study (validation/spread.py) in small: 8 samples, 2 short scenarios, on a
+2-worker Dask LocalCluster and serially: the same figures bit for bit, the percentile table and the
+plots written, and a plant that refuses its parameters reported as a row, not a crash."""
+import math
+
+import pytest
+
+import spread
+
+SCENARIOS = ["bench_torque_sweep", "parking"]
+INVALID = {"m_r": -1.0}
+
+
+@pytest.fixture(scope="module")
+def both(tmp_path_factory):
+    out_serial = tmp_path_factory.mktemp("serial")
+    out_dask = tmp_path_factory.mktemp("dask")
+    serial = spread.study(8, 3, SCENARIOS, True, "serial", out=out_serial, extra=[INVALID], progress=False)
+    dask = spread.study(8, 3, SCENARIOS, True, "dask", workers=2, out=out_dask, extra=[INVALID], progress=False)
+    return (serial, out_serial), (dask, out_dask)
+
+
+def test_two_workers_and_serial_give_the_same_table_bit_for_bit(both):
+    (_, out_serial), (dask, out_dask) = both
+    assert (out_serial / "spread.csv").read_text() == (out_dask / "spread.csv").read_text()
+    assert "2 worker(s)" in dask[1]
+
+
+def test_a_refused_sample_is_a_row_with_the_plants_reason(both):
+    (serial, _), _ = both
+    rows = serial[0]
+    bad = [r for r in rows if r["sample"] < 0]
+    assert len(bad) == len(SCENARIOS)
+    for r in bad:
+        assert r["status"] == "refused" and "m_r" in r["reason"], r
+        assert math.isnan(r["rms_extended"])
+    good = [r for r in rows if r["sample"] >= 0]
+    assert len(good) == 8 * len(SCENARIOS) and all(r["status"] == "ok" for r in good)
+    assert all(0 < r["rms_extended"] < 1 and 0 < r["rms_paper"] < 1 for r in good)
+
+
+def test_summary_and_plots_are_written(both):
+    (_, out), _ = both
+    text = (out / "summary.md").read_text()
+    for s in SCENARIOS:
+        for observer in spread.OBSERVERS:
+            assert f"| {s} | {observer} |" in text
+    assert "| P50 | P95 | P99 | max |" in text and "refused" in text
+    for name in ["error_distribution.png", "sensitivity.png", "spread.csv"]:
+        assert (out / name).stat().st_size > 1000
+
+
+def test_samples_are_drawn_within_their_tolerances_and_independently_of_order():
+    factors = spread.load_tolerances()
+    samples = [spread.draw(i, 5, factors) for i in range(200)]
+    for f in factors:
+        x = [s[f.name] for s in samples]
+        assert min(x) >= 1 - f.rel - 1e-12 and max(x) <= 1 + f.rel + 1e-12, f
+        assert max(x) - min(x) > f.rel, f  # the spread is used, not a constant
+    assert spread.draw(7, 5, factors) == samples[7]
+    assert spread.draw(7, 6, factors) != samples[7]
