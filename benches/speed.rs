@@ -21,10 +21,11 @@ fn set(i: &mut Instance, ty: VarType, vr: impl Into<usize>, x: f64) {
     assert_eq!(i.set("bench", ty, &[vr.into() as u32], &|_| x), Status::Ok);
 }
 
-fn plant(order: f64, rel_tol: f64, seconds: f64) -> (f64, f64) {
+fn plant(order: f64, solver: f64, rel_tol: f64, seconds: f64) -> (f64, f64) {
     use eps_plant::variables::V;
     let mut i = Instance::new(&eps_plant::INFO, "bench", Box::new(Quiet), false);
     set(&mut i, VarType::Integer, V::model_order, order);
+    set(&mut i, VarType::Integer, V::solver, solver);
     set(&mut i, VarType::Real, V::rel_tol, rel_tol);
     i.setup_experiment(None, 0.0, None);
     i.enter_initialization_mode();
@@ -42,6 +43,83 @@ fn plant(order: f64, rel_tol: f64, seconds: f64) -> (f64, f64) {
     }
     let elapsed = clock.elapsed().as_secs_f64();
     (elapsed / seconds, i.values().get(V::solver_steps) / seconds)
+}
+
+/// The multi-sine of all three inputs of the accuracy figures (T_ha, T_em_ref, F_r).
+pub fn multi_sine(t: f64) -> [f64; 3] {
+    let w = |f: f64| (2.0 * std::f64::consts::PI * f * t).sin();
+    [
+        2.0 * w(0.7) + 0.5 * w(3.1),
+        1.5 * w(1.3) + 0.8 * w(7.7) + 0.3 * w(23.0),
+        800.0 * w(0.9) + 300.0 * w(5.3) + 100.0 * w(17.0),
+    ]
+}
+
+const ACCURACY_OUTPUTS: [eps_plant::variables::V; 10] = {
+    use eps_plant::variables::V;
+    [V::phi_sw, V::omega_sw, V::T_sen, V::x_r, V::v_r, V::phi_ba, V::omega_ba, V::phi_ro, V::omega_ro, V::T_em]
+};
+
+/// 4-mass plant, multi-sine inputs, motor dead time 1.5 ms (not a multiple of the 1 ms step):
+/// (wall s per simulated s, internal steps per s, outputs at every communication point).
+fn multi_sine_run(solver: f64, rel_tol: f64, dead_time: f64, seconds: f64) -> (f64, f64, Vec<[f64; 10]>) {
+    use eps_plant::variables::V;
+    let mut i = Instance::new(&eps_plant::INFO, "bench", Box::new(Quiet), false);
+    set(&mut i, VarType::Integer, V::solver, solver);
+    set(&mut i, VarType::Real, V::rel_tol, rel_tol);
+    set(&mut i, VarType::Real, V::T_t, dead_time);
+    i.setup_experiment(None, 0.0, None);
+    i.enter_initialization_mode();
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    let h = 1e-3;
+    let n = (seconds / h) as usize;
+    let mut out = Vec::with_capacity(n);
+    let clock = Instant::now();
+    for k in 0..n {
+        let t = k as f64 * h;
+        let u = multi_sine(t);
+        set(&mut i, VarType::Real, V::T_ha, u[0]);
+        set(&mut i, VarType::Real, V::T_em_ref, u[1]);
+        set(&mut i, VarType::Real, V::F_r, u[2]);
+        assert_eq!(i.do_step(t, h), Status::Ok);
+        out.push(ACCURACY_OUTPUTS.map(|v| i.values().get(v)));
+    }
+    let elapsed = clock.elapsed().as_secs_f64();
+    (elapsed / seconds, i.values().get(V::solver_steps) / seconds, out)
+}
+
+/// The largest deviation of any output from the reference, over that output's range, and which.
+fn worst_error(run: &[[f64; 10]], reference: &[[f64; 10]]) -> (f64, &'static str) {
+    const NAMES: [&str; 10] = ["phi_sw", "omega_sw", "T_sen", "x_r", "v_r", "phi_ba", "omega_ba", "phi_ro", "omega_ro", "T_em"];
+    let mut worst = (0.0, NAMES[0]);
+    for j in 0..10 {
+        let (lo, hi) = reference.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| (a.min(r[j]), b.max(r[j])));
+        let e = run.iter().zip(reference).map(|(a, b)| (a[j] - b[j]).abs()).fold(0.0, f64::max) / (hi - lo);
+        if e > worst.0 {
+            worst = (e, NAMES[j]);
+        }
+    }
+    worst
+}
+
+fn accuracy_table(dead_time: f64, tolerances: &[f64]) {
+    const SECONDS: f64 = 3.0;
+    println!(
+        "EpsPlant accuracy per cost: 4-mass, multi-sine of T_ha, T_em_ref and F_r, dead time {} ms, 1 ms steps, {SECONDS} s;",
+        dead_time * 1e3
+    );
+    println!("error = largest deviation of any output from a RODAS4 run at rel_tol 1e-11, over that output's range:");
+    println!("| solver | rel_tol | internal steps per s | real-time factor | worst error / range (output) |");
+    println!("|---|---|---|---|---|");
+    let (_, _, reference) = multi_sine_run(3.0, 1e-11, dead_time, SECONDS);
+    for (solver, name) in [(1.0, "ROS2"), (2.0, "RODAS3"), (3.0, "RODAS4")] {
+        for &rel_tol in tolerances {
+            multi_sine_run(solver, rel_tol, dead_time, 0.3); // warm-up
+            let (cost, steps, out) = multi_sine_run(solver, rel_tol, dead_time, SECONDS);
+            let (e, which) = worst_error(&out, &reference);
+            println!("| {name} | {rel_tol:e} | {steps:.0} | {:.0} | {e:.1e} ({which}) |", 1.0 / cost);
+        }
+    }
 }
 
 fn observer_step_ns(model: f64, steps: usize) -> f64 {
@@ -68,15 +146,18 @@ fn main() {
     let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
     println!("eps-fmu speed figures ({cores} cores available, one used)");
     println!("EpsPlant, bench torque sweep 0-3 Hz over 30 s, 1 ms communication step:");
-    println!("| model_order | rel_tol | cost per simulated s (ms) | real-time factor | internal steps per s |");
-    println!("|---|---|---|---|---|");
-    for rel_tol in [1e-5, 1e-4] {
+    println!("| model_order | solver | rel_tol | cost per simulated s (ms) | real-time factor | internal steps per s |");
+    println!("|---|---|---|---|---|---|");
+    // The default (RODAS3, 1e-4) and the first release's (ROS2, 1e-5) side by side.
+    for (solver, name, rel_tol) in [(2.0, "RODAS3", 1e-4), (1.0, "ROS2", 1e-5)] {
         for order in [4.0, 3.0, 2.0, 1.0] {
-            plant(order, rel_tol, 2.0); // warm-up
-            let (cost, steps) = plant(order, rel_tol, 30.0);
-            println!("| {order} | {rel_tol:e} | {:.3} | {:.0} | {:.0} |", cost * 1e3, 1.0 / cost, steps);
+            plant(order, solver, rel_tol, 2.0); // warm-up
+            let (cost, steps) = plant(order, solver, rel_tol, 30.0);
+            println!("| {order} | {name} | {rel_tol:e} | {:.3} | {:.0} | {:.0} |", cost * 1e3, 1.0 / cost, steps);
         }
     }
+    accuracy_table(1.5e-3, &[1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8]);
+    accuracy_table(1.0e-3, &[1e-3, 1e-4, 1e-5, 1e-6]);
     for (model, name) in [(1.0, "paper's, sec. 3"), (2.0, "extended")] {
         observer_step_ns(model, 10_000);
         let ns = observer_step_ns(model, 1_000_000);

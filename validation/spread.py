@@ -179,12 +179,21 @@ def fmu_blobs() -> dict:
 
 
 def run_serial(tasks: list[dict], progress=True):
+    """The tasks in this process, through the same worker function (so the FMUs come from the
+    same bytes); this process's EPS_FMU_DIR is restored afterwards."""
     blobs = fmu_blobs()
+    saved = os.environ.get("EPS_FMU_DIR")
     rows = []
-    for k, t in enumerate(tasks):
-        rows.append(run_one(t, blobs))
-        if progress:
-            print(f"\r[{k + 1}/{len(tasks)}] sample {t['sample']} {t['scenario']}".ljust(70), end="", flush=True)
+    try:
+        for k, t in enumerate(tasks):
+            rows.append(run_one(t, blobs))
+            if progress:
+                print(f"\r[{k + 1}/{len(tasks)}] sample {t['sample']} {t['scenario']}".ljust(70), end="", flush=True)
+    finally:
+        if saved is None:
+            os.environ.pop("EPS_FMU_DIR", None)
+        else:
+            os.environ["EPS_FMU_DIR"] = saved
     if progress:
         print()
     return rows, {"workers": 1, "engine": "serial", "memory_mb": [peak_memory_mb()]}

@@ -148,12 +148,58 @@ def sampled_run(h, duration=2.0, start=None, hold=10e-3):
     return np.array(out)
 
 
+ACCURACY_OUTPUTS = ["phi_sw", "omega_sw", "T_sen", "x_r", "v_r", "phi_ba", "omega_ba", "phi_ro", "omega_ro", "T_em"]
+
+
+def multi_sine(t):
+    """The multi-sine of all three inputs of `make bench`'s accuracy table (benches/speed.rs)."""
+    w = lambda f: np.sin(2 * np.pi * f * t)  # noqa: E731
+    return {"T_ha": 2.0 * w(0.7) + 0.5 * w(3.1),
+            "T_em_ref": 1.5 * w(1.3) + 0.8 * w(7.7) + 0.3 * w(23.0),
+            "F_r": 800.0 * w(0.9) + 300.0 * w(5.3) + 100.0 * w(17.0)}
+
+
+def multi_sine_run(start, duration=3.0, h=1e-3):
+    p = cosim.plant(dict(start, T_t=1.5e-3))
+    out = []
+    for k in range(int(round(duration / h))):
+        p.set_reals(["T_ha", "T_em_ref", "F_r"], list(multi_sine(k * h).values()))
+        p.step(h)
+        out.append(p.get(*ACCURACY_OUTPUTS))
+    p.free()
+    return np.array(out)
+
+
+def test_the_default_tolerance_keeps_every_output_within_1e_3_of_its_range():
+    # The default solver and rel_tol against the same FMU at rel_tol 1e-10, on a multi-sine of
+    # T_ha, T_em_ref and F_r with a motor dead time of 1.5 ms (not a multiple of the 1 ms step, so
+    # the delayed reference changes inside each step). Measured: 5.2e-4 (v_r) with RODAS3 at 1e-4;
+    # ROS2 at that tolerance is off by 3e-2 and needs 1e-6 for 7e-4 (benches/speed.rs).
+    default = multi_sine_run({})
+    reference = multi_sine_run({"rel_tol": 1e-10})
+    dev = np.max(np.abs(default - reference), axis=0) / np.ptp(reference, axis=0)
+    worst = ACCURACY_OUTPUTS[int(np.argmax(dev))]
+    assert np.all(dev < 1e-3), f"worst {worst}: {dev.max():.2e}; {dict(zip(ACCURACY_OUTPUTS, dev))}"
+
+
+@pytest.mark.parametrize("solver", [1, 2, 3])
+def test_every_solver_converges_to_the_same_trajectory(solver):
+    # ROS2, RODAS3 and RODAS4 at a tight tolerance against RODAS4 at 1e-10: the same physics,
+    # whatever the method (a wrong tableau or time derivative would leave a gap). Measured:
+    # ROS2 1.8e-6, RODAS3 3.6e-8, RODAS4 4.8e-9 of the range.
+    run = multi_sine_run({"solver": solver, "rel_tol": 1e-8 if solver == 1 else 1e-9}, duration=1.0)
+    reference = multi_sine_run({"solver": 3, "rel_tol": 1e-10}, duration=1.0)
+    dev = np.max(np.abs(run - reference) / np.ptp(reference, axis=0))
+    assert dev < 2e-5, f"solver {solver}: {dev:.2e}"
+
+
 @pytest.mark.parametrize("rel_tol,bound", [(1e-5, 5e-3), (1e-8, 1e-5)])
 def test_communication_steps_from_10us_to_10ms_agree(rel_tol, bound):
     # The same inputs (held on a 10 ms grid) with 10 ms, 1 ms and 10 us communication steps.
     # Internal steps are error-controlled, so only the forced step boundaries differ and the
-    # runs agree to the integrator's global error, which shrinks with rel_tol: measured 3e-3 of
-    # each output's range at the default 1e-5 and 3.1e-6 at 1e-8 (bounds: about 1.7x and 3x).
+    # runs agree to the integrator's global error, which shrinks with rel_tol: measured with the
+    # default solver (RODAS3) 2.8e-3 of each output's range at 1e-5 and 1.1e-6 at 1e-8 (ROS2, the
+    # first release's: 3e-3 and 3.1e-6).
     runs = {h: sampled_run(h, start={"rel_tol": rel_tol}) for h in (10e-3, 1e-3, 1e-5)}
     scale = np.ptp(runs[1e-5], axis=0)
     for h in (10e-3, 1e-3):

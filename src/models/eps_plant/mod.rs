@@ -5,7 +5,8 @@
 //! * [`params`]: parameters read and checked at initialisation.
 //! * [`friction`]: eq. 4 and 5.
 //! * [`dynamics`]: forces on the four bodies (eq. 2a-2d), energy and power.
-//! * [`reduced`]: the chain in the coordinates of the selected model order, integrated by ROS2.
+//! * [`reduced`]: the chain in the coordinates of the selected model order, integrated by the
+//!   Rosenbrock method of the `solver` parameter (RODAS3 by default).
 //! * [`dead_time`]: the exact motor dead time (eq. 2e).
 
 pub mod dead_time;

@@ -26,6 +26,8 @@ pub struct Params {
     pub model_order: usize,
     pub x_r_start: f64,
     pub rel_tol: f64,
+    /// The integration method: `rosenbrock::METHODS[solver - 1]`.
+    pub solver: usize,
     /// Inertias J_sw, (rack: m_r, see `rack_mass`), J_ba, J_ro.
     pub inertia: [f64; 4],
     pub m_r: f64,
@@ -153,6 +155,10 @@ impl Params {
         if ![1.0, 2.0, 3.0, 4.0].contains(&order) {
             return Err(format!("parameter model_order = {order} must be 4, 3, 2 or 1"));
         }
+        let solver = v.get(V::solver);
+        if ![1.0, 2.0, 3.0].contains(&solver) {
+            return Err(format!("parameter solver = {solver} must be 1 (ROS2), 2 (RODAS3) or 3 (RODAS4)"));
+        }
         let (x_max, x0) = (v.get(V::x_r_max), v.get(V::x_r_start));
         if x0.abs() > x_max {
             return Err(format!("parameter x_r_start = {x0} m lies beyond the end stop x_r_max = {x_max} m"));
@@ -170,6 +176,7 @@ impl Params {
             model_order: order as usize,
             x_r_start: x0,
             rel_tol: v.get(V::rel_tol),
+            solver: solver as usize,
             inertia: [v.get(V::J_sw), v.get(V::m_r), v.get(V::J_ba), v.get(V::J_ro)],
             m_r: v.get(V::m_r),
             j_wh: v.get(V::J_wh),

@@ -31,8 +31,8 @@ use crate::numerics::rosenbrock::{self, LinearSolve, StiffOde, Tolerances};
 /// speed (m/s), referred to each coordinate by its ratio to the rack.
 const RACK_POSITION_SCALE: f64 = 0.01;
 const RACK_SPEED_SCALE: f64 = 0.5;
-/// T_em is set to its exact value after every step (see `advance`), so its own error does not
-/// limit the step; the mechanical states carry the effect of its approximation within a step.
+/// T_em is exact within a step (see `ChainOde`) and set to its exact value after every step, so
+/// its bookkeeping slot takes no part in the error control.
 const ATOL_MOTOR_TORQUE: f64 = 1e3;
 /// Largest internal step (s).
 const H_MAX: f64 = 5e-3;
@@ -90,11 +90,17 @@ impl<const N: usize> Lumping<N> {
     }
 }
 
-/// The ODE of one integration segment.
+/// The ODE of one integration segment. The motor torque follows eq. 2e exactly: with the
+/// delayed reference constant over the segment, T_em(t) = T_ref + (T_em(0) - T_ref) e^(-t/tau),
+/// so the mechanical equations see T_em as a known function of time (a non-autonomous ODE), not
+/// as a state that the integrator approximates. The state keeps T_em's slot for bookkeeping:
+/// its derivative is the exact one and `advance` sets the exact value after every step.
 struct ChainOde<'a, const N: usize> {
     p: &'a Params,
     lump: &'a Lumping<N>,
     u: Inputs,
+    /// T_em at the start of the segment (N m).
+    t_em_start: f64,
     /// Sampled by every linearisation (see [`PowerQuadrature`]).
     quadrature: Cell<PowerQuadrature>,
 }
@@ -129,9 +135,9 @@ impl PowerQuadrature {
     }
 }
 
-/// The Jacobian of the chain has the block form
-/// `[[0, I, 0], [A21, A22, a], [0, 0, -1/tau]]` (positions, speeds, T_em); `power` is the
-/// by-product for the energy balance.
+/// The Jacobian of the chain has the block form `[[0, I, 0], [A21, A22, 0], [0, 0, 0]]`
+/// (positions, speeds, T_em's bookkeeping slot); `a` = d(acceleration)/dT_em gives the time
+/// derivative of f through T_em(t); `power` is the by-product for the energy balance.
 struct Blocks<const N: usize> {
     a21: SMatrix<f64, N, N>,
     a22: SMatrix<f64, N, N>,
@@ -146,9 +152,17 @@ impl<const N: usize> Blocks<N> {
 }
 
 impl<const N: usize> ChainOde<'_, N> {
-    fn eval<const S: usize>(&self, y: &SVector<f64, S>, jac: Option<&mut Blocks<N>>) -> SVector<f64, S> {
+    /// T_em at time t of the segment (eq. 2e, exact) and its rate.
+    fn t_em_at(&self, t: f64) -> (f64, f64) {
+        let r = self.u.t_em_ref_delayed;
+        let t_em = r + (self.t_em_start - r) * (-t / self.p.tau_em).exp();
+        (t_em, (r - t_em) / self.p.tau_em)
+    }
+
+    fn eval<const S: usize>(&self, t: f64, y: &SVector<f64, S>, jac: Option<&mut Blocks<N>>) -> SVector<f64, S> {
         let l = self.lump;
-        let m = l.motion(y);
+        let (t_em, t_em_rate) = self.t_em_at(t);
+        let m = Motion { t_em, ..l.motion(y) };
         let bf = body_forces(self.p, &l.rigid, &m, &self.u, jac.is_some());
         let mut gen_force = SVector::<f64, N>::zeros();
         for b in 0..4 {
@@ -160,7 +174,7 @@ impl<const N: usize> ChainOde<'_, N> {
             dy[k] = y[N + k];
             dy[N + k] = gen_force[k] / mass[k];
         }
-        dy[2 * N] = (self.u.t_em_ref_delayed - m.t_em) / self.p.tau_em;
+        dy[2 * N] = t_em_rate;
         if let Some(j) = jac {
             j.a21.fill(0.0);
             j.a22.fill(0.0);
@@ -183,23 +197,21 @@ impl<const N: usize> ChainOde<'_, N> {
     }
 }
 
-/// (I - g h J) x = b by block elimination: with x = [x1, x2, x3],
-/// x3 = b3 / (1 + gh / tau), x2 from (I - gh A22 - (gh)^2 A21) x2 = b2 + gh A21 b1 + gh a x3,
-/// x1 = b1 + gh x2. One N x N factorisation instead of (2N+1) x (2N+1).
+/// (I - g h J) x = b by block elimination: with x = [x1, x2, x3], x3 = b3,
+/// x2 from (I - gh A22 - (gh)^2 A21) x2 = b2 + gh A21 b1, x1 = b1 + gh x2. One N x N
+/// factorisation instead of (2N+1) x (2N+1).
 pub struct ChainLinear<const N: usize> {
     lu: Lu<N>,
     a21: SMatrix<f64, N, N>,
-    a: SVector<f64, N>,
     gh: f64,
-    t_em_factor: f64,
 }
 
 impl<const N: usize, const S: usize> LinearSolve<S> for ChainLinear<N> {
     fn solve(&self, b: &SVector<f64, S>) -> SVector<f64, S> {
         let b1 = b.fixed_rows::<N>(0).into_owned();
         let b2 = b.fixed_rows::<N>(N).into_owned();
-        let x3 = b[2 * N] * self.t_em_factor;
-        let x2 = self.lu.solve(&(b2 + self.a21 * b1 * self.gh + self.a * (self.gh * x3)));
+        let x3 = b[2 * N];
+        let x2 = self.lu.solve(&(b2 + self.a21 * b1 * self.gh));
         let x1 = b1 + x2 * self.gh;
         let mut x = SVector::<f64, S>::zeros();
         x.fixed_rows_mut::<N>(0).copy_from(&x1);
@@ -212,23 +224,29 @@ impl<const N: usize, const S: usize> LinearSolve<S> for ChainLinear<N> {
 impl<const N: usize, const S: usize> StiffOde<S> for ChainOde<'_, N> {
     type Linear = ChainLinear<N>;
 
-    fn rhs(&self, y: &SVector<f64, S>) -> SVector<f64, S> {
-        self.eval(y, None)
+    fn rhs(&self, t: f64, y: &SVector<f64, S>) -> SVector<f64, S> {
+        self.eval(t, y, None)
     }
 
-    fn linearize(&self, y: &SVector<f64, S>, gh: f64) -> (SVector<f64, S>, Option<ChainLinear<N>>) {
+    fn linearize(
+        &self,
+        t: f64,
+        y: &SVector<f64, S>,
+        gh: f64,
+    ) -> (SVector<f64, S>, SVector<f64, S>, Option<ChainLinear<N>>) {
         let mut j = Blocks::zeros();
-        let f = self.eval(y, Some(&mut j));
+        let f = self.eval(t, y, Some(&mut j));
         self.quadrature.update(|q| q.sampled(j.power));
+        // df/dt through T_em(t): the accelerations a T_em', and T_em'' = -T_em' / tau.
+        let t_em_rate = f[2 * N];
+        let mut ft = SVector::<f64, S>::zeros();
+        for k in 0..N {
+            ft[N + k] = j.a[k] * t_em_rate;
+        }
+        ft[2 * N] = -t_em_rate / self.p.tau_em;
         let schur = SMatrix::<f64, N, N>::identity() - j.a22 * gh - j.a21 * (gh * gh);
-        let linear = Lu::new(&schur).map(|lu| ChainLinear {
-            lu,
-            a21: j.a21,
-            a: j.a,
-            gh,
-            t_em_factor: 1.0 / (1.0 + gh / self.p.tau_em),
-        });
-        (f, linear)
+        let linear = Lu::new(&schur).map(|lu| ChainLinear { lu, a21: j.a21, gh });
+        (f, ft, linear)
     }
 }
 
@@ -282,7 +300,13 @@ impl<const N: usize, const S: usize> Chain<N, S> {
         Chain {
             lump,
             y,
-            tol: Tolerances { rtol: p.rel_tol, atol, h_max: H_MAX, max_steps: MAX_STEPS },
+            tol: Tolerances {
+                rtol: p.rel_tol,
+                atol,
+                h_max: H_MAX,
+                max_steps: MAX_STEPS,
+                method: rosenbrock::METHODS[p.solver - 1],
+            },
             h_next: 1e-4,
             w_in: 0.0,
             w_diss: 0.0,
@@ -293,7 +317,7 @@ impl<const N: usize, const S: usize> Chain<N, S> {
     /// Integrates one segment of constant inputs.
     pub fn advance(&mut self, p: &Params, u: Inputs, span: f64) -> Result<(), String> {
         let start = PowerQuadrature { w_in: self.w_in, w_diss: self.w_diss, ..Default::default() };
-        let ode = ChainOde { p, lump: &self.lump, u, quadrature: Cell::new(start) };
+        let ode = ChainOde { p, lump: &self.lump, u, t_em_start: self.y[2 * N], quadrature: Cell::new(start) };
         let tau = p.tau_em;
         let stats = rosenbrock::integrate(&ode, &mut self.y, span, &mut self.h_next, &self.tol, |y0, y1, dt| {
             // eq. 2e solved exactly for the constant delayed reference of the segment.
@@ -314,8 +338,8 @@ impl<const N: usize, const S: usize> Chain<N, S> {
         let m = self.lump.motion(&self.y);
         let t_sen = if self.lump.rigid[TORSION_BAR] {
             // 1-mass model: what the rigid column passes on, T_ha - T_f,1 - J_1 phi_1''.
-            let ode = ChainOde { p, lump: &self.lump, u: *u, quadrature: Cell::default() };
-            let dy = ode.eval::<S>(&self.y, None);
+            let ode = ChainOde { p, lump: &self.lump, u: *u, t_em_start: self.y[2 * N], quadrature: Cell::default() };
+            let dy = ode.eval::<S>(0.0, &self.y, None);
             let phi1_acc = self.lump.ratio[0] * dy[N];
             u.t_ha - p.friction[0].eval(m.vel[0]).0 - p.inertia[0] * phi1_acc
         } else {
@@ -373,7 +397,7 @@ mod tests {
         let p = params();
         let lump = Lumping::<N>::new(&p);
         let u = Inputs { t_ha: 0.7, f_r: -300.0, t_em_ref_delayed: 1.1 };
-        let ode = ChainOde { p: &p, lump: &lump, u, quadrature: Cell::default() };
+        let ode = ChainOde { p: &p, lump: &lump, u, t_em_start: 0.4, quadrature: Cell::default() };
         let mut y = SVector::<f64, S>::zeros();
         let to_rack = p.rigid_ratios();
         for (b, rack_ratio) in to_rack.iter().enumerate() {
@@ -383,22 +407,33 @@ mod tests {
             y[N + k] = 0.0371 * q * (1.0 - 2e-4 * b as f64);
         }
         y[2 * N] = 0.4;
+        let t = 3e-4;
         let mut blocks = Blocks::zeros();
-        ode.eval::<S>(&y, Some(&mut blocks));
+        ode.eval::<S>(t, &y, Some(&mut blocks));
+        // df/dt through the exact T_em(t), against a central difference in time.
+        let (_, ft, _) = StiffOde::<S>::linearize(&ode, t, &y, 1e-4);
+        let dt = 1e-8;
+        let fd_t = (ode.eval::<S>(t + dt, &y, None) - ode.eval::<S>(t - dt, &y, None)) / (2.0 * dt);
+        for k in 0..S {
+            let scale = fd_t[k].abs().max(ft[k].abs()).max(1e-6);
+            assert!((fd_t[k] - ft[k]).abs() <= 1e-5 * scale, "order {N}: df[{k}]/dt: fd {} analytic {}", fd_t[k], ft[k]);
+        }
+        assert!(ft.norm() > 0.0);
         for j in 0..S {
             let step = 1e-7 * y[j].abs().max(1e-6);
             let mut up = y;
             let mut down = y;
             up[j] += step;
             down[j] -= step;
-            let fd = (ode.eval::<S>(&up, None) - ode.eval::<S>(&down, None)) / (2.0 * step);
+            let fd = (ode.eval::<S>(t, &up, None) - ode.eval::<S>(t, &down, None)) / (2.0 * step);
             for k in 0..N {
+                // T_em's slot is bookkeeping: the accelerations depend on T_em(t), not on it.
                 let analytic = if j < N {
                     blocks.a21[(k, j)]
                 } else if j < 2 * N {
                     blocks.a22[(k, j - N)]
                 } else {
-                    blocks.a[k]
+                    0.0
                 };
                 let scale = fd[N + k].abs().max(analytic.abs()).max(1e-9);
                 assert!(
@@ -422,13 +457,13 @@ mod tests {
     fn block_solve_equals_the_dense_solve() {
         let p = params();
         let lump = Lumping::<4>::new(&p);
-        let ode = ChainOde { p: &p, lump: &lump, u: Inputs::default(), quadrature: Cell::default() };
+        let ode = ChainOde { p: &p, lump: &lump, u: Inputs::default(), t_em_start: 0.09, quadrature: Cell::default() };
         let y = SVector::<f64, 9>::from_fn(|i, _| 0.01 * (i as f64 + 1.0));
         let gh = 3e-4;
-        let (_, linear) = ode.linearize(&y, gh);
+        let (_, _, linear) = ode.linearize(0.0, &y, gh);
         let linear = linear.unwrap();
         let mut blocks = Blocks::zeros();
-        ode.eval::<9>(&y, Some(&mut blocks));
+        ode.eval::<9>(0.0, &y, Some(&mut blocks));
         let mut j = SMatrix::<f64, 9, 9>::zeros();
         for k in 0..4 {
             j[(k, 4 + k)] = 1.0;
@@ -436,9 +471,7 @@ mod tests {
                 j[(4 + k, m)] = blocks.a21[(k, m)];
                 j[(4 + k, 4 + m)] = blocks.a22[(k, m)];
             }
-            j[(4 + k, 8)] = blocks.a[k];
         }
-        j[(8, 8)] = -1.0 / p.tau_em;
         let w = SMatrix::<f64, 9, 9>::identity() - j * gh;
         let b = SVector::<f64, 9>::from_fn(|i, _| (i as f64 * 0.7).sin());
         let x: SVector<f64, 9> = linear.solve(&b);
