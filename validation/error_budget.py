@@ -14,7 +14,12 @@ compensation (the plant's own friction laws at its bodies' true speeds, which no
 a rigid (1-mass) plant; and, beyond the paper, a rate state in the disturbance model
 (F_r'' = 0). Prints a table and writes results/error_budget.md.
 
-  validation/error_budget.py            full sweep (30 s), about 2 minutes
+The extended observer's budget (observer_model 2) is by ablation through the FMUs: each row
+switches one effect off (a body's dry friction in plant and observer, the plant's extra bodies,
+the sensor effects, each kind of parameter mismatch) on the bench torque sweep and the car at
+70 km/h.
+
+  validation/error_budget.py            full sweep (30 s), about 3 minutes
   validation/error_budget.py --quick    6 s of the sweep, no searches
 """
 from __future__ import annotations
@@ -204,6 +209,53 @@ def budget(duration, searches):
     return rows
 
 
+# The extended observer (observer_model 2, the default): a budget by ablation through the FMUs.
+# Each row switches one effect off in the plant and, where the observer models it, in the
+# observer too, so what it contributed is the difference to the nominal row.
+DRY = {"column": ["T_c_sw", "T_s_sw"], "rack": ["F_c_r", "F_s_r"], "nut": ["T_c_ba", "T_s_ba"],
+       "rotor": ["T_c_ro", "T_s_ro"]}
+OBSERVER_DRY = {"rack": ["F_c_r", "F_s_r"], "nut": ["T_c_ba", "T_s_ba"], "rotor": ["T_c_ro", "T_s_ro"]}
+FRICTION_MISMATCH = [k for k in S.MISMATCH if k[:2] in ("T_", "F_", "b_")]
+
+
+def off(bodies, table):
+    return {k: 0.0 for b in bodies for k in table.get(b, [])}
+
+
+def extended_rows(scenario, duration):
+    """(row, RMS error / RMS F_r) of the extended observer with each effect removed."""
+    sc = S.SCENARIOS[scenario]
+    run = lambda **kw: S.error_figures(S.cosimulate(sc, duration=duration, **kw))["rms_rel"]  # noqa: E731
+    rows = [("nominal: 4-mass plant, observer on nominal parameters", run())]
+    rows.append(("plant with rigid ball screw and belt (model_order 2), still modelled compliant by the observer",
+                 run(plant_start={"model_order": 2})))
+    every = list(DRY)
+    rows.append(("no dry friction anywhere (plant and observer): the linear estimator's floor",
+                 run(plant_start=off(every, DRY), observer_start=off(every, OBSERVER_DRY))))
+    for body in ("rack", "nut", "rotor", "column"):
+        rows.append((f"without the {body}'s dry friction (plant{' and observer' if body in OBSERVER_DRY else ''})",
+                     run(plant_start=off([body], DRY), observer_start=off([body], OBSERVER_DRY))))
+    mismatch = S.Realism().observer_start()
+    rows.append(("sensors + mismatch (the validation case)", run(realism=S.Realism())))
+    rows.append(("sensors only (quantised angle, differentiated speed, torque noise)",
+                 run(realism=S.Realism(mismatch=False))))
+    rows.append(("mismatch only: inertias 10 %, friction +10 %, damping -10 %", run(observer_start=mismatch)))
+    rows.append(("friction and damping mismatch only",
+                 run(observer_start={k: v for k, v in mismatch.items() if k in FRICTION_MISMATCH})))
+    rows.append(("inertia mismatch only",
+                 run(observer_start={k: v for k, v in mismatch.items() if k not in FRICTION_MISMATCH})))
+    return rows
+
+
+def extended_budget(duration_scale=1.0):
+    out = []
+    for scenario in ("bench_torque_sweep", "car_sine_sweep_70"):
+        sc = S.SCENARIOS[scenario]
+        d = sc.duration * duration_scale if duration_scale < 1 else sc.duration
+        out += [(scenario, row, e) for row, e in extended_rows(scenario, d)]
+    return out
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="6 s of the sweep and no searches")
@@ -220,9 +272,19 @@ def main(argv=None):
     lines += [f"| {a} | {b} | {100 * c:.2f} % | {d} |" for a, b, c, d in rows]
     text = "\n".join(lines)
     print(text)
+    try:
+        ext = extended_budget(0.2 if args.quick else 1.0)
+    finally:
+        cosim.cleanup()
+    ext_lines = ["| scenario | extended observer (observer_model 2), with | RMS error / RMS F_r |", "|---|---|---|"]
+    ext_lines += [f"| {a} | {b} | {100 * c:.2f} % |" for a, b, c in ext]
+    ext_text = "\n".join(ext_lines)
+    print()
+    print(ext_text)
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "error_budget.md").write_text(
-        "# Error budget, bench torque sweep 0-3 Hz, 1 ms (validation/error_budget.py)\n\n" + text + "\n")
+        "# Error budget, bench torque sweep 0-3 Hz, 1 ms (validation/error_budget.py)\n\n" + text + "\n\n"
+        "## The extended observer, by ablation through the FMUs (full-length scenarios)\n\n" + ext_text + "\n")
     return 0
 
 

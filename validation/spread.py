@@ -23,6 +23,7 @@ import hashlib
 import math
 import os
 import resource
+import signal
 import sys
 import tempfile
 import time
@@ -199,8 +200,11 @@ def run_serial(tasks: list[dict], progress=True):
     return rows, {"workers": 1, "engine": "serial", "memory_mb": [peak_memory_mb()]}
 
 
-def run_dask(tasks: list[dict], workers: int | None = None, scheduler: str | None = None, progress=True):
-    from dask.distributed import Client, LocalCluster
+def run_dask(tasks: list[dict], workers: int | None = None, scheduler: str | None = None, progress=True,
+             kill_a_worker_after: int | None = None):
+    """The tasks on a Dask cluster. `kill_a_worker_after` = k: once k tasks are done, one worker
+    process is killed (SIGKILL), to prove that Dask re-runs its tasks and the table stays the same."""
+    from dask.distributed import Client, LocalCluster, as_completed
     from dask.distributed import progress as progress_bar
 
     cluster = None
@@ -212,7 +216,7 @@ def run_dask(tasks: list[dict], workers: int | None = None, scheduler: str | Non
         paths = [str(HERE), *filter(None, os.environ.get("PYTHONPATH", "").split(os.pathsep))]
         os.environ["PYTHONPATH"] = os.pathsep.join(dict.fromkeys(paths))
         cluster = LocalCluster(n_workers=workers or os.cpu_count(), threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=40)
+                               dashboard_address=":0", silence_logs=40)
         client = Client(cluster)
     try:
         if scheduler:
@@ -221,6 +225,12 @@ def run_dask(tasks: list[dict], workers: int | None = None, scheduler: str | Non
                 client.upload_file(str(HERE / module), load=module == MODULES[-1])
         [blobs] = client.scatter([fmu_blobs()], broadcast=True)
         futures = client.map(run_one, tasks, blobs=blobs, pure=False)
+        if kill_a_worker_after is not None:
+            for k, _ in enumerate(as_completed(futures)):
+                if k + 1 >= kill_a_worker_after:
+                    pid = next(iter(client.run(os.getpid).values()))
+                    os.kill(pid, signal.SIGKILL)
+                    break
         if progress:
             progress_bar(futures)
             print()
@@ -364,7 +374,7 @@ def plot(out: Path, rows, scenarios, factors):
 
 
 def study(samples=200, seed=1, scenarios=None, short=False, engine="dask", workers=None, scheduler=None,
-          out: Path | None = None, extra=(), progress=True):
+          out: Path | None = None, extra=(), progress=True, kill_a_worker_after=None):
     """Runs the study; returns (rows, summary text). Writes the results under `out` if given."""
     scenarios = scenarios or list(S.SCENARIOS)
     factors = load_tolerances()
@@ -373,7 +383,7 @@ def study(samples=200, seed=1, scenarios=None, short=False, engine="dask", worke
     if engine == "serial":
         rows, info = run_serial(tasks, progress)
     else:
-        rows, info = run_dask(tasks, workers, scheduler, progress)
+        rows, info = run_dask(tasks, workers, scheduler, progress, kill_a_worker_after)
     wall = time.perf_counter() - wall
     text = summary(rows, scenarios, factors, info, samples, short, seed, wall)
     if out is not None:

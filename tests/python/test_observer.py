@@ -160,3 +160,14 @@ def test_extended_observer_recovers_a_rack_force_step_on_a_frictionless_plant():
     print("step error after 0.1 s:", np.max(np.abs(rec["F_r_est"][after] - 500.0)), "at the end:", rec["F_r_est"][-1] - 500.0)
     assert np.max(np.abs(rec["F_r_est"][after] - 500.0)) < 12.0, rec["F_r_est"][after][:5]
     assert abs(rec["F_r_est"][-1] - 500.0) < 5.0
+
+
+def test_the_extended_observers_bench_error_is_the_racks_friction():
+    # The error budget's finding (validation/error_budget.py, extended rows): on the bench torque
+    # sweep the rack's dry friction is most of the extended observer's error (full length: 2.08 %
+    # nominal, 0.49 % without it, 0.28 % without any dry friction). Short run here.
+    rows = dict(EB.extended_rows("bench_torque_sweep", 6.0)[:4])
+    nominal = rows["nominal: 4-mass plant, observer on nominal parameters"]
+    floor = rows["no dry friction anywhere (plant and observer): the linear estimator's floor"]
+    without_rack = rows["without the rack's dry friction (plant and observer)"]
+    assert floor < without_rack < 0.5 * nominal, rows

@@ -182,6 +182,32 @@ def test_the_default_tolerance_keeps_every_output_within_1e_3_of_its_range():
     assert np.all(dev < 1e-3), f"worst {worst}: {dev.max():.2e}; {dict(zip(ACCURACY_OUTPUTS, dev))}"
 
 
+def test_the_fmu_matches_an_independent_implementation_of_eq_1_to_6():
+    # tests/python/reference_plant.py: the same equations written afresh in body coordinates and
+    # integrated by scipy's Radau at rtol 1e-10, against the FMU at rel_tol 1e-10; multi-sine of
+    # all three inputs with a 1.5 ms dead time, 0.4 s. Measured: 4.3e-10 of each output's range at
+    # most (v_r). Bound 1e-7: 200 times that, and far below what a planted error gives (the rack's
+    # static friction wired to its Coulomb level: 3e-3 of v_r's range; a dead time of 1 ms instead
+    # of 1.5 ms: 1.2e-2 of T_sen's).
+    from fmpy import read_model_description
+    from reference_plant import ReferencePlant
+    md = read_model_description(str(cosim.fmu_path("EpsPlant")))
+    params = {v.name: float(v.start) for v in md.modelVariables if v.causality == "parameter" and v.type == "Real"}
+    params["T_t"] = 1.5e-3
+    n, h = 400, 1e-3
+    inputs = lambda t: tuple(multi_sine(t).values())  # noqa: E731
+    ref = ReferencePlant(params).simulate(inputs, h, n)
+    p = cosim.plant({"T_t": 1.5e-3, "rel_tol": 1e-10, "solver": 3})
+    fmu = []
+    for k in range(n):
+        p.set_reals(["T_ha", "T_em_ref", "F_r"], list(inputs(k * h)))
+        p.step(h)
+        fmu.append(p.get("phi_sw", "T_sen", "x_r", "v_r", "omega_ro"))
+    p.free()
+    dev = np.max(np.abs(np.array(fmu) - ref), axis=0) / np.ptp(ref, axis=0)
+    assert np.all(dev < 1e-7), dict(zip(["phi_sw", "T_sen", "x_r", "v_r", "omega_ro"], dev))
+
+
 @pytest.mark.parametrize("solver", [1, 2, 3])
 def test_every_solver_converges_to_the_same_trajectory(solver):
     # ROS2, RODAS3 and RODAS4 at a tight tolerance against RODAS4 at 1e-10: the same physics,

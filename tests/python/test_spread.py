@@ -59,3 +59,12 @@ def test_samples_are_drawn_within_their_tolerances_and_independently_of_order():
         assert max(x) - min(x) > f.rel, f  # the spread is used, not a constant
     assert spread.draw(7, 5, factors) == samples[7]
     assert spread.draw(7, 6, factors) != samples[7]
+
+
+def test_a_killed_worker_s_tasks_are_rerun_and_the_table_stays_the_same(both, tmp_path):
+    # One of the two worker processes is killed (SIGKILL) after three tasks are done; its nanny
+    # restarts it and Dask re-runs what it held.
+    (_, out_serial), _ = both
+    spread.study(8, 3, SCENARIOS, True, "dask", workers=2, out=tmp_path, extra=[INVALID], progress=False,
+                 kill_a_worker_after=3)
+    assert (tmp_path / "spread.csv").read_text() == (out_serial / "spread.csv").read_text()
