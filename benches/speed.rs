@@ -21,15 +21,25 @@ fn set(i: &mut Instance, ty: VarType, vr: impl Into<usize>, x: f64) {
     assert_eq!(i.set("bench", ty, &[vr.into() as u32], &|_| x), Status::Ok);
 }
 
-fn plant(order: f64, solver: f64, rel_tol: f64, seconds: f64) -> (f64, f64) {
-    use eps_plant::variables::V;
+/// An initialised EpsPlant with the given parameters (the others at their defaults).
+fn plant_instance(parameters: &[(eps_plant::variables::V, VarType, f64)]) -> Instance {
     let mut i = Instance::new(&eps_plant::INFO, "bench", Box::new(Quiet), false);
-    set(&mut i, VarType::Integer, V::model_order, order);
-    set(&mut i, VarType::Integer, V::solver, solver);
-    set(&mut i, VarType::Real, V::rel_tol, rel_tol);
+    for &(vr, ty, x) in parameters {
+        set(&mut i, ty, vr, x);
+    }
     i.setup_experiment(None, 0.0, None);
     i.enter_initialization_mode();
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    i
+}
+
+fn plant(order: f64, solver: f64, rel_tol: f64, seconds: f64) -> (f64, f64) {
+    use eps_plant::variables::V;
+    let mut i = plant_instance(&[
+        (V::model_order, VarType::Integer, order),
+        (V::solver, VarType::Integer, solver),
+        (V::rel_tol, VarType::Real, rel_tol),
+    ]);
     let h = 1e-3;
     let n = (seconds / h) as usize;
     let clock = Instant::now();
@@ -64,13 +74,11 @@ const ACCURACY_OUTPUTS: [eps_plant::variables::V; 10] = {
 /// (wall s per simulated s, internal steps per s, outputs at every communication point).
 fn multi_sine_run(solver: f64, rel_tol: f64, dead_time: f64, seconds: f64) -> (f64, f64, Vec<[f64; 10]>) {
     use eps_plant::variables::V;
-    let mut i = Instance::new(&eps_plant::INFO, "bench", Box::new(Quiet), false);
-    set(&mut i, VarType::Integer, V::solver, solver);
-    set(&mut i, VarType::Real, V::rel_tol, rel_tol);
-    set(&mut i, VarType::Real, V::T_t, dead_time);
-    i.setup_experiment(None, 0.0, None);
-    i.enter_initialization_mode();
-    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    let mut i = plant_instance(&[
+        (V::solver, VarType::Integer, solver),
+        (V::rel_tol, VarType::Real, rel_tol),
+        (V::T_t, VarType::Real, dead_time),
+    ]);
     let h = 1e-3;
     let n = (seconds / h) as usize;
     let mut out = Vec::with_capacity(n);

@@ -24,7 +24,9 @@ def run(plant, h, n, inputs):
 def test_energy_is_conserved_without_friction_damping_inputs_and_stops():
     # A smooth torque pulse sets the chain moving, then every input is zero. The rack drifts
     # 20 mm, so m_2(x_r) changes and only the Lagrange term keeps the energy constant.
-    # Tolerance 1e-6 (the issue's); at rel_tol 1e-8 the integrator's drift is below 1e-8.
+    # Tolerance 1e-6 (the issue's). Measured at rel_tol 1e-8: 1.6e-7 with the default RODAS3,
+    # whose larger steps damp the undamped 97 Hz and 766 Hz modes a little (L-stability), and
+    # 7.5e-9 with ROS2; the 1-mass model, which has no such modes, 8e-14.
     for order in (4, 3, 2, 1):
         p = cosim.plant(dict(FRICTIONLESS, **UNDAMPED, **NO_STOPS, rel_tol=1e-8, model_order=order))
         h = 1e-3
