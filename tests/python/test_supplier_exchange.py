@@ -186,3 +186,25 @@ def test_cross_check_reference_is_met(model):
         dev = np.max(np.abs(result[name] - ref[:, i]))
         assert dev <= rel_tol * span, (name, dev, span)
     assert (d / "ReadMe.md").read_text().startswith(f"# {model}")
+
+
+def test_the_plants_cross_check_reference_agrees_with_an_independent_implementation():
+    # The reference `make fmus` writes comes from the crate itself (at the default tolerance); here
+    # it is held against tests/python/reference_plant.py, eq. 1-6 written afresh and integrated by
+    # scipy's Radau at rtol 1e-10, on the reference's own inputs (first 0.5 s). Bound: the default
+    # tolerance's accuracy, 1e-3 of each column's range (test_plant_physics.py); measured 3.8e-4 (T_sen).
+    from fmpy import read_model_description
+    from reference_plant import ReferencePlant
+    folder = CROSS / "0.1.0" / "EpsPlant"
+    rows_in = np.genfromtxt(folder / "EpsPlant_in.csv", delimiter=",", names=True)
+    rows_ref = np.genfromtxt(folder / "EpsPlant_ref.csv", delimiter=",", names=True)
+    md = read_model_description(str(folder / "EpsPlant.fmu"))
+    params = {v.name: float(v.start) for v in md.modelVariables if v.causality == "parameter" and v.type == "Real"}
+    h, n = 1e-3, 500
+    inputs = lambda t: (rows_in["T_ha"][round(t / h)], rows_in["T_em_ref"][round(t / h)],  # noqa: E731
+                        rows_in["F_r"][round(t / h)])
+    independent = ReferencePlant(params).simulate(inputs, h, n)
+    names = ["phi_sw", "T_sen", "x_r", "v_r", "omega_ro"]
+    ref = np.column_stack([rows_ref[name][1:n + 1] for name in names])
+    dev = np.max(np.abs(ref - independent), axis=0) / np.ptp(independent, axis=0)
+    assert np.all(dev < 1e-3), dict(zip(names, dev))
