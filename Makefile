@@ -22,7 +22,7 @@ setup: system-deps $(VENV)/.installed
 fmus: setup
 	$(CARGO) run --release --quiet -p packaging
 
-# The replay host (examples/replay_host.rs) for each platform the FMUs carry, which the platform
+# The replay host (tests/replay-host, a crate of its own that knows the FMUs through the C ABI alone) for each platform the FMUs carry, which the platform
 # tests run natively, under Wine and under qemu-aarch64.
 platform-hosts: fmus
 	$(CARGO) run --release --quiet -p packaging -- --platform-hosts

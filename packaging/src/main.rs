@@ -155,7 +155,7 @@ fn write_ssp(fmus: &[(&'static ModelInfo, PathBuf); 2]) -> Result<PathBuf, Strin
     Ok(path)
 }
 
-/// `--platform-hosts`: builds `examples/replay_host` for every platform this machine can build
+/// `--platform-hosts`: builds the replay host (`tests/replay-host`) for every platform this machine can build
 /// (the tests run each under its platform: natively, Wine, qemu-aarch64) and prints where.
 fn build_platform_hosts() -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
@@ -165,7 +165,7 @@ fn build_platform_hosts() -> Result<(), String> {
             continue;
         }
         let mut command = Command::new(&cargo);
-        command.args(["build", "--quiet", "--example", "replay_host"]);
+        command.args(["build", "--quiet", "-p", "replay-host"]);
         if let Some(triple) = platform.triple {
             command.args(["--target", triple]);
         }
@@ -175,8 +175,8 @@ fn build_platform_hosts() -> Result<(), String> {
             return Err(format!("cargo build of the replay host for {} failed", platform.folder));
         }
         let dir = match platform.triple {
-            Some(triple) => target_dir().join(triple).join("debug/examples"),
-            None => target_dir().join("debug/examples"),
+            Some(triple) => target_dir().join(triple).join("debug"),
+            None => target_dir().join("debug"),
         };
         if platform.folder == "win64" {
             build_wine_prng(&dir)?;

@@ -1,6 +1,6 @@
 """The binaries for other platforms, run on their platform: win64 under Wine, aarch64-linux under
 qemu-aarch64, linux64 natively. `make platform-hosts` builds the replay host
-(`examples/replay_host.rs`) for each; it replays the cross-check reference through the FMU's own
+(`tests/replay-host`) for each; it replays the cross-check reference through the FMU's own
 binary and runs the misuse rows that need only the logger. A missing toolchain or emulator fails
 these tests with the reason; nothing is skipped. The README's platform table is generated here
 (`UPDATE_README=1` rewrites it; otherwise the test fails when it is stale)."""
@@ -24,19 +24,19 @@ TOLERANCE = 1e-9
 
 PLATFORMS = {
     "linux64": {
-        "host": ROOT / "target" / "debug" / "examples" / "replay_host",
+        "host": ROOT / "target" / "debug" / "replay_host",
         "runner": [],
         "built": "cargo, host toolchain (rust-lld)",
         "tested": "natively",
     },
     "win64": {
-        "host": ROOT / "target" / "x86_64-pc-windows-gnu" / "debug" / "examples" / "replay_host.exe",
+        "host": ROOT / "target" / "x86_64-pc-windows-gnu" / "debug" / "replay_host.exe",
         "runner": ["wine"],
         "built": "rustup target x86_64-pc-windows-gnu, MinGW-w64 GCC 12 (Debian)",
         "tested": "Wine 8 (Debian), with a test-only bcryptprimitives.dll",
     },
     "aarch64-linux": {
-        "host": ROOT / "target" / "aarch64-unknown-linux-gnu" / "debug" / "examples" / "replay_host",
+        "host": ROOT / "target" / "aarch64-unknown-linux-gnu" / "debug" / "replay_host",
         "runner": ["qemu-aarch64", "-L", "/usr/aarch64-linux-gnu"],
         "built": "rustup target aarch64-unknown-linux-gnu, aarch64-linux-gnu-gcc 12 (Debian)",
         "tested": "qemu-aarch64 user mode (Debian)",

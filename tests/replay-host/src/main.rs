@@ -11,7 +11,7 @@
 //! |difference| over the column's range. Prints one line per check and exits non-zero if a check
 //! fails or a column deviates by more than the tolerance (default 1e-9).
 
-#[path = "../tests/host/mod.rs"]
+#[path = "../../host/mod.rs"]
 mod host;
 
 use std::collections::HashMap;
