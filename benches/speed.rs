@@ -98,10 +98,12 @@ fn multi_sine_run(solver: f64, rel_tol: f64, dead_time: f64, seconds: f64) -> (f
 
 /// The largest deviation of any output from the reference, over that output's range, and which.
 fn worst_error(run: &[[f64; 10]], reference: &[[f64; 10]]) -> (f64, &'static str) {
-    const NAMES: [&str; 10] = ["phi_sw", "omega_sw", "T_sen", "x_r", "v_r", "phi_ba", "omega_ba", "phi_ro", "omega_ro", "T_em"];
+    const NAMES: [&str; 10] =
+        ["phi_sw", "omega_sw", "T_sen", "x_r", "v_r", "phi_ba", "omega_ba", "phi_ro", "omega_ro", "T_em"];
     let mut worst = (0.0, NAMES[0]);
     for j in 0..10 {
-        let (lo, hi) = reference.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| (a.min(r[j]), b.max(r[j])));
+        let (lo, hi) =
+            reference.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| (a.min(r[j]), b.max(r[j])));
         let e = run.iter().zip(reference).map(|(a, b)| (a[j] - b[j]).abs()).fold(0.0, f64::max) / (hi - lo);
         if e > worst.0 {
             worst = (e, NAMES[j]);
@@ -154,7 +156,9 @@ fn main() {
     let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
     println!("eps-fmu speed figures ({cores} cores available, one used)");
     println!("EpsPlant, bench torque sweep 0-3 Hz over 30 s, 1 ms communication step:");
-    println!("| model_order | solver | rel_tol | cost per simulated s (ms) | real-time factor | internal steps per s |");
+    println!(
+        "| model_order | solver | rel_tol | cost per simulated s (ms) | real-time factor | internal steps per s |"
+    );
     println!("|---|---|---|---|---|---|");
     // The default (RODAS3, 1e-4) and the first release's (ROS2, 1e-5) side by side.
     for (solver, name, rel_tol) in [(2.0, "RODAS3", 1e-4), (1.0, "ROS2", 1e-5)] {

@@ -60,7 +60,16 @@ fn feature(info: &ModelInfo) -> &'static str {
 fn build_library(info: &ModelInfo, platform: &Platform) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut command = Command::new(cargo);
-    command.args(["build", "--release", "--lib", "-p", "eps-fmu", "--no-default-features", "--features", feature(info)]);
+    command.args([
+        "build",
+        "--release",
+        "--lib",
+        "-p",
+        "eps-fmu",
+        "--no-default-features",
+        "--features",
+        feature(info),
+    ]);
     if let Some(triple) = platform.triple {
         command.args(["--target", triple]);
     }
@@ -111,7 +120,8 @@ fn write_fmu(info: &ModelInfo, xml: &str, libraries: &[(&Platform, PathBuf)]) ->
     let mut entries = vec![("modelDescription.xml".to_string(), xml.as_bytes().to_vec())];
     for (platform, library) in libraries {
         let binary = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
-        entries.push((format!("binaries/{}/{}.{}", platform.folder, info.model_identifier, platform.extension), binary));
+        entries
+            .push((format!("binaries/{}/{}.{}", platform.folder, info.model_identifier, platform.extension), binary));
     }
     let folders: Vec<&str> = libraries.iter().map(|(p, _)| p.folder).collect();
     entries.push(("documentation/index.html".to_string(), documentation::page(info, &folders).into_bytes()));

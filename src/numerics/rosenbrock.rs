@@ -116,14 +116,7 @@ pub const RODAS4: Method = Method {
         [-2.430093356833875, -0.2063599157091915, 0.0, 0.0, 0.0, 0.0],
         [-0.1073529058151375, -9.594562251023355, -20.47028614809616, 0.0, 0.0, 0.0],
         [7.496443313967647, -10.24680431464352, -33.99990352819905, 11.7089089320616, 0.0, 0.0],
-        [
-            8.083246795921522,
-            -7.981132988064893,
-            -31.52159432874371,
-            16.31930543123136,
-            -6.058818238834054,
-            0.0,
-        ],
+        [8.083246795921522, -7.981132988064893, -31.52159432874371, 16.31930543123136, -6.058818238834054, 0.0],
     ],
     m: [R4A[6], R4A[7], R4A[8], R4A[9], 1.0, 1.0],
     e: [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
@@ -149,8 +142,12 @@ pub trait StiffOde<const S: usize> {
     /// f(t, y), df/dt (t, y) and a solver for (I - gh J(t, y)) x = b (`None` when singular).
     /// An ODE with structure in J factorises a smaller matrix; [`Dense`] is the general case.
     #[allow(clippy::type_complexity)] // the three results of one evaluation
-    fn linearize(&self, t: f64, y: &SVector<f64, S>, gh: f64)
-        -> (SVector<f64, S>, SVector<f64, S>, Option<Self::Linear>);
+    fn linearize(
+        &self,
+        t: f64,
+        y: &SVector<f64, S>,
+        gh: f64,
+    ) -> (SVector<f64, S>, SVector<f64, S>, Option<Self::Linear>);
 }
 
 /// (I - g h J) factorised as a dense matrix.
@@ -424,6 +421,112 @@ mod tests {
         }
     }
 
+    /// x' = 1, v' = 0: the time an integration covers, read off the state.
+    struct Clock;
+
+    impl StiffOde<2> for Clock {
+        type Linear = Dense<2>;
+        fn rhs(&self, _t: f64, _y: &Vector2<f64>) -> Vector2<f64> {
+            Vector2::new(1.0, 0.0)
+        }
+        fn linearize(&self, t: f64, y: &Vector2<f64>, gh: f64) -> (Vector2<f64>, Vector2<f64>, Option<Dense<2>>) {
+            (self.rhs(t, y), Vector2::zeros(), Dense::new(&Matrix2::zeros(), gh))
+        }
+    }
+
+    #[test]
+    fn the_controller_meets_the_tolerance_with_steps_that_scale_as_its_order_says() {
+        // Tolerance proportionality on the forced pendulum over 1 s: the global error stays
+        // within a small multiple of rel_tol, and tightening rel_tol 1000-fold multiplies the
+        // accepted steps by about 1000^(1/error_order): ROS2 31.6, RODAS3 10, RODAS4 5.6, within
+        // a factor 2.
+        let reference = {
+            let mut y = Vector3::new(1.0, 0.0, 1.0);
+            let tol = Tolerances {
+                rtol: 1e-12,
+                atol: Vector3::repeat(1e-14),
+                h_max: 0.1,
+                max_steps: 1_000_000,
+                method: &RODAS4,
+            };
+            integrate(&Pendulum { t0: 0.0 }, &mut y, 1.0, &mut 1e-3, &tol, |_, _, _| {}).unwrap();
+            y
+        };
+        for method in METHODS {
+            let run = |rtol: f64| {
+                let mut y = Vector3::new(1.0, 0.0, 1.0);
+                let tol = Tolerances { rtol, atol: Vector3::repeat(rtol), h_max: 0.1, max_steps: 1_000_000, method };
+                let stats = integrate(&Pendulum { t0: 0.0 }, &mut y, 1.0, &mut 1e-3, &tol, |_, _, _| {}).unwrap();
+                ((y - reference).norm(), stats.accepted as f64)
+            };
+            let ((e1, n1), (e2, n2)) = (run(1e-4), run(1e-7));
+            assert!(e1 < 50.0 * 1e-4 && e2 < 50.0 * 1e-7, "{}: errors {e1:e}, {e2:e}", method.name);
+            let expected = 1000f64.powf(1.0 / method.error_order);
+            let ratio = n2 / n1;
+            assert!(
+                ratio > expected / 2.0 && ratio < expected * 2.0,
+                "{}: steps x{ratio}, expected x{expected}",
+                method.name
+            );
+        }
+    }
+
+    #[test]
+    fn the_span_is_covered_exactly_and_failures_are_errors() {
+        for method in METHODS {
+            // Steps limited to 1 ms over 0.3705 s: the last one is cut to land on the span.
+            let tol = Tolerances { rtol: 1e-6, atol: Vector2::repeat(1e-6), h_max: 1e-3, max_steps: 10_000, method };
+            let mut y = Vector2::zeros();
+            let mut h = 1e-3;
+            let stats = integrate(&Clock, &mut y, 0.3705, &mut h, &tol, |_, _, _| {}).unwrap();
+            assert!((y[0] - 0.3705).abs() < 1e-14, "{}: covered {}", method.name, y[0]);
+            assert_eq!(stats, Stats { accepted: 371, rejected: 0 }, "{}", method.name);
+            assert_eq!(h, 1e-3, "{}: the proposal after a cut last step", method.name);
+            // Too few steps allowed: an error that says so, not a hang.
+            let short = Tolerances { max_steps: 10, ..tol };
+            let e = integrate(&Clock, &mut Vector2::zeros(), 0.3705, &mut 1e-3, &short, |_, _, _| {}).unwrap_err();
+            assert!(e.contains("10 internal steps covered only"), "{e}");
+            // A state that turns non-finite is refused.
+            let e = integrate(&Decay(f64::NAN), &mut Vector2::new(1.0, 1.0), 1e-3, &mut 1e-4, &tol, |_, _, _| {});
+            assert!(e.is_err(), "{}: NaN accepted", method.name);
+        }
+    }
+
+    #[test]
+    fn an_oscillation_the_tolerance_cannot_resolve_shrinks_the_step_to_an_error() {
+        // Every step is rejected (the estimate stays above the tolerance at any step the
+        // controller may try): the step falls below its floor and the call says so.
+        let ode = Oscillator { omega: 2.0 * std::f64::consts::PI * 1e9, damping: 0.0 };
+        let tol = Tolerances {
+            rtol: 1e-300,
+            atol: Vector2::repeat(1e-300),
+            h_max: 1e-3,
+            max_steps: 100_000,
+            method: &RODAS3,
+        };
+        let mut h = 1e-3;
+        let e = integrate(&ode, &mut Vector2::new(1.0, 0.0), 1e-3, &mut h, &tol, |_, _, _| {}).unwrap_err();
+        assert!(e.contains("step size fell below"), "{e}");
+    }
+
+    #[test]
+    fn each_error_estimate_has_the_local_order_the_controller_assumes() {
+        // One step from the same state with h and h/2: the embedded estimate scales as
+        // h^error_order on a smooth problem (the controller's exponent relies on it); a wrong
+        // weight of the embedded solution leaves an O(h) or O(h^2) term.
+        let y = Vector3::new(1.0, 0.0, 1.0);
+        for method in METHODS {
+            let est = |dt: f64| attempt(&Pendulum { t0: 0.0 }, method, 0.0, &y, dt).unwrap().1.norm();
+            let observed = (est(0.02) / est(0.01)).log2();
+            assert!(
+                (observed - method.error_order).abs() < 0.3,
+                "{}: the estimate falls with order {observed}, expected {}",
+                method.name,
+                method.error_order
+            );
+        }
+    }
+
     #[test]
     fn each_method_is_l_stable_and_its_estimate_vanishes_on_a_very_stiff_decay() {
         for method in METHODS {
@@ -455,7 +558,8 @@ mod tests {
         // On the slow manifold (v = -x / 1e7) the fast mode needs no resolving.
         let mut y = Vector2::new(1.0, -1e-7);
         let mut h = 1e-6;
-        let tol = Tolerances { rtol: 1e-6, atol: Vector2::new(1e-8, 1e-8), h_max: 0.1, max_steps: 1_000_000, method: &ROS2 };
+        let tol =
+            Tolerances { rtol: 1e-6, atol: Vector2::new(1e-8, 1e-8), h_max: 0.1, max_steps: 1_000_000, method: &ROS2 };
         let stats = integrate(&ode, &mut y, 1.0, &mut h, &tol, |_, _, _| {}).unwrap();
         // Slow mode: x' = -x / 1e7 (time constant 1e7 s) barely moves.
         assert!((y[0] - 1.0).abs() < 1e-5, "x = {}", y[0]);

@@ -416,7 +416,12 @@ mod tests {
         let fd_t = (ode.eval::<S>(t + dt, &y, None) - ode.eval::<S>(t - dt, &y, None)) / (2.0 * dt);
         for k in 0..S {
             let scale = fd_t[k].abs().max(ft[k].abs()).max(1e-6);
-            assert!((fd_t[k] - ft[k]).abs() <= 1e-5 * scale, "order {N}: df[{k}]/dt: fd {} analytic {}", fd_t[k], ft[k]);
+            assert!(
+                (fd_t[k] - ft[k]).abs() <= 1e-5 * scale,
+                "order {N}: df[{k}]/dt: fd {} analytic {}",
+                fd_t[k],
+                ft[k]
+            );
         }
         assert!(ft.norm() > 0.0);
         for j in 0..S {

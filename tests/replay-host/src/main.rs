@@ -38,7 +38,10 @@ fn description(fmu: &Path) -> Result<Description, String> {
     let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| e.to_string())?;
     let mut xml = String::new();
-    zip.by_name("modelDescription.xml").map_err(|e| e.to_string())?.read_to_string(&mut xml).map_err(|e| e.to_string())?;
+    zip.by_name("modelDescription.xml")
+        .map_err(|e| e.to_string())?
+        .read_to_string(&mut xml)
+        .map_err(|e| e.to_string())?;
     let root_tag = &xml[xml.find("<fmiModelDescription").ok_or("no fmiModelDescription")?..];
     let guid = attribute(&root_tag[..root_tag.find('>').unwrap()], "guid").ok_or("no guid")?;
     let mut variables = HashMap::new();
@@ -55,7 +58,8 @@ fn description(fmu: &Path) -> Result<Description, String> {
 fn read_csv(path: &Path) -> Result<(Vec<String>, Vec<Vec<f64>>), String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut lines = text.lines();
-    let header: Vec<String> = lines.next().ok_or("empty csv")?.split(',').map(|n| n.trim_matches('"').to_string()).collect();
+    let header: Vec<String> =
+        lines.next().ok_or("empty csv")?.split(',').map(|n| n.trim_matches('"').to_string()).collect();
     let rows = lines
         .filter(|l| !l.is_empty())
         .map(|l| l.split(',').map(|x| x.parse::<f64>().map_err(|e| format!("{x}: {e}"))).collect())
@@ -139,7 +143,11 @@ fn misuse(fmu: &Fmu, md: &Description, report: &mut Report) {
 
     let i = fmu.instantiate(&md.guid);
     let s = i.do_step(0.0, 1e-3);
-    report.check("fmi2DoStep before initialisation", s == ERROR && logged(&i), &format!("status {s}, \"{}\"", i.last_message()));
+    report.check(
+        "fmi2DoStep before initialisation",
+        s == ERROR && logged(&i),
+        &format!("status {s}, \"{}\"", i.last_message()),
+    );
     drop(i);
 
     let i = fmu.instantiate(&md.guid);
@@ -147,7 +155,11 @@ fn misuse(fmu: &Fmu, md: &Description, report: &mut Report) {
     let s = i.set_real(&[input], &[f64::NAN]);
     report.check("fmi2SetReal NaN input", s == ERROR && logged(&i), &format!("status {s}, \"{}\"", i.last_message()));
     let s = i.set_real(&[9999], &[1.0]);
-    report.check("fmi2SetReal unknown value reference", s == ERROR && logged(&i), &format!("status {s}, \"{}\"", i.last_message()));
+    report.check(
+        "fmi2SetReal unknown value reference",
+        s == ERROR && logged(&i),
+        &format!("status {s}, \"{}\"", i.last_message()),
+    );
     let s = i.do_step(0.0, 0.0);
     report.check("fmi2DoStep h = 0", s == ERROR && logged(&i), &format!("status {s}, \"{}\"", i.last_message()));
     drop(i);
@@ -166,16 +178,28 @@ fn misuse(fmu: &Fmu, md: &Description, report: &mut Report) {
         &format!("{} bytes", bytes.len()),
     );
     let (s3, _) = i.deserialize(&bytes[..bytes.len() / 2]);
-    report.check("fmi2DeSerializeFMUstate truncated", s3 == ERROR && logged(&i), &format!("status {s3}, \"{}\"", i.last_message()));
+    report.check(
+        "fmi2DeSerializeFMUstate truncated",
+        s3 == ERROR && logged(&i),
+        &format!("status {s3}, \"{}\"", i.last_message()),
+    );
     i.free_state(state);
     i.free_state(restored);
     drop(i);
 
     let (refused, log) = fmu.instantiate_with("wrong-guid", 1, "{00000000-0000-0000-0000-000000000000}", None);
     let message = log.lock().unwrap().last().map(|m| m.2.clone()).unwrap_or_default();
-    report.check("fmi2Instantiate unknown GUID", refused.is_none() && !message.is_empty(), &format!("NULL, \"{message}\""));
+    report.check(
+        "fmi2Instantiate unknown GUID",
+        refused.is_none() && !message.is_empty(),
+        &format!("NULL, \"{message}\""),
+    );
     let (accepted, _) = fmu.instantiate_with("null-resources", 1, &md.guid, None);
-    report.check("fmi2Instantiate null fmuResourceLocation", accepted.is_some(), "accepted (the FMU reads no resources)");
+    report.check(
+        "fmi2Instantiate null fmuResourceLocation",
+        accepted.is_some(),
+        "accepted (the FMU reads no resources)",
+    );
     drop(accepted);
 
     let s = bystander.do_step(0.0, 1e-3);
