@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all setup system-deps fmus platform-hosts spread spread-scaling demo test test-rust test-python bench error-budget model-descriptions panic-probe memcheck mutants clean
+.PHONY: all setup system-deps fmus platform-hosts spread spread-scaling soak demo test test-rust test-python bench error-budget model-descriptions panic-probe memcheck mutants clean
 
 all: demo
 
@@ -40,8 +40,12 @@ panic-probe: setup
 test-rust: setup panic-probe
 	$(CARGO) test --workspace
 
+# The long run inside make test covers 12 simulated minutes; `make soak` the full hour.
 test-python: fmus platform-hosts
-	$(PY) -m pytest tests/python -q
+	EPS_SOAK_MINUTES=12 $(PY) -m pytest tests/python -q
+
+soak: fmus
+	EPS_SOAK_MINUTES=60 $(PY) -m pytest tests/python/test_soak.py -q -s
 
 # valgrind memcheck over a coupled run and 1,000 instantiate/free cycles of each packaged FMU.
 memcheck: fmus
