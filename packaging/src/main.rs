@@ -52,32 +52,32 @@ fn feature(info: &ModelInfo) -> &'static str {
     }
 }
 
+/// `cargo build <args>` for `platform` (its target triple and toolchain environment); `what` names
+/// the product in the error.
+fn cargo_build(platform: &Platform, args: &[&str], what: &str) -> Result<(), String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut command = Command::new(cargo);
+    command.arg("build").args(args);
+    if let Some(triple) = platform.triple {
+        command.args(["--target", triple]);
+    }
+    command.envs(platform.cargo_env(&root()));
+    let status = command.current_dir(root()).status().map_err(|e| format!("cannot run cargo: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("cargo build of {what} for {} failed", platform.folder))
+    }
+}
+
 /// Builds the shared library with `info`'s model alone (its cargo feature, no default
 /// features) for `platform`, so the FMU carries neither the other model's code nor its variable
 /// names, and strips it (`--strip-unneeded` keeps the exports: the dynamic symbol table of an ELF
 /// library, the export table of a DLL). Returns the stripped copy,
 /// `target/fmu/lib/<folder>/<Model>.<ext>`.
 fn build_library(info: &ModelInfo, platform: &Platform) -> Result<PathBuf, String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let mut command = Command::new(cargo);
-    command.args([
-        "build",
-        "--release",
-        "--lib",
-        "-p",
-        "eps-fmu",
-        "--no-default-features",
-        "--features",
-        feature(info),
-    ]);
-    if let Some(triple) = platform.triple {
-        command.args(["--target", triple]);
-    }
-    command.envs(platform.cargo_env(&root()));
-    let status = command.current_dir(root()).status().map_err(|e| format!("cannot run cargo: {e}"))?;
-    if !status.success() {
-        return Err(format!("cargo build of the {} library for {} failed", info.model_identifier, platform.folder));
-    }
+    let args = ["--release", "--lib", "-p", "eps-fmu", "--no-default-features", "--features", feature(info)];
+    cargo_build(platform, &args, &format!("the {} library", info.model_identifier))?;
     let built = platform.built_path(&target_dir());
     let dir = out_dir().join("fmu").join("lib").join(platform.folder);
     fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
@@ -168,22 +168,12 @@ fn write_ssp(fmus: &[(&'static ModelInfo, PathBuf); 2]) -> Result<PathBuf, Strin
 /// `--platform-hosts`: builds the replay host (`tests/replay-host`) for every platform this machine can build
 /// (the tests run each under its platform: natively, Wine, qemu-aarch64) and prints where.
 fn build_platform_hosts() -> Result<(), String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     for platform in &PLATFORMS {
         if let Err(why) = platform.available() {
             println!("skipped the {} host: {why}", platform.folder);
             continue;
         }
-        let mut command = Command::new(&cargo);
-        command.args(["build", "--quiet", "-p", "replay-host"]);
-        if let Some(triple) = platform.triple {
-            command.args(["--target", triple]);
-        }
-        command.envs(platform.cargo_env(&root()));
-        let status = command.current_dir(root()).status().map_err(|e| format!("cannot run cargo: {e}"))?;
-        if !status.success() {
-            return Err(format!("cargo build of the replay host for {} failed", platform.folder));
-        }
+        cargo_build(platform, &["--quiet", "-p", "replay-host"], "the replay host")?;
         let dir = match platform.triple {
             Some(triple) => target_dir().join(triple).join("debug"),
             None => target_dir().join("debug"),

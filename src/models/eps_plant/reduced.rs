@@ -151,11 +151,16 @@ impl<const N: usize> Blocks<N> {
     }
 }
 
+/// eq. 2e solved exactly: T_em a time t after it was `start`, with the delayed reference held.
+fn motor_torque(start: f64, reference: f64, tau: f64, t: f64) -> f64 {
+    reference + (start - reference) * (-t / tau).exp()
+}
+
 impl<const N: usize> ChainOde<'_, N> {
     /// T_em at time t of the segment (eq. 2e, exact) and its rate.
     fn t_em_at(&self, t: f64) -> (f64, f64) {
         let r = self.u.t_em_ref_delayed;
-        let t_em = r + (self.t_em_start - r) * (-t / self.p.tau_em).exp();
+        let t_em = motor_torque(self.t_em_start, r, self.p.tau_em, t);
         (t_em, (r - t_em) / self.p.tau_em)
     }
 
@@ -318,10 +323,8 @@ impl<const N: usize, const S: usize> Chain<N, S> {
     pub fn advance(&mut self, p: &Params, u: Inputs, span: f64) -> Result<(), String> {
         let start = PowerQuadrature { w_in: self.w_in, w_diss: self.w_diss, ..Default::default() };
         let ode = ChainOde { p, lump: &self.lump, u, t_em_start: self.y[2 * N], quadrature: Cell::new(start) };
-        let tau = p.tau_em;
         let stats = rosenbrock::integrate(&ode, &mut self.y, span, &mut self.h_next, &self.tol, |y0, y1, dt| {
-            // eq. 2e solved exactly for the constant delayed reference of the segment.
-            y1[2 * N] = u.t_em_ref_delayed + (y0[2 * N] - u.t_em_ref_delayed) * (-dt / tau).exp();
+            y1[2 * N] = motor_torque(y0[2 * N], u.t_em_ref_delayed, p.tau_em, dt);
             ode.quadrature.update(|q| PowerQuadrature { pending: Some(dt), ..q });
         })?;
         let mut quadrature = ode.quadrature.get();
