@@ -7,7 +7,7 @@
 
 use std::time::Instant;
 
-use eps_fmu::fmi2::{logger::LogSink, Instance, Status, VarType};
+use eps_fmu::fmi::{logger::LogSink, Instance, Status, VarType};
 use eps_fmu::models::{eps_plant, rack_force_observer};
 
 struct Quiet;

@@ -1,12 +1,14 @@
-//! modelDescription.xml written from a model's [`ModelInfo`]: the variable table is the single
-//! source of truth, so the XML and the binary cannot disagree on names, value references,
-//! types, causality, variability or start values. The committed files under
-//! `modelDescription/` are checked against this output by packaging and by a test.
+//! modelDescription.xml written from a model's [`ModelInfo`], for FMI 2.0 and FMI 3.0: the
+//! variable table is the single source of truth, so the XML and the binary cannot disagree on
+//! names, value references, types, causality, variability or start values. The committed files
+//! under `modelDescription/` (FMI 2.0) and `modelDescription/fmi3/` are checked against this
+//! output by packaging and by a test.
 
 use std::fmt::Write;
 
-use crate::fmi2::logger::LAYER_CATEGORIES;
-use crate::fmi2::{Causality, ModelInfo, VarType, Variability, Variable};
+use crate::fmi::logger::LAYER_CATEGORIES;
+use crate::fmi::variables::{TIME, TIME_VR};
+use crate::fmi::{Causality, ModelInfo, VarType, Variability, Variable};
 
 /// Exponents of the SI base units (kg, m, s, rad) of a unit.
 pub type BaseUnits = &'static [(&'static str, i32)];
@@ -59,6 +61,7 @@ fn causality(v: &Variable) -> &'static str {
         Causality::Input => "input",
         Causality::Output => "output",
         Causality::Local => "local",
+        Causality::Independent => "independent",
     }
 }
 
@@ -116,28 +119,8 @@ fn type_element(v: &Variable) -> String {
     }
 }
 
-/// The complete modelDescription.xml of a model.
-pub fn model_description_xml(info: &ModelInfo) -> String {
-    let mut x = String::new();
-    let (start, stop, tolerance, step) = info.default_experiment;
-    writeln!(x, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>").unwrap();
-    writeln!(x, "<!-- Generated from the variable table in src/models by the packaging crate (make model-descriptions); do not edit. -->").unwrap();
-    writeln!(
-        x,
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\" description=\"{}\" author=\"eps-fmu developers\" version=\"{}\" generationTool=\"eps-fmu packaging\" variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">",
-        info.model_name,
-        info.guid,
-        escape(info.description),
-        env!("CARGO_PKG_VERSION")
-    )
-    .unwrap();
-    writeln!(
-        x,
-        "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>",
-        info.model_identifier
-    )
-    .unwrap();
-
+/// UnitDefinitions, LogCategories and DefaultExperiment: the same in FMI 2.0 and FMI 3.0.
+fn common_sections(x: &mut String, info: &ModelInfo) {
     let mut units: Vec<&str> = info.variables.iter().map(|v| v.unit).filter(|u| !u.is_empty()).collect();
     units.sort_unstable();
     units.dedup();
@@ -161,11 +144,36 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
         writeln!(x, "    <Category name=\"{name}\" description=\"{}\"/>", escape(description)).unwrap();
     }
     writeln!(x, "  </LogCategories>").unwrap();
+    let (start, stop, tolerance, step) = info.default_experiment;
     writeln!(
         x,
         "  <DefaultExperiment startTime=\"{start}\" stopTime=\"{stop}\" tolerance=\"{tolerance}\" stepSize=\"{step}\"/>"
     )
     .unwrap();
+}
+
+/// The complete FMI 2.0 modelDescription.xml of a model.
+pub fn model_description_xml(info: &ModelInfo) -> String {
+    let mut x = String::new();
+    writeln!(x, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>").unwrap();
+    writeln!(x, "<!-- Generated from the variable table in src/models by the packaging crate (make model-descriptions); do not edit. -->").unwrap();
+    writeln!(
+        x,
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\" description=\"{}\" author=\"eps-fmu developers\" version=\"{}\" generationTool=\"eps-fmu packaging\" variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">",
+        info.model_name,
+        info.guid,
+        escape(info.description),
+        env!("CARGO_PKG_VERSION")
+    )
+    .unwrap();
+    writeln!(
+        x,
+        "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>",
+        info.model_identifier
+    )
+    .unwrap();
+
+    common_sections(&mut x, info);
 
     writeln!(x, "  <ModelVariables>").unwrap();
     for (vr, v) in info.variables.iter().enumerate() {
@@ -209,6 +217,104 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
         }
     }
     writeln!(x, "    </InitialUnknowns>").unwrap();
+    writeln!(x, "  </ModelStructure>").unwrap();
+    writeln!(x, "</fmiModelDescription>").unwrap();
+    x
+}
+
+/// The FMI 3.0 name of a variable type.
+pub fn fmi3_type_name(ty: VarType) -> &'static str {
+    match ty {
+        VarType::Real => "Float64",
+        VarType::Integer => "Int32",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    }
+}
+
+/// A variable's element in an FMI 3.0 modelDescription (`Float64`, `Int32`, `Boolean`).
+fn variable_element3(vr: u32, v: &Variable) -> String {
+    let mut attrs = format!(
+        "name=\"{}\" valueReference=\"{vr}\" description=\"{}\" causality=\"{}\" variability=\"{}\"",
+        v.name,
+        escape(v.description),
+        causality(v),
+        variability(v)
+    );
+    if v.is_calculated() {
+        attrs.push_str(" initial=\"calculated\"");
+    } else if v.causality != Causality::Independent {
+        write!(attrs, " start=\"{}\"", start_text(v)).unwrap();
+    }
+    let element = fmi3_type_name(v.ty);
+    if v.ty == VarType::Real && !v.unit.is_empty() {
+        write!(attrs, " unit=\"{}\"", v.unit).unwrap();
+        if let (_, Some((display, _))) = unit_definition(v.unit) {
+            write!(attrs, " displayUnit=\"{display}\"").unwrap();
+        }
+    }
+    if matches!(v.ty, VarType::Real | VarType::Integer) {
+        let number = |x: f64| if v.ty == VarType::Integer { format!("{}", x as i64) } else { format!("{x}") };
+        if !v.min.is_nan() {
+            write!(attrs, " min=\"{}\"", number(v.min)).unwrap();
+        }
+        if !v.max.is_nan() {
+            write!(attrs, " max=\"{}\"", number(v.max)).unwrap();
+        }
+    }
+    format!("    <{element} {attrs}/>")
+}
+
+/// The complete FMI 3.0 modelDescription.xml of a model (Co-Simulation): the same variables
+/// with the same value references as the FMI 2.0 one, plus the independent variable `time`
+/// (value reference [`TIME_VR`]); the GUID is the instantiation token.
+pub fn model_description_xml3(info: &ModelInfo) -> String {
+    let mut x = String::new();
+    writeln!(x, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>").unwrap();
+    writeln!(x, "<!-- Generated from the variable table in src/models by the packaging crate (make model-descriptions); do not edit. -->").unwrap();
+    writeln!(
+        x,
+        "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"{}\" instantiationToken=\"{}\" description=\"{}\" author=\"eps-fmu developers\" version=\"{}\" generationTool=\"eps-fmu packaging\" variableNamingConvention=\"flat\">",
+        info.model_name,
+        info.guid,
+        escape(info.description),
+        env!("CARGO_PKG_VERSION")
+    )
+    .unwrap();
+    writeln!(
+        x,
+        "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivative=\"false\" providesAdjointDerivatives=\"false\" providesPerElementDependencies=\"false\" canHandleVariableCommunicationStepSize=\"true\" maxOutputDerivativeOrder=\"0\" providesIntermediateUpdate=\"false\" mightReturnEarlyFromDoStep=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\" hasEventMode=\"true\" providesEvaluateDiscreteStates=\"false\"/>",
+        info.model_identifier
+    )
+    .unwrap();
+    common_sections(&mut x, info);
+    writeln!(x, "  <ModelVariables>").unwrap();
+    writeln!(x, "{}", variable_element3(TIME_VR, &TIME)).unwrap();
+    for (vr, v) in info.variables.iter().enumerate() {
+        writeln!(x, "{}", variable_element3(vr as u32, v)).unwrap();
+    }
+    writeln!(x, "  </ModelVariables>").unwrap();
+
+    // As in FMI 2.0: outputs depend on the state only; initial unknowns on every parameter and
+    // input. FMI 3.0 lists dependencies by value reference.
+    writeln!(x, "  <ModelStructure>").unwrap();
+    for (vr, v) in info.variables.iter().enumerate() {
+        if v.causality == Causality::Output {
+            writeln!(x, "    <Output valueReference=\"{vr}\" dependencies=\"\"/>").unwrap();
+        }
+    }
+    let knowns: Vec<String> = info
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| matches!(v.causality, Causality::Parameter | Causality::Input))
+        .map(|(vr, _)| vr.to_string())
+        .collect();
+    for (vr, v) in info.variables.iter().enumerate() {
+        if v.is_calculated() {
+            writeln!(x, "    <InitialUnknown valueReference=\"{vr}\" dependencies=\"{}\"/>", knowns.join(" ")).unwrap();
+        }
+    }
     writeln!(x, "  </ModelStructure>").unwrap();
     writeln!(x, "</fmiModelDescription>").unwrap();
     x

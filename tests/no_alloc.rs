@@ -4,7 +4,7 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use eps_fmu::fmi2::{logger::LogSink, Instance, Status, VarType};
+use eps_fmu::fmi::{logger::LogSink, Instance, Status, VarType};
 use eps_fmu::models::{eps_plant, rack_force_observer};
 
 struct Counting;
@@ -28,7 +28,7 @@ impl LogSink for Silent {
     fn emit(&self, _: Status, _: &str, _: &str) {}
 }
 
-fn initialised(info: &'static eps_fmu::fmi2::ModelInfo, order: Option<f64>) -> Instance {
+fn initialised(info: &'static eps_fmu::fmi::ModelInfo, order: Option<f64>) -> Instance {
     let mut i = Instance::new(info, "alloc", Box::new(Silent), false);
     if let Some(order) = order {
         assert_eq!(

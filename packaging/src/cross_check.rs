@@ -1,6 +1,8 @@
 //! Reference results in the FMI cross-check layout, under
-//! `target/cross-check/fmus/2.0/cs/linux64/eps-fmu/<version>/<Model>/`: the FMU, `<Model>_in.csv`,
-//! `<Model>_ref.csv`, `<Model>_ref.opt` and `ReadMe.md`. The references are computed in process
+//! `target/cross-check/fmus/2.0/cs/linux64/eps-fmu/<version>/<Model>/` and, for the FMI 3.0 FMUs,
+//! `target/cross-check/fmus/3.0/cs/x86_64-linux/eps-fmu/<version>/<Model>/`: the FMU,
+//! `<Model>_in.csv`, `<Model>_ref.csv`, `<Model>_ref.opt` and `ReadMe.md`. Both versions share
+//! one reference run (the FMI layer is the same; a test holds the FMI 3.0 FMUs to it bit for bit). The references are computed in process
 //! by the same library the FMU carries, stepping with the inputs held over each step as an FMI
 //! master does; a test re-simulates each FMU from its `_in.csv` with fmpy and meets `_ref.csv`.
 
@@ -8,8 +10,8 @@ use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use eps_fmu::fmi2::logger::LogSink;
-use eps_fmu::fmi2::{Causality, Instance, ModelInfo, Status, VarType};
+use eps_fmu::fmi::logger::LogSink;
+use eps_fmu::fmi::{Causality, Instance, ModelInfo, Status, VarType};
 
 pub const START: f64 = 0.0;
 pub const STOP: f64 = 2.0;
@@ -101,6 +103,7 @@ fn csv(names: &[String], rows: &[Vec<f64>]) -> String {
 }
 
 fn write_model(
+    fmi: &str,
     dir: &Path,
     info: &'static ModelInfo,
     fmu: &Path,
@@ -120,16 +123,20 @@ fn write_model(
     )
     .map_err(io)?;
     let readme = format!(
-        "# {id}: cross-check reference\n\n{about}\n\n* `{id}_in.csv`: the inputs, one row per communication point, held over the step that starts there.\n* `{id}_ref.csv`: the outputs at every communication point from {START} s to {STOP} s, step {STEP} s, computed by the same library this FMU carries.\n* `{id}_ref.opt`: start, stop, step and the relative tolerance of the comparison ({REL_TOL} of each column's range).\n\nRe-simulate with the FMU's default parameters, apply each input row at its time before fmi2DoStep, and compare every output column of `_ref.csv`.\n"
+        "# {id}: cross-check reference\n\n{about}\n\n* `{id}_in.csv`: the inputs, one row per communication point, held over the step that starts there.\n* `{id}_ref.csv`: the outputs at every communication point from {START} s to {STOP} s, step {STEP} s, computed by the same library this FMU carries.\n* `{id}_ref.opt`: start, stop, step and the relative tolerance of the comparison ({REL_TOL} of each column's range).\n\nRe-simulate with the FMU's default parameters, apply each input row at its time before {fmi}DoStep, and compare every output column of `_ref.csv`.\n"
     );
     fs::write(dir.join("ReadMe.md"), readme).map_err(io)?;
     Ok(())
 }
 
-/// Writes both models' cross-check folders; returns the folder of each.
-pub fn write(root: &Path, fmus: &[(&'static ModelInfo, PathBuf); 2]) -> Result<Vec<PathBuf>, String> {
-    let base = root.join("fmus/2.0/cs/linux64/eps-fmu").join(env!("CARGO_PKG_VERSION"));
-    let (plant, observer) = (&fmus[0], &fmus[1]);
+/// Writes both models' cross-check folders for both FMI versions (`fmus2`, `fmus3`: plant and
+/// observer); returns the folder of each.
+pub fn write(
+    root: &Path,
+    fmus2: &[(&'static ModelInfo, PathBuf); 2],
+    fmus3: &[(&'static ModelInfo, PathBuf); 2],
+) -> Result<Vec<PathBuf>, String> {
+    let (plant, observer) = (&fmus2[0], &fmus2[1]);
     let ((pin, pins), (pout, pouts)) = simulate(plant.0, &|_, t| plant_inputs(t))?;
     // The observer sees the plant's run: commanded torque, torque sensor, rotor angle and speed.
     let column = |name: &str| pout.iter().position(|n| n == name).unwrap() + 1;
@@ -140,11 +147,16 @@ pub fn write(root: &Path, fmus: &[(&'static ModelInfo, PathBuf); 2]) -> Result<V
         vec![("T_em", t_em), ("T_sen", row[c_sen]), ("phi_ro", row[c_phi]), ("omega_ro", row[c_omega])]
     };
     let ((oin, oins), (oout, oouts)) = simulate(observer.0, &observer_inputs)?;
-    let plant_dir = base.join(plant.0.model_identifier);
-    let observer_dir = base.join(observer.0.model_identifier);
-    write_model(&plant_dir, plant.0, &plant.1, (&pin, &pins), (&pout, &pouts),
-        "The 4-mass plant at nominal parameters driven by a driver-torque sine (0.8 Hz), a motor-torque chirp (0.5-4.5 Hz) and an offset rack-force sine (1.3 Hz): every input acts.")?;
-    write_model(&observer_dir, observer.0, &observer.1, (&oin, &oins), (&oout, &oouts),
-        "The observer at nominal parameters fed with the plant reference run's signals: T_em_ref as T_em, and T_sen, phi_ro, omega_ro from the plant's outputs.")?;
-    Ok(vec![plant_dir, observer_dir])
+    let mut dirs = Vec::new();
+    for (fmi, layout, fmus) in [("fmi2", "fmus/2.0/cs/linux64", fmus2), ("fmi3", "fmus/3.0/cs/x86_64-linux", fmus3)] {
+        let base = root.join(layout).join("eps-fmu").join(env!("CARGO_PKG_VERSION"));
+        let plant_dir = base.join(plant.0.model_identifier);
+        let observer_dir = base.join(observer.0.model_identifier);
+        write_model(fmi, &plant_dir, plant.0, &fmus[0].1, (&pin, &pins), (&pout, &pouts),
+            "The 4-mass plant at nominal parameters driven by a driver-torque sine (0.8 Hz), a motor-torque chirp (0.5-4.5 Hz) and an offset rack-force sine (1.3 Hz): every input acts.")?;
+        write_model(fmi, &observer_dir, observer.0, &fmus[1].1, (&oin, &oins), (&oout, &oouts),
+            "The observer at nominal parameters fed with the plant reference run's signals: T_em_ref as T_em, and T_sen, phi_ro, omega_ro from the plant's outputs.")?;
+        dirs.extend([plant_dir, observer_dir]);
+    }
+    Ok(dirs)
 }

@@ -1,8 +1,10 @@
 //! documentation/index.html of an FMU: the hand-written page of `packaging/docs/<Model>.html`
 //! followed by the variable table generated from the model's table.
 
-use eps_fmu::fmi2::{Causality, ModelInfo, Variable};
+use eps_fmu::fmi::{Causality, ModelInfo, Variable};
 use eps_fmu::model_description::{escape, start_text};
+
+use crate::Fmi;
 
 fn prose(model_identifier: &str) -> &'static str {
     match model_identifier {
@@ -19,6 +21,7 @@ fn causality(v: &Variable) -> &'static str {
         Causality::Input => "input",
         Causality::Output => "output",
         Causality::Local => "local",
+        Causality::Independent => "independent",
     }
 }
 
@@ -31,8 +34,19 @@ fn bounds(v: &Variable) -> String {
     }
 }
 
-/// The page of `info`'s FMU, which carries binaries for `platforms` (folders under `binaries/`).
-pub fn page(info: &ModelInfo, platforms: &[&str]) -> String {
+/// What the page says about the FMI version of its FMU.
+fn interface(fmi: Fmi) -> &'static str {
+    match fmi {
+        Fmi::V2 => "FMI 2.0 Co-Simulation",
+        Fmi::V3 => "FMI 3.0 Co-Simulation (with Event Mode for importers that use it; the model has no events, so \
+            <code>fmi3UpdateDiscreteStates</code> reports none). The variables and their value references are those of the \
+            FMI 2.0 FMU (Real is Float64, Integer is Int32), plus the independent variable <code>time</code> (value reference \
+            1000000). The instantiation token is the GUID above. Results equal the FMI 2.0 FMU's bit for bit",
+    }
+}
+
+/// The page of `info`'s FMU of version `fmi`, which carries binaries for `platforms` (folders under `binaries/`).
+pub fn page(info: &ModelInfo, fmi: Fmi, platforms: &[&str]) -> String {
     let mut rows = String::new();
     for (vr, v) in info.variables.iter().enumerate() {
         let start = if v.is_calculated() { "computed".to_string() } else { start_text(v) };
@@ -40,7 +54,10 @@ pub fn page(info: &ModelInfo, platforms: &[&str]) -> String {
             "<tr><td><code>{}</code></td><td>{vr}</td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             v.name,
             causality(v),
-            v.ty,
+            match fmi {
+                Fmi::V2 => format!("{:?}", v.ty),
+                Fmi::V3 => eps_fmu::model_description::fmi3_type_name(v.ty).to_string(),
+            },
             escape(v.unit),
             start,
             bounds(v),
@@ -55,12 +72,12 @@ table{{border-collapse:collapse;font-size:90%}}td,th{{border:1px solid #bbb;padd
 code,pre{{background:#f4f4f4}}</style></head><body>
 <h1>{name}</h1>
 <p>{description}</p>
-<p>FMI 2.0 Co-Simulation; binaries for {platforms}. GUID <code>{guid}</code>. Default experiment: {start} s to {stop} s,
+<p>{interface}; binaries for {platforms}. GUID <code>{guid}</code>. Default experiment: {start} s to {stop} s,
 communication step {step} s.</p>
 {prose}
 <h2>Variables</h2>
 <p>Value reference = position in this table. Units are SI; angles display in degrees.
-Parameters are fixed: they can be set before <code>fmi2ExitInitializationMode</code> only.</p>
+Fixed parameters can be set before <code>{exit}</code> only.</p>
 <table><tr><th>name</th><th>vr</th><th>causality</th><th>type</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>
 {rows}</table>
 </body></html>
@@ -73,5 +90,10 @@ Parameters are fixed: they can be set before <code>fmi2ExitInitializationMode</c
         step = info.default_experiment.3,
         prose = prose(info.model_identifier),
         platforms = platforms.join(", "),
+        interface = interface(fmi),
+        exit = match fmi {
+            Fmi::V2 => "fmi2ExitInitializationMode",
+            Fmi::V3 => "fmi3ExitInitializationMode",
+        },
     )
 }

@@ -1,11 +1,12 @@
 //! Builds the shared library and packages the FMUs: `cargo run --release -p packaging`.
 //!
-//! * checks that `modelDescription/<Model>.xml` equals what the variable table generates
-//!   (`--write-model-descriptions` rewrites them instead);
-//! * builds the library once per model and platform in release mode (a cargo feature per model;
-//!   linux64, win64 and aarch64-linux, see `platforms`) and strips it;
-//! * writes `target/fmu/<Model>.fmu` with modelDescription.xml, binaries/<platform>/<Model>.<ext>
-//!   and documentation/index.html;
+//! * checks that `modelDescription/<Model>.xml` (FMI 2.0) and `modelDescription/fmi3/<Model>.xml`
+//!   equal what the variable table generates (`--write-model-descriptions` rewrites them instead);
+//! * builds the library once per model, FMI version and platform in release mode (a cargo
+//!   feature per model and per FMI version's ABI; linux64, win64 and aarch64-linux, see
+//!   `platforms`) and strips it;
+//! * writes `target/fmu/<Model>.fmu` (FMI 2.0) and `target/fmu/fmi3/<Model>.fmu` (FMI 3.0) with
+//!   modelDescription.xml, binaries/<platform>/<Model>.<ext> and documentation/index.html;
 //! * writes `target/fmu/EpsRackForceEstimation.ssp` and `target/fmu/parameter-sets/*.ssv`;
 //! * writes the cross-check references under `target/cross-check/`.
 
@@ -14,8 +15,8 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-use eps_fmu::fmi2::ModelInfo;
-use eps_fmu::model_description::model_description_xml;
+use eps_fmu::fmi::ModelInfo;
+use eps_fmu::model_description::{model_description_xml, model_description_xml3};
 
 mod cross_check;
 mod documentation;
@@ -42,6 +43,55 @@ fn out_dir() -> PathBuf {
 fn target_dir() -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"))
 }
+
+/// The FMI versions the FMUs are packaged for.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Fmi {
+    V2,
+    V3,
+}
+
+impl Fmi {
+    /// The cargo feature of the version's C ABI.
+    fn feature(self) -> &'static str {
+        match self {
+            Fmi::V2 => "fmi2",
+            Fmi::V3 => "fmi3",
+        }
+    }
+
+    fn model_description(self, info: &ModelInfo) -> String {
+        match self {
+            Fmi::V2 => model_description_xml(info),
+            Fmi::V3 => model_description_xml3(info),
+        }
+    }
+
+    /// Below `modelDescription/` and `target/fmu/`: nothing for FMI 2.0, `fmi3/` for FMI 3.0.
+    fn subfolder(self) -> &'static str {
+        match self {
+            Fmi::V2 => "",
+            Fmi::V3 => "fmi3",
+        }
+    }
+
+    /// The platform's folder under `binaries/` in this version's naming.
+    pub fn platform_folder(self, platform: &Platform) -> &'static str {
+        match self {
+            Fmi::V2 => platform.folder,
+            Fmi::V3 => platform.folder3,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Fmi::V2 => "FMI 2.0",
+            Fmi::V3 => "FMI 3.0",
+        }
+    }
+}
+
+pub const VERSIONS: [Fmi; 2] = [Fmi::V2, Fmi::V3];
 
 /// The cargo feature that holds a model's code.
 fn feature(info: &ModelInfo) -> &'static str {
@@ -70,16 +120,17 @@ fn cargo_build(platform: &Platform, args: &[&str], what: &str) -> Result<(), Str
     }
 }
 
-/// Builds the shared library with `info`'s model alone (its cargo feature, no default
-/// features) for `platform`, so the FMU carries neither the other model's code nor its variable
-/// names, and strips it (`--strip-unneeded` keeps the exports: the dynamic symbol table of an ELF
+/// Builds the shared library with `info`'s model and `fmi`'s ABI alone (their cargo features, no
+/// default features) for `platform`, so the FMU carries neither the other model's code nor its
+/// variable names nor the other version's functions, and strips it (`--strip-unneeded` keeps the exports: the dynamic symbol table of an ELF
 /// library, the export table of a DLL). Returns the stripped copy,
-/// `target/fmu/lib/<folder>/<Model>.<ext>`.
-fn build_library(info: &ModelInfo, platform: &Platform) -> Result<PathBuf, String> {
-    let args = ["--release", "--lib", "-p", "eps-fmu", "--no-default-features", "--features", feature(info)];
-    cargo_build(platform, &args, &format!("the {} library", info.model_identifier))?;
+/// `target/fmu/lib/<fmi>/<folder>/<Model>.<ext>`.
+fn build_library(info: &ModelInfo, fmi: Fmi, platform: &Platform) -> Result<PathBuf, String> {
+    let features = format!("{},{}", feature(info), fmi.feature());
+    let args = ["--release", "--lib", "-p", "eps-fmu", "--no-default-features", "--features", &features];
+    cargo_build(platform, &args, &format!("the {} {} library", fmi.name(), info.model_identifier))?;
     let built = platform.built_path(&target_dir());
-    let dir = out_dir().join("fmu").join("lib").join(platform.folder);
+    let dir = out_dir().join("fmu").join("lib").join(fmi.feature()).join(platform.folder);
     fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let lib = dir.join(format!("{}.{}", info.model_identifier, platform.extension));
     fs::copy(&built, &lib).map_err(|e| format!("{}: {e}", built.display()))?;
@@ -94,10 +145,11 @@ fn build_library(info: &ModelInfo, platform: &Platform) -> Result<PathBuf, Strin
     Ok(lib)
 }
 
-fn check_model_description(info: &ModelInfo, write: bool) -> Result<String, String> {
-    let xml = model_description_xml(info);
-    let path = root().join("modelDescription").join(format!("{}.xml", info.model_identifier));
+fn check_model_description(info: &ModelInfo, fmi: Fmi, write: bool) -> Result<String, String> {
+    let xml = fmi.model_description(info);
+    let path = root().join("modelDescription").join(fmi.subfolder()).join(format!("{}.xml", info.model_identifier));
     if write {
+        fs::create_dir_all(path.parent().unwrap()).map_err(|e| e.to_string())?;
         fs::write(&path, &xml).map_err(|e| format!("{}: {e}", path.display()))?;
         println!("wrote {}", path.display());
     } else {
@@ -112,19 +164,19 @@ fn check_model_description(info: &ModelInfo, write: bool) -> Result<String, Stri
     Ok(xml)
 }
 
-/// Writes the FMU with one binary per built platform: `(folder, library)`.
-fn write_fmu(info: &ModelInfo, xml: &str, libraries: &[(&Platform, PathBuf)]) -> Result<PathBuf, String> {
-    let dir = out_dir().join("fmu");
+/// Writes the FMU of `fmi` with one binary per built platform: `(platform, library)`.
+fn write_fmu(info: &ModelInfo, fmi: Fmi, xml: &str, libraries: &[(&Platform, PathBuf)]) -> Result<PathBuf, String> {
+    let dir = out_dir().join("fmu").join(fmi.subfolder());
     fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let path = dir.join(format!("{}.fmu", info.model_identifier));
     let mut entries = vec![("modelDescription.xml".to_string(), xml.as_bytes().to_vec())];
     for (platform, library) in libraries {
         let binary = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
-        entries
-            .push((format!("binaries/{}/{}.{}", platform.folder, info.model_identifier, platform.extension), binary));
+        let folder = fmi.platform_folder(platform);
+        entries.push((format!("binaries/{folder}/{}.{}", info.model_identifier, platform.extension), binary));
     }
-    let folders: Vec<&str> = libraries.iter().map(|(p, _)| p.folder).collect();
-    entries.push(("documentation/index.html".to_string(), documentation::page(info, &folders).into_bytes()));
+    let folders: Vec<&str> = libraries.iter().map(|(p, _)| fmi.platform_folder(p)).collect();
+    entries.push(("documentation/index.html".to_string(), documentation::page(info, fmi, &folders).into_bytes()));
     zip_files(&path, &entries)?;
     Ok(path)
 }
@@ -209,8 +261,12 @@ fn run() -> Result<(), String> {
         return build_platform_hosts();
     }
     let write = std::env::args().any(|a| a == "--write-model-descriptions");
-    let xmls = shipped().map(|info| check_model_description(info, write));
-    let xmls: Vec<String> = xmls.into_iter().collect::<Result<_, _>>()?;
+    let mut xmls = Vec::new();
+    for fmi in VERSIONS {
+        for info in shipped() {
+            xmls.push((fmi, info, check_model_description(info, fmi, write)?));
+        }
+    }
     let mut platforms = Vec::new();
     for platform in &PLATFORMS {
         match platform.available() {
@@ -219,18 +275,20 @@ fn run() -> Result<(), String> {
         }
     }
     let mut fmus = Vec::new();
-    for (info, xml) in shipped().iter().zip(&xmls) {
+    for (fmi, info, xml) in &xmls {
         let mut libraries = Vec::new();
         for platform in &platforms {
-            libraries.push((*platform, build_library(info, platform)?));
+            libraries.push((*platform, build_library(info, *fmi, platform)?));
         }
-        let path = write_fmu(info, xml, &libraries)?;
+        let path = write_fmu(info, *fmi, xml, &libraries)?;
         println!("packaged {}", path.display());
         fmus.push((*info, path));
     }
-    let fmus: [(&'static ModelInfo, PathBuf); 2] = [fmus[0].clone(), fmus[1].clone()];
-    println!("packaged {}", write_ssp(&fmus)?.display());
-    for dir in cross_check::write(&out_dir().join("cross-check"), &fmus)? {
+    // FMI 2.0 first, then FMI 3.0, each plant then observer.
+    let fmus2: [(&'static ModelInfo, PathBuf); 2] = [fmus[0].clone(), fmus[1].clone()];
+    let fmus3: [(&'static ModelInfo, PathBuf); 2] = [fmus[2].clone(), fmus[3].clone()];
+    println!("packaged {}", write_ssp(&fmus2)?.display());
+    for dir in cross_check::write(&out_dir().join("cross-check"), &fmus2, &fmus3)? {
         println!("cross-check reference in {}", dir.display());
     }
     Ok(())

@@ -3,7 +3,7 @@
 //! * `linux64`: the host (x86-64 Linux), rustc's default linker; exports restricted by the
 //!   version script of `build.rs`.
 //! * `win64`: `x86_64-pc-windows-gnu` through rustup, linked by the MinGW-w64 GCC from Debian's
-//!   packages through `tools/link-fmi2-only`, which drops every export but `fmi2*` from the list
+//!   packages through `tools/link-fmi-only`, which drops every export but `fmi2*`/`fmi3*` from the list
 //!   rustc hands the linker (a `.def` file on Windows, where a version script has no effect).
 //! * `aarch64-linux`: `aarch64-unknown-linux-gnu` through rustup, linked by Debian's
 //!   `aarch64-linux-gnu-gcc` through the same wrapper. FMI 2.0 names only x86 platforms; since
@@ -16,8 +16,10 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 pub struct Platform {
-    /// The folder under `binaries/`.
+    /// The folder under `binaries/` in an FMI 2.0 FMU.
     pub folder: &'static str,
+    /// The folder under `binaries/` in an FMI 3.0 FMU (the standard's platform tuple).
+    pub folder3: &'static str,
     /// The rust target triple; `None` for the host.
     pub triple: Option<&'static str>,
     /// What the build writes under `target/<triple>/release/`.
@@ -30,9 +32,17 @@ pub struct Platform {
 }
 
 pub const PLATFORMS: [Platform; 3] = [
-    Platform { folder: "linux64", triple: None, built: "libeps_fmu.so", extension: "so", cc: "cc", strip: "strip" },
+    Platform {
+        folder: "linux64",
+        folder3: "x86_64-linux",
+        triple: None, built: "libeps_fmu.so",
+        extension: "so",
+        cc: "cc",
+        strip: "strip",
+    },
     Platform {
         folder: "win64",
+        folder3: "x86_64-windows",
         triple: Some("x86_64-pc-windows-gnu"),
         built: "eps_fmu.dll",
         extension: "dll",
@@ -41,6 +51,7 @@ pub const PLATFORMS: [Platform; 3] = [
     },
     Platform {
         folder: "aarch64-linux",
+        folder3: "aarch64-linux",
         triple: Some("aarch64-unknown-linux-gnu"),
         built: "libeps_fmu.so",
         extension: "so",
@@ -90,8 +101,8 @@ impl Platform {
         let upper = triple.to_uppercase().replace('-', "_");
         let underscored = triple.replace('-', "_");
         let mut env = vec![
-            (format!("CARGO_TARGET_{upper}_LINKER"), root.join("tools/link-fmi2-only").display().to_string()),
-            ("FMI2_LINK_CC".into(), self.cc.into()),
+            (format!("CARGO_TARGET_{upper}_LINKER"), root.join("tools/link-fmi-only").display().to_string()),
+            ("FMI_LINK_CC".into(), self.cc.into()),
             (format!("CC_{underscored}"), self.cc.into()),
         ];
         if self.folder == "win64" {

@@ -9,7 +9,7 @@
 
 use std::fmt::Write as _;
 
-use eps_fmu::fmi2::{Causality, ModelInfo, VarType, Variable};
+use eps_fmu::fmi::{Causality, ModelInfo, VarType, Variable};
 use eps_fmu::model_description::{escape, unit_definition};
 
 pub const SSP_NAME: &str = "EpsRackForceEstimation";

@@ -10,8 +10,8 @@
 //!
 //! The linker exports only the `fmi2*` symbols (version script from build.rs).
 
-use std::ffi::{c_char, c_void, CStr, CString};
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ffi::{c_char, CString};
+use std::panic::catch_unwind;
 
 use fmi_sys::fmi2 as sys;
 use sys::{
@@ -19,10 +19,10 @@ use sys::{
     fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
 };
 
-use super::instance::{allowed, Instance, LifeCycle, Status};
-use super::logger::LogSink;
-use super::state_bytes;
-use super::VarType;
+use crate::fmi::c_abi::{self, c_text, text};
+use crate::fmi::instance::{allowed, Instance, LifeCycle, States, Status};
+use crate::fmi::logger::LogSink;
+use crate::fmi::VarType;
 use crate::models;
 
 // ---------------------------------------------------------------------------------------------
@@ -85,11 +85,6 @@ fn code(s: Status) -> fmi2Status {
     }
 }
 
-/// A C string without interior NULs; `%` doubled because the logger takes a format string.
-fn c_text(text: &str) -> CString {
-    CString::new(text.replace('\0', " ").replace('%', "%%")).unwrap_or_default()
-}
-
 /// The host's logger callback with its componentEnvironment and the instance name.
 struct HostLogger {
     logger: unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
@@ -103,8 +98,8 @@ unsafe impl Send for HostLogger {}
 
 impl LogSink for HostLogger {
     fn emit(&self, status: Status, category: &str, message: &str) {
-        let category = c_text(category);
-        let message = c_text(message);
+        let category = c_text(category, true);
+        let message = c_text(message, true);
         // SAFETY: all strings are NUL-terminated and outlive the call; the callback is the
         // host's, non-null (checked in fmi2Instantiate), with the standard's signature.
         unsafe {
@@ -122,7 +117,7 @@ impl LogSink for HostLogger {
 /// Logs through a host logger before an instance exists (fmi2Instantiate's refusals).
 fn log_without_instance(logger: fmi2CallbackLogger, env: fmi2ComponentEnvironment, name: &str, message: &str) {
     if let Some(logger) = logger {
-        HostLogger { logger, environment: env, instance_name: c_text(name) }.emit(
+        HostLogger { logger, environment: env, instance_name: c_text(name, true) }.emit(
             Status::Error,
             "logStatusError",
             message,
@@ -130,95 +125,9 @@ fn log_without_instance(logger: fmi2CallbackLogger, env: fmi2ComponentEnvironmen
     }
 }
 
-/// # Safety
-/// `s` is null or a NUL-terminated string.
-unsafe fn text<'a>(s: *const c_char) -> Option<&'a str> {
-    if s.is_null() {
-        None
-    } else {
-        Some(CStr::from_ptr(s).to_str().unwrap_or("<not UTF-8>"))
-    }
-}
-
-fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    payload
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "panic".into())
-}
-
-// ---------------------------------------------------------------------------------------------
-// Instances behind the opaque fmi2Component.
-
-const COMPONENT_MAGIC: u64 = 0x4550_535f_464d_5532; // "EPS_FMU2"
-const STATE_MAGIC: u64 = 0x4550_535f_5354_4154; // "EPS_STAT"
-
-/// What an fmi2Component points to. The magic word catches null, foreign and freed pointers
-/// (it is cleared on free) before anything else is read.
-struct Component {
-    magic: u64,
-    instance: Instance,
-}
-
-/// What an fmi2FMUstate points to: the serialised state and the model it belongs to.
-struct StoredState {
-    magic: u64,
-    bytes: Vec<u8>,
-}
-
-/// Runs `body` on the instance behind `c`, behind the panic guard.
+/// Runs `body` on the instance behind `c` behind the panic guard (see [`c_abi::with_instance`]).
 fn with_instance(c: fmi2Component, function: &str, body: impl FnOnce(&mut Instance) -> Status) -> fmi2Status {
-    // SAFETY: checked for null and for the magic word of a live component.
-    let component = match unsafe { (c as *mut Component).as_mut() } {
-        Some(component) if component.magic == COMPONENT_MAGIC => component,
-        _ => return code(Status::Error), // no instance: no logger to report to
-    };
-    let instance = &mut component.instance;
-    match catch_unwind(AssertUnwindSafe(|| body(instance))) {
-        Ok(status) => code(status),
-        Err(payload) => {
-            // SAFETY: the same live component; the panicking borrow has ended.
-            let instance = unsafe { &mut (*(c as *mut Component)).instance };
-            instance.enter_fatal(function, &panic_message(payload.as_ref()));
-            code(Status::Fatal)
-        }
-    }
-}
-
-/// Checks an array argument of `n` elements: null is allowed only for `n == 0`.
-fn array_ok(instance: &Instance, function: &str, name: &str, ptr: *const c_void, n: usize) -> Result<(), Status> {
-    if n > 0 && ptr.is_null() {
-        Err(instance.fail(function, &format!("{name} is a null pointer with {n} elements")))
-    } else {
-        Ok(())
-    }
-}
-
-/// # Safety
-/// `ptr` is valid for `n` elements or `n == 0`.
-unsafe fn slice<'a, T>(ptr: *const T, n: usize) -> &'a [T] {
-    if n == 0 {
-        &[]
-    } else {
-        std::slice::from_raw_parts(ptr, n)
-    }
-}
-
-/// # Safety
-/// `ptr` is valid for `n` elements or `n == 0`.
-unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> &'a mut [T] {
-    if n == 0 {
-        &mut []
-    } else {
-        std::slice::from_raw_parts_mut(ptr, n)
-    }
-}
-
-/// # Safety
-/// `state` is null or was returned by this library (checked by its magic word).
-unsafe fn stored_state<'a>(state: fmi2FMUstate) -> Option<&'a mut StoredState> {
-    (state as *mut StoredState).as_mut().filter(|s| s.magic == STATE_MAGIC)
+    code(c_abi::with_instance(c, function, body))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -262,18 +171,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Some(g) => g,
             None => return refuse("fmuGUID is a null pointer".into()),
         };
-        let info = match models::by_guid(guid_text) {
-            Some(info) => info,
-            None => {
-                return refuse(format!(
-                    "unknown fmuGUID {guid_text}; this library implements {}",
-                    models::ALL
-                        .iter()
-                        .map(|m| format!("{} {}", m.model_identifier, m.guid))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ))
-            }
+        let info = match models::find(guid_text, "fmuGUID") {
+            Ok(info) => info,
+            Err(e) => return refuse(e),
         };
         if fmu_type != sys::fmi2Type_fmi2CoSimulation {
             return refuse(format!(
@@ -285,7 +185,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // may be null or empty, as importers such as fmusim pass for such FMUs; a given one may
         // be a file:///abs/path or file:/abs/path URI (both mandatory forms of the standard).
         let resources = text(resource_location).unwrap_or("");
-        let sink = HostLogger { logger, environment: env, instance_name: c_text(name) };
+        let sink = HostLogger { logger, environment: env, instance_name: c_text(name, true) };
         let instance = Instance::new(info, name, Box::new(sink), logging_on != 0);
         instance.calls(|| {
             format!(
@@ -294,7 +194,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 if resource_location.is_null() { "null".to_string() } else { format!("\"{resources}\"") }
             )
         });
-        Some(Box::into_raw(Box::new(Component { magic: COMPONENT_MAGIC, instance })) as fmi2Component)
+        Some(c_abi::into_component(instance) as fmi2Component)
     });
     result.ok().flatten().unwrap_or(std::ptr::null_mut())
 }
@@ -303,13 +203,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 /// `c` is null or a component of this library that is not used after this call.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    let ptr = c as *mut Component;
-    if let Some(component) = ptr.as_mut() {
-        if component.magic == COMPONENT_MAGIC {
-            component.magic = 0;
-            let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(ptr))));
-        }
-    }
+    c_abi::free_component(c);
 }
 
 /// # Safety
@@ -322,19 +216,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> fmi2Status {
     const F: &str = "fmi2SetDebugLogging";
-    with_instance(c, F, |inst| {
-        if let Err(s) = array_ok(inst, F, "categories", categories as *const c_void, n_categories) {
-            return s;
-        }
-        let mut names = Vec::with_capacity(n_categories);
-        for (i, p) in slice(categories, n_categories).iter().enumerate() {
-            match text(*p) {
-                Some(name) => names.push(name),
-                None => return inst.fail(F, &format!("categories[{i}] is a null pointer")),
-            }
-        }
-        inst.set_debug_logging(logging_on != 0, &names)
-    })
+    with_instance(c, F, |inst| c_abi::set_debug_logging(inst, F, logging_on != 0, n_categories, categories))
 }
 
 /// # Safety
@@ -401,7 +283,7 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 // ---------------------------------------------------------------------------------------------
 // Getting and setting values.
 
-/// The common part of fmi2Get{Real,Integer,Boolean}.
+/// The common part of fmi2Get{Real,Integer,Boolean,String}.
 unsafe fn get_values<T>(
     c: fmi2Component,
     function: &'static str,
@@ -411,20 +293,10 @@ unsafe fn get_values<T>(
     value: *mut T,
     convert: fn(f64) -> T,
 ) -> fmi2Status {
-    with_instance(c, function, |inst| {
-        if let Err(s) = array_ok(inst, function, "vr", vr as *const c_void, nvr)
-            .and_then(|_| array_ok(inst, function, "value", value as *const c_void, nvr))
-        {
-            return s;
-        }
-        let vrs = slice(vr, nvr);
-        let out = slice_mut(value, nvr);
-        inst.calls(|| format!("{function}(vr {vrs:?})"));
-        inst.get(function, ty, vrs, &mut |i, x| out[i] = convert(x))
-    })
+    code(c_abi::get_values(c, function, ty, vr, nvr, value, convert))
 }
 
-/// The common part of fmi2Set{Real,Integer,Boolean}.
+/// The common part of fmi2Set{Real,Integer,Boolean,String}.
 unsafe fn set_values<T: Copy>(
     c: fmi2Component,
     function: &'static str,
@@ -434,17 +306,7 @@ unsafe fn set_values<T: Copy>(
     value: *const T,
     convert: fn(T) -> f64,
 ) -> fmi2Status {
-    with_instance(c, function, |inst| {
-        if let Err(s) = array_ok(inst, function, "vr", vr as *const c_void, nvr)
-            .and_then(|_| array_ok(inst, function, "value", value as *const c_void, nvr))
-        {
-            return s;
-        }
-        let vrs = slice(vr, nvr);
-        let values = slice(value, nvr);
-        inst.calls(|| format!("{function}(vr {vrs:?}, {} values)", values.len()));
-        inst.set(function, ty, vrs, &|i| convert(values[i]))
-    })
+    code(c_abi::set_values(c, function, ty, vr, nvr, value, convert))
 }
 
 /// # Safety
@@ -550,71 +412,21 @@ pub unsafe extern "C" fn fmi2SetString(
 /// `state` points to null or to a state returned by this library.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2GetFMUstate";
-    with_instance(c, F, |inst| {
-        if let Err(s) = inst.check_state(F, allowed::FMU_STATE) {
-            return s;
-        }
-        let Some(slot) = state.as_mut() else {
-            return inst.fail(F, "FMUstate is a null pointer");
-        };
-        let bytes = inst.snapshot();
-        if slot.is_null() {
-            *slot = Box::into_raw(Box::new(StoredState { magic: STATE_MAGIC, bytes })) as fmi2FMUstate;
-        } else {
-            match stored_state(*slot) {
-                Some(existing) => existing.bytes = bytes,
-                None => return inst.fail(F, "*FMUstate is neither null nor a state of this FMU"),
-            }
-        }
-        Status::Ok
-    })
+    code(c_abi::get_fmu_state(c, "fmi2GetFMUstate", allowed::FMU_STATE, state))
 }
 
 /// # Safety
 /// `state` is null or a state returned by this library.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2SetFMUstate";
-    with_instance(c, F, |inst| {
-        if let Err(s) = inst.check_state(F, allowed::FMU_STATE) {
-            return s;
-        }
-        let Some(stored) = stored_state(state) else {
-            return inst.fail(F, "FMUstate is null or not a state of this FMU");
-        };
-        match inst.restore(&stored.bytes) {
-            Ok(()) => Status::Ok,
-            Err(e) => inst.fail(F, &format!("{e}; the instance is unchanged")),
-        }
-    })
+    code(c_abi::set_fmu_state(c, "fmi2SetFMUstate", allowed::FMU_STATE, state))
 }
 
 /// # Safety
 /// `state` points to null or to a state returned by this library.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2FreeFMUstate";
-    with_instance(c, F, |inst| {
-        if let Err(s) = inst.check_state(F, allowed::FMU_STATE) {
-            return s;
-        }
-        let Some(slot) = state.as_mut() else {
-            return inst.fail(F, "FMUstate is a null pointer");
-        };
-        if slot.is_null() {
-            return Status::Ok;
-        }
-        match stored_state(*slot) {
-            Some(stored) => {
-                stored.magic = 0;
-                drop(Box::from_raw(stored as *mut StoredState));
-                *slot = std::ptr::null_mut();
-                Status::Ok
-            }
-            None => inst.fail(F, "*FMUstate is not a state of this FMU"),
-        }
-    })
+    code(c_abi::free_fmu_state(c, "fmi2FreeFMUstate", allowed::FMU_STATE, state))
 }
 
 /// # Safety
@@ -625,20 +437,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializedFMUstateSize";
-    with_instance(c, F, |inst| {
-        if let Err(s) = inst.check_state(F, allowed::FMU_STATE) {
-            return s;
-        }
-        let Some(stored) = stored_state(state) else {
-            return inst.fail(F, "FMUstate is null or not a state of this FMU");
-        };
-        let Some(size) = size.as_mut() else {
-            return inst.fail(F, "size is a null pointer");
-        };
-        *size = stored.bytes.len();
-        Status::Ok
-    })
+    code(c_abi::serialized_size(c, "fmi2SerializedFMUstateSize", allowed::FMU_STATE, state, size))
 }
 
 /// # Safety
@@ -650,29 +449,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializeFMUstate";
-    with_instance(c, F, |inst| {
-        if let Err(s) = inst.check_state(F, allowed::FMU_STATE) {
-            return s;
-        }
-        let Some(stored) = stored_state(state) else {
-            return inst.fail(F, "FMUstate is null or not a state of this FMU");
-        };
-        if bytes.is_null() {
-            return inst.fail(F, "serializedState is a null pointer");
-        }
-        if size < stored.bytes.len() {
-            return inst.fail(
-                F,
-                &format!(
-                    "size {size} is smaller than the {} bytes of the state (fmi2SerializedFMUstateSize)",
-                    stored.bytes.len()
-                ),
-            );
-        }
-        slice_mut(bytes as *mut u8, stored.bytes.len()).copy_from_slice(&stored.bytes);
-        Status::Ok
-    })
+    code(c_abi::serialize(c, "fmi2SerializeFMUstate", allowed::FMU_STATE, state, bytes as *mut u8, size))
 }
 
 /// # Safety
@@ -684,39 +461,12 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    const F: &str = "fmi2DeSerializeFMUstate";
-    with_instance(c, F, |inst| {
-        if let Err(s) = inst.check_state(F, allowed::FMU_STATE) {
-            return s;
-        }
-        if let Err(s) = array_ok(inst, F, "serializedState", bytes as *const c_void, size) {
-            return s;
-        }
-        let Some(slot) = state.as_mut() else {
-            return inst.fail(F, "FMUstate is a null pointer");
-        };
-        let data = slice(bytes as *const u8, size).to_vec();
-        if let Err(e) = state_bytes::decode(&data, inst.info.guid, inst.info.variables.len()) {
-            return inst.fail(F, &format!("refused: {e}"));
-        }
-        if slot.is_null() {
-            *slot = Box::into_raw(Box::new(StoredState { magic: STATE_MAGIC, bytes: data })) as fmi2FMUstate;
-        } else {
-            match stored_state(*slot) {
-                Some(existing) => existing.bytes = data,
-                None => return inst.fail(F, "*FMUstate is neither null nor a state of this FMU"),
-            }
-        }
-        Status::Ok
-    })
+    code(c_abi::deserialize(c, "fmi2DeSerializeFMUstate", allowed::FMU_STATE, bytes as *const u8, size, state))
 }
 
 /// The answer of a function this FMU does not provide: legal in `allowed`, then refused with `why`.
-fn not_provided(c: fmi2Component, function: &'static str, allowed: super::instance::States, why: &str) -> fmi2Status {
-    with_instance(c, function, |inst| match inst.check_state(function, allowed) {
-        Err(s) => s,
-        Ok(()) => inst.fail(function, why),
-    })
+fn not_provided(c: fmi2Component, function: &'static str, allowed: States, why: &str) -> fmi2Status {
+    code(c_abi::not_provided(c, function, allowed, why))
 }
 
 /// # Safety

@@ -39,7 +39,7 @@ pub fn tanh(x: f64) -> f64 {
 impl Friction {
     /// The law read from a model's values by the value references of its Coulomb level, static
     /// level, Stribeck speed, speed at 96 % and viscous coefficient (one body's parameters).
-    pub fn from_values<R: Into<usize> + Copy>(values: &crate::fmi2::Values, [c, s, vs, v96, b]: [R; 5]) -> Friction {
+    pub fn from_values<R: Into<usize> + Copy>(values: &crate::fmi::Values, [c, s, vs, v96, b]: [R; 5]) -> Friction {
         Friction {
             coulomb: values.get(c),
             stiction: values.get(s),

@@ -2,7 +2,7 @@
 //! to prove that the FMI layer turns a panic into fmi2Fatal with a log message instead of
 //! unwinding into the host.
 
-use crate::fmi2::{Model, ModelInfo, Values};
+use crate::fmi::{Model, ModelInfo, Values};
 use crate::model_variables;
 
 model_variables! {

@@ -16,7 +16,7 @@ pub mod params;
 pub mod reduced;
 pub mod variables;
 
-use crate::fmi2::{Model, ModelInfo, Values};
+use crate::fmi::{Model, ModelInfo, Values};
 use dead_time::DeadTime;
 use dynamics::Inputs;
 use params::Params;

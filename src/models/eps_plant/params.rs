@@ -5,7 +5,7 @@
 
 use super::friction::Friction;
 use super::variables::V;
-use crate::fmi2::Values;
+use crate::fmi::Values;
 
 /// A coupling of two bodies (eq. 2): elongation e = alpha_a p_a + alpha_b p_b, force
 /// F = c e + d e', acting with -alpha_a F on body a and -alpha_b F on body b.

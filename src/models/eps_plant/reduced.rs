@@ -385,7 +385,7 @@ impl<const N: usize, const S: usize> Chain<N, S> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::Values;
+    use crate::fmi::Values;
     use crate::models::eps_plant::variables::{V, VARIABLES};
 
     fn params() -> Params {

@@ -28,7 +28,7 @@ pub mod variables;
 
 use nalgebra::Vector3;
 
-use crate::fmi2::{Model, ModelInfo, Values};
+use crate::fmi::{Model, ModelInfo, Values};
 use crate::models::friction::Friction;
 use ldo::{Ldo, OneMass, Sensors, Weights};
 use motor::MotorPath;

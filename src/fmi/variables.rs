@@ -12,7 +12,7 @@ pub enum VarType {
     String,
 }
 
-/// FMI 2.0 causality.
+/// Causality (FMI 2.0 and 3.0; `Independent` is FMI 3.0's time variable, never in a table).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
     Parameter,
@@ -20,6 +20,7 @@ pub enum Causality {
     Input,
     Output,
     Local,
+    Independent,
 }
 
 /// FMI 2.0 variability.
@@ -68,6 +69,24 @@ impl Variable {
             || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
     }
 }
+
+/// FMI 3.0 requires one independent variable; the FMI 3.0 FMUs declare `time` with this value
+/// reference, outside every model's table (whose value references are 0..n-1), so the tables'
+/// value references are the same in FMI 2.0 and FMI 3.0.
+pub const TIME_VR: u32 = 1_000_000;
+
+/// The independent variable of the FMI 3.0 FMUs.
+pub static TIME: Variable = Variable {
+    name: "time",
+    ty: VarType::Real,
+    causality: Causality::Independent,
+    variability: Variability::Continuous,
+    start: 0.0,
+    unit: "s",
+    description: "Simulation time (the independent variable)",
+    min: f64::NAN,
+    max: f64::NAN,
+};
 
 /// The current values of all variables of an instance, indexed by value reference.
 /// Allocated once at instantiation; stepping never allocates.
@@ -121,12 +140,12 @@ macro_rules! model_variables {
         }
 
         /// The variable table, in value-reference order.
-        pub static VARIABLES: &[$crate::fmi2::Variable] = &[
-            $( $crate::fmi2::Variable {
+        pub static VARIABLES: &[$crate::fmi::Variable] = &[
+            $( $crate::fmi::Variable {
                 name: stringify!($name),
-                ty: $crate::fmi2::VarType::$ty,
-                causality: $crate::fmi2::Causality::$caus,
-                variability: $crate::fmi2::Variability::$var,
+                ty: $crate::fmi::VarType::$ty,
+                causality: $crate::fmi::Causality::$caus,
+                variability: $crate::fmi::Variability::$var,
                 start: $start,
                 unit: $unit,
                 description: $desc,

@@ -1,5 +1,8 @@
-//! One FMU instance: the FMI 2.0 Co-Simulation state machine, value access with the checks the
-//! standard asks for, and FMU state. Safe Rust only; the C ABI calls in from [`super::abi`].
+//! One FMU instance: the Co-Simulation state machines of FMI 2.0 and FMI 3.0, value access with
+//! the checks the standards ask for, and FMU state. Safe Rust only; the C ABIs call in from
+//! [`crate::fmi2::abi`] and [`crate::fmi3::abi`]. The two standards differ here in their state
+//! tables (see [`allowed`] and [`allowed3`]), FMI 3.0's Event Mode and independent variable, and
+//! the function names in messages ([`Api`]).
 //!
 //! Misuse (an illegal call sequence, an unknown value reference, a non-finite value, a bad
 //! argument) is logged and answered with [`Status::Error`] and changes nothing, so the instance
@@ -9,7 +12,24 @@
 use super::logger::{LogSink, Logger};
 use super::model::{Model, ModelInfo};
 use super::state_bytes::{self, Snapshot};
-use super::variables::{Causality, Values, VarType, Variable};
+use super::variables::{Causality, Values, VarType, Variable, TIME, TIME_VR};
+
+/// The FMI version whose C ABI drives an instance.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Api {
+    Fmi2,
+    Fmi3,
+}
+
+impl Api {
+    /// The prefix of the standard's function names.
+    pub fn prefix(self) -> &'static str {
+        match self {
+            Api::Fmi2 => "fmi2",
+            Api::Fmi3 => "fmi3",
+        }
+    }
+}
 
 /// fmi2Status.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -22,7 +42,9 @@ pub enum Status {
     Pending,
 }
 
-/// The states of an FMI 2.0 Co-Simulation slave (sec. 4.2.4 of the standard).
+/// The states of an FMI 2.0 Co-Simulation slave (sec. 4.2.4 of the standard) and of an FMI 3.0
+/// Co-Simulation instance (sec. 4.2: `StepComplete` is its Step Mode; `EventMode` exists in FMI 3.0
+/// only, when the importer instantiated with eventModeUsed).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LifeCycle {
     Instantiated,
@@ -32,7 +54,19 @@ pub enum LifeCycle {
     Terminated,
     Error,
     Fatal,
+    EventMode,
 }
+
+const ALL_STATES: [LifeCycle; 8] = [
+    LifeCycle::Instantiated,
+    LifeCycle::InitializationMode,
+    LifeCycle::StepComplete,
+    LifeCycle::StepFailed,
+    LifeCycle::Terminated,
+    LifeCycle::Error,
+    LifeCycle::Fatal,
+    LifeCycle::EventMode,
+];
 
 impl LifeCycle {
     const fn bit(self) -> u8 {
@@ -48,6 +82,15 @@ impl LifeCycle {
             LifeCycle::Terminated => "terminated",
             LifeCycle::Error => "error",
             LifeCycle::Fatal => "fatal",
+            LifeCycle::EventMode => "eventMode",
+        }
+    }
+
+    /// The state's name in the standard of `api` (FMI 3.0 calls stepComplete Step Mode).
+    pub fn name_in(self, api: Api) -> &'static str {
+        match (api, self) {
+            (Api::Fmi3, LifeCycle::StepComplete) => "stepMode",
+            _ => self.name(),
         }
     }
 
@@ -56,10 +99,7 @@ impl LifeCycle {
     }
 
     pub fn from_code(code: u8) -> Option<Self> {
-        use LifeCycle::*;
-        [Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error, Fatal]
-            .get(code as usize)
-            .copied()
+        ALL_STATES.get(code as usize).copied()
     }
 }
 
@@ -82,14 +122,8 @@ impl States {
         self.0 & s.bit() != 0
     }
 
-    fn names(self) -> String {
-        use LifeCycle::*;
-        [Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error, Fatal]
-            .iter()
-            .filter(|s| self.contains(**s))
-            .map(|s| s.name())
-            .collect::<Vec<_>>()
-            .join(", ")
+    fn names(self, api: Api) -> String {
+        ALL_STATES.iter().filter(|s| self.contains(**s)).map(|s| s.name_in(api)).collect::<Vec<_>>().join(", ")
     }
 }
 
@@ -113,11 +147,68 @@ pub mod allowed {
     pub const DIRECTIONAL_DERIVATIVE: States = GET;
 }
 
+/// Where each group of functions is allowed in FMI 3.0 Co-Simulation (sec. 4.2 of the standard,
+/// without the Configuration and Intermediate Update modes, which these FMUs do not have).
+pub mod allowed3 {
+    use super::{States, L};
+    pub const ANY_BUT_FATAL: States = super::allowed::ANY_BUT_FATAL;
+    pub const INSTANTIATED: States = States::of(&[L::Instantiated]);
+    pub const INIT_MODE: States = States::of(&[L::InitializationMode]);
+    pub const GET: States =
+        States::of(&[L::InitializationMode, L::EventMode, L::StepComplete, L::Terminated, L::Error]);
+    pub const SET: States = States::of(&[L::Instantiated, L::InitializationMode, L::EventMode, L::StepComplete]);
+    pub const TERMINATE: States = States::of(&[L::EventMode, L::StepComplete]);
+    pub const DO_STEP: States = States::of(&[L::StepComplete]);
+    /// fmi3EnterStepMode and fmi3UpdateDiscreteStates.
+    pub const EVENT_MODE: States = States::of(&[L::EventMode]);
+    /// fmi3EnterEventMode (only for an instance with eventModeUsed).
+    pub const ENTER_EVENT_MODE: States = States::of(&[L::StepComplete]);
+    pub const FMU_STATE: States = ANY_BUT_FATAL;
+    pub const GET_OUTPUT_DERIVATIVES: States = States::of(&[L::EventMode, L::StepComplete, L::Terminated, L::Error]);
+    pub const DIRECTIONAL_DERIVATIVE: States = GET;
+    /// fmi3EnterConfigurationMode.
+    pub const CONFIGURATION: States = States::of(&[L::Instantiated, L::EventMode, L::StepComplete]);
+}
+
+/// The state sets the instance's own methods check, per standard.
+struct Rules {
+    enter_init: States,
+    exit_init: States,
+    terminate: States,
+    reset: States,
+    get: States,
+    set: States,
+    do_step: States,
+}
+
+const RULES2: Rules = Rules {
+    enter_init: allowed::INSTANTIATED,
+    exit_init: allowed::INIT_MODE,
+    terminate: allowed::TERMINATE,
+    reset: allowed::ANY_BUT_FATAL,
+    get: allowed::GET,
+    set: allowed::SET,
+    do_step: allowed::DO_STEP,
+};
+
+const RULES3: Rules = Rules {
+    enter_init: allowed3::INSTANTIATED,
+    exit_init: allowed3::INIT_MODE,
+    terminate: allowed3::TERMINATE,
+    reset: allowed3::ANY_BUT_FATAL,
+    get: allowed3::GET,
+    set: allowed3::SET,
+    do_step: allowed3::DO_STEP,
+};
+
 /// An FMU instance.
 pub struct Instance {
     pub info: &'static ModelInfo,
     pub name: String,
     pub log: Logger,
+    api: Api,
+    /// FMI 3.0: the importer instantiated with eventModeUsed (Event Mode after initialisation).
+    event_mode_used: bool,
     state: LifeCycle,
     values: Values,
     model: Box<dyn Model>,
@@ -137,11 +228,26 @@ fn time_matches(a: f64, b: f64) -> bool {
 }
 
 impl Instance {
+    /// An FMI 2.0 instance.
     pub fn new(info: &'static ModelInfo, name: &str, sink: Box<dyn LogSink>, debug_logging: bool) -> Self {
+        Self::new_for(Api::Fmi2, false, info, name, sink, debug_logging)
+    }
+
+    /// An instance for the C ABI of `api`; `event_mode_used` as fmi3InstantiateCoSimulation's.
+    pub fn new_for(
+        api: Api,
+        event_mode_used: bool,
+        info: &'static ModelInfo,
+        name: &str,
+        sink: Box<dyn LogSink>,
+        debug_logging: bool,
+    ) -> Self {
         Instance {
             info,
             name: name.to_owned(),
             log: Logger::new(sink, info.log_categories, debug_logging),
+            api,
+            event_mode_used: event_mode_used && api == Api::Fmi3,
             state: L::Instantiated,
             values: Values::from_table(info.variables),
             model: (info.create)(),
@@ -157,6 +263,34 @@ impl Instance {
         self.state
     }
 
+    pub fn api(&self) -> Api {
+        self.api
+    }
+
+    pub fn event_mode_used(&self) -> bool {
+        self.event_mode_used
+    }
+
+    /// The standard's name of a function: `fname("DoStep")` is fmi2DoStep or fmi3DoStep.
+    pub fn fname(&self, base: &str) -> String {
+        format!("{}{base}", self.api.prefix())
+    }
+
+    fn rules(&self) -> &'static Rules {
+        match self.api {
+            Api::Fmi2 => &RULES2,
+            Api::Fmi3 => &RULES3,
+        }
+    }
+
+    /// The name of the function that restores a state, as the standard spells it.
+    fn set_state_function(&self) -> &'static str {
+        match self.api {
+            Api::Fmi2 => "fmi2SetFMUstate",
+            Api::Fmi3 => "fmi3SetFMUState",
+        }
+    }
+
     pub fn values(&self) -> &Values {
         &self.values
     }
@@ -164,8 +298,10 @@ impl Instance {
     /// Checks that `function` may be called now; logs and answers otherwise.
     pub fn check_state(&self, function: &str, allowed: States) -> Result<(), Status> {
         if self.state == L::Fatal {
-            self.log
-                .fatal(&format!("{function}: the instance is in the fatal state; only fmi2FreeInstance is allowed"));
+            self.log.fatal(&format!(
+                "{function}: the instance is in the fatal state; only {} is allowed",
+                self.fname("FreeInstance")
+            ));
             return Err(Status::Fatal);
         }
         if allowed.contains(self.state) {
@@ -173,8 +309,8 @@ impl Instance {
         }
         self.log.error(&format!(
             "{function}: illegal call in state {}; allowed in: {}",
-            self.state.name(),
-            allowed.names()
+            self.state.name_in(self.api),
+            allowed.names(self.api)
         ));
         Err(Status::Error)
     }
@@ -198,43 +334,54 @@ impl Instance {
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
-        const F: &str = "fmi2SetDebugLogging";
-        if let Err(s) = self.check_state(F, allowed::ANY_BUT_FATAL) {
+        let f = self.fname("SetDebugLogging");
+        if let Err(s) = self.check_state(&f, allowed::ANY_BUT_FATAL) {
             return s;
         }
         match self.log.set_debug_logging(on, categories) {
             Ok(()) => Status::Ok,
-            Err(e) => self.fail(F, &e),
+            Err(e) => self.fail(&f, &e),
         }
     }
 
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
-        const F: &str = "fmi2SetupExperiment";
-        if let Err(s) = self.check_state(F, allowed::INSTANTIATED) {
-            return s;
-        }
+    /// The experiment's checks (fmi2SetupExperiment, fmi3EnterInitializationMode): nothing changes
+    /// when one fails.
+    fn experiment(&mut self, f: &str, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), Status> {
         if !start.is_finite() {
-            return self.fail(F, &format!("startTime {start} is not finite"));
+            return Err(self.fail(f, &format!("startTime {start} is not finite")));
         }
         if let Some(stop) = stop {
             if !stop.is_finite() || stop < start {
-                return self.fail(F, &format!("stopTime {stop} is not finite or before startTime {start}"));
+                return Err(self.fail(f, &format!("stopTime {stop} is not finite or before startTime {start}")));
             }
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
-                return self.fail(F, &format!("tolerance {tol} is not a positive number"));
+                return Err(self.fail(f, &format!("tolerance {tol} is not a positive number")));
             }
         }
         self.tolerance = tolerance;
         self.start_time = start;
         self.stop_time = stop;
         self.time = start;
-        Status::Ok
+        Ok(())
     }
 
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+        let f = self.fname("SetupExperiment");
+        if let Err(s) = self.check_state(&f, allowed::INSTANTIATED) {
+            return s;
+        }
+        match self.experiment(&f, tolerance, start, stop) {
+            Ok(()) => Status::Ok,
+            Err(s) => s,
+        }
+    }
+
+    /// fmi2EnterInitializationMode (the experiment came with fmi2SetupExperiment).
     pub fn enter_initialization_mode(&mut self) -> Status {
-        if let Err(s) = self.check_state("fmi2EnterInitializationMode", allowed::INSTANTIATED) {
+        if let Err(s) = self.check_state(&self.fname("EnterInitializationMode"), self.rules().enter_init) {
             return s;
         }
         self.state = L::InitializationMode;
@@ -243,23 +390,51 @@ impl Instance {
         Status::Ok
     }
 
+    /// fmi3EnterInitializationMode: the experiment and the mode change in one call.
+    pub fn enter_initialization_mode_with(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+        let f = self.fname("EnterInitializationMode");
+        if let Err(s) = self.check_state(&f, self.rules().enter_init) {
+            return s;
+        }
+        if let Err(s) = self.experiment(&f, tolerance, start, stop) {
+            return s;
+        }
+        self.enter_initialization_mode()
+    }
+
     pub fn exit_initialization_mode(&mut self) -> Status {
-        const F: &str = "fmi2ExitInitializationMode";
-        if let Err(s) = self.check_state(F, allowed::INIT_MODE) {
+        let f = self.fname("ExitInitializationMode");
+        if let Err(s) = self.check_state(&f, self.rules().exit_init) {
             return s;
         }
         if let Err(e) = self.model.configure(&self.values) {
             self.state = L::Error;
-            return self.fail(F, &format!("{e}; the instance is in the error state (fmi2Reset to start over)"));
+            let reset = self.fname("Reset");
+            return self.fail(&f, &format!("{e}; the instance is in the error state ({reset} to start over)"));
         }
         self.model.initialize(&mut self.values);
         self.initial_unknowns_stale = false;
-        self.state = L::StepComplete;
+        self.state = if self.event_mode_used { L::EventMode } else { L::StepComplete };
+        Status::Ok
+    }
+
+    /// fmi3EnterEventMode (Step Mode to Event Mode) and fmi3EnterStepMode (back).
+    pub fn switch_mode(&mut self, function: &str, allowed: States, to: LifeCycle) -> Status {
+        if let Err(s) = self.check_state(function, allowed) {
+            return s;
+        }
+        if !self.event_mode_used {
+            return self.fail(
+                function,
+                "the instance was instantiated with eventModeUsed = false, so it has no Event Mode",
+            );
+        }
+        self.state = to;
         Status::Ok
     }
 
     pub fn terminate(&mut self) -> Status {
-        if let Err(s) = self.check_state("fmi2Terminate", allowed::TERMINATE) {
+        if let Err(s) = self.check_state(&self.fname("Terminate"), self.rules().terminate) {
             return s;
         }
         self.state = L::Terminated;
@@ -267,7 +442,7 @@ impl Instance {
     }
 
     pub fn reset(&mut self) -> Status {
-        if let Err(s) = self.check_state("fmi2Reset", allowed::ANY_BUT_FATAL) {
+        if let Err(s) = self.check_state(&self.fname("Reset"), self.rules().reset) {
             return s;
         }
         self.values = Values::from_table(self.info.variables);
@@ -282,7 +457,11 @@ impl Instance {
     }
 
     fn lookup(&self, function: &str, vr: u32, ty: VarType) -> Result<&'static Variable, Status> {
-        match self.info.variable(vr) {
+        let variable = match (self.api, vr) {
+            (Api::Fmi3, TIME_VR) => Some(&TIME),
+            _ => self.info.variable(vr),
+        };
+        match variable {
             None => Err(self.fail(
                 function,
                 &format!(
@@ -293,8 +472,14 @@ impl Instance {
                 ),
             )),
             Some(v) if v.ty != ty => {
-                Err(self
-                    .fail(function, &format!("value reference {vr} is {} ({:?}), not of type {:?}", v.name, v.ty, ty)))
+                let name = |t: VarType| match self.api {
+                    Api::Fmi2 => format!("{t:?}"),
+                    Api::Fmi3 => crate::model_description::fmi3_type_name(t).to_string(),
+                };
+                Err(self.fail(
+                    function,
+                    &format!("value reference {vr} is {} ({}), not of type {}", v.name, name(v.ty), name(ty)),
+                ))
             }
             Some(v) => Ok(v),
         }
@@ -319,7 +504,7 @@ impl Instance {
 
     /// fmi2GetReal, fmi2GetInteger, fmi2GetBoolean: all checks first, then the values.
     pub fn get(&mut self, function: &str, ty: VarType, vrs: &[u32], out: &mut dyn FnMut(usize, f64)) -> Status {
-        if let Err(s) = self.check_state(function, allowed::GET) {
+        if let Err(s) = self.check_state(function, self.rules().get) {
             return s;
         }
         let mut needs_refresh = false;
@@ -335,7 +520,7 @@ impl Instance {
             }
         }
         for (i, &vr) in vrs.iter().enumerate() {
-            out(i, self.values.get(vr as usize));
+            out(i, if vr == TIME_VR && self.api == Api::Fmi3 { self.time } else { self.values.get(vr as usize) });
         }
         Status::Ok
     }
@@ -343,10 +528,10 @@ impl Instance {
     /// fmi2SetReal, fmi2SetInteger, fmi2SetBoolean: every value is checked before any is set,
     /// so a refused call changes nothing.
     pub fn set(&mut self, function: &str, ty: VarType, vrs: &[u32], value: &dyn Fn(usize) -> f64) -> Status {
-        if let Err(s) = self.check_state(function, allowed::SET) {
+        if let Err(s) = self.check_state(function, self.rules().set) {
             return s;
         }
-        let initialized = self.state == L::StepComplete;
+        let initialized = matches!(self.state, L::StepComplete | L::EventMode);
         for (i, &vr) in vrs.iter().enumerate() {
             let var = match self.lookup(function, vr, ty) {
                 Ok(v) => v,
@@ -357,6 +542,7 @@ impl Instance {
                 Causality::Output => Some("an output"),
                 Causality::CalculatedParameter => Some("a calculated parameter"),
                 Causality::Local => Some("a local variable"),
+                Causality::Independent => Some("the independent variable (it follows the communication points)"),
                 _ if initialized && !var.settable_after_init() => {
                     Some("a fixed parameter, which cannot change after initialization")
                 }
@@ -377,21 +563,23 @@ impl Instance {
         Status::Ok
     }
 
+    /// fmi2DoStep and fmi3DoStep. The step's checks format their messages only when they fail,
+    /// so a step never allocates.
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
-        const F: &str = "fmi2DoStep";
-        if let Err(s) = self.check_state(F, allowed::DO_STEP) {
-            return s;
+        let f = || format!("{}DoStep", self.api.prefix());
+        if !self.rules().do_step.contains(self.state) {
+            return self.check_state(&f(), self.rules().do_step).unwrap_err();
         }
         if !t.is_finite() || !time_matches(t, self.time) {
             return self
-                .fail(F, &format!("currentCommunicationPoint {t} does not match the instance's time {}", self.time));
+                .fail(&f(), &format!("currentCommunicationPoint {t} does not match the instance's time {}", self.time));
         }
         if !(h.is_finite() && h > 0.0) {
-            return self.fail(F, &format!("communicationStepSize {h} must be a positive number"));
+            return self.fail(&f(), &format!("communicationStepSize {h} must be a positive number"));
         }
         if let Some(stop) = self.stop_time {
             if t + h > stop && !time_matches(t + h, stop) {
-                return self.fail(F, &format!("step to {} goes past the stopTime {stop}", t + h));
+                return self.fail(&f(), &format!("step to {} goes past the stopTime {stop}", t + h));
             }
         }
         match self.model.do_step(&mut self.values, t, h) {
@@ -401,7 +589,8 @@ impl Instance {
             }
             Err(e) => {
                 self.state = L::Error;
-                self.fail(F, &format!("step from t = {t} s by {h} s failed: {e}; the instance is in the error state (fmi2SetFMUstate or fmi2Reset to go on)"))
+                let (set_state, reset) = (self.set_state_function(), self.fname("Reset"));
+                self.fail(&f(), &format!("step from t = {t} s by {h} s failed: {e}; the instance is in the error state ({set_state} or {reset} to go on)"))
             }
         }
     }
@@ -414,7 +603,7 @@ impl Instance {
     /// The instance's complete state as bytes (fmi2GetFMUstate and fmi2SerializeFMUstate).
     pub fn snapshot(&self) -> Vec<u8> {
         let mut model_state = Vec::new();
-        if matches!(self.state, L::StepComplete | L::StepFailed | L::Terminated | L::Error) {
+        if matches!(self.state, L::StepComplete | L::StepFailed | L::Terminated | L::Error | L::EventMode) {
             self.model.save_state(&mut model_state);
         }
         state_bytes::encode(&Snapshot {
@@ -436,7 +625,10 @@ impl Instance {
         let mut values = Values::from_table(self.info.variables);
         values.as_mut_slice().copy_from_slice(&s.values);
         let mut model = (self.info.create)();
-        if matches!(s.state, L::StepComplete | L::StepFailed | L::Terminated | L::Error) {
+        if s.state == L::EventMode && !self.event_mode_used {
+            return Err("the state is in Event Mode, which this instance (eventModeUsed = false) does not have".into());
+        }
+        if matches!(s.state, L::StepComplete | L::StepFailed | L::Terminated | L::Error | L::EventMode) {
             model.configure(&values).map_err(|e| format!("the stored parameters are refused: {e}"))?;
             model.load_state(&s.model)?;
         }

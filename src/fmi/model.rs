@@ -11,7 +11,7 @@ pub struct ModelInfo {
     pub guid: &'static str,
     pub description: &'static str,
     pub variables: &'static [Variable],
-    /// Log categories beyond the layer's own (see [`crate::fmi2::logger::LAYER_CATEGORIES`]).
+    /// Log categories beyond the layer's own (see [`crate::fmi::logger::LAYER_CATEGORIES`]).
     pub log_categories: &'static [(&'static str, &'static str)],
     /// DefaultExperiment: start, stop, tolerance, step size.
     pub default_experiment: (f64, f64, f64, f64),
