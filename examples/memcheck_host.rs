@@ -1,6 +1,6 @@
 //! A C-ABI host for valgrind (`make memcheck`): a coupled plant-observer run on the bench
-//! spring, then 1,000 instantiate/initialise/step/state/free cycles of each FMU. valgrind
-//! memcheck must find no error and no leak.
+//! spring, then 1,000 instantiate/initialise/step/state/free cycles of each FMU, FMI 2.0 and
+//! FMI 3.0 (with Event Mode). valgrind memcheck must find no error and no leak.
 
 #[path = "../tests/host/mod.rs"]
 mod host;
@@ -59,6 +59,32 @@ fn cycles(fmu: &Fmu, guid: &str, n: usize) {
     }
 }
 
+/// The FMI 3.0 FMUs' cycles: Event Mode, steps, state, an error path and a refused instantiation.
+fn cycles3(fmu: &fmi3::Fmu3, token: &str, n: usize) {
+    for k in 0..n {
+        let i = fmu.instantiate(token, k % 2 == 0);
+        i.initialize();
+        if k % 2 == 0 {
+            assert_eq!(i.update_discrete_states().0, OK);
+            assert_eq!(i.simple("fmi3EnterStepMode"), OK);
+        }
+        for s in 0..5 {
+            assert_eq!(i.do_step(s as f64 * 1e-3, 1e-3).0, OK);
+        }
+        let (_, state) = i.get_state();
+        let bytes = i.serialize(state);
+        let (_, copy) = i.deserialize(&bytes);
+        assert_eq!(i.set_state(copy), OK);
+        assert_eq!(i.free_state(copy), OK);
+        assert_eq!(i.free_state(state), OK);
+        if k % 100 == 0 {
+            assert_eq!(i.set_float64(&[9999], &[1.0]), ERROR);
+            assert!(fmu.instantiate_with("bad", "{no}", false, &[], true).0.is_none());
+        }
+        assert_eq!(i.simple("fmi3Terminate"), OK);
+    }
+}
+
 fn main() {
     let plant = Fmu::load("EpsPlant");
     let observer = Fmu::load("RackForceObserver");
@@ -67,4 +93,7 @@ fn main() {
     cycles(&plant, EPS_PLANT_GUID, 1000);
     cycles(&observer, OBSERVER_GUID, 1000);
     println!("1000 instantiate/free cycles of each FMU done");
+    cycles3(&fmi3::Fmu3::load("EpsPlant"), EPS_PLANT_GUID, 1000);
+    cycles3(&fmi3::Fmu3::load("RackForceObserver"), OBSERVER_GUID, 1000);
+    println!("1000 instantiate/free cycles of each FMI 3.0 FMU done");
 }

@@ -1,7 +1,8 @@
 //! A proptest state machine: random FMI call sequences with random arguments (NaN, infinities,
 //! unknown value references, absurd parameters, truncated and flipped state buffers) against both
-//! packaged FMUs through the C ABI. Invariants: no crash, every status is one of fmi2Status, and
-//! every value that fmi2GetReal answers OK for is finite.
+//! packaged FMUs through the C ABI, FMI 2.0 and FMI 3.0 (with and without Event Mode). Invariants:
+//! no crash, every status is one of the standard's, and every value that a Real/Float64 getter
+//! answers OK for is finite.
 //!
 //! `make test` runs a short deterministic form (fixed seed, 200 sequences). The long run:
 //! `FUZZ_SECONDS=600 FUZZ_CASES=20000 cargo test --release --test fuzz_call_sequences -- --nocapture`.
@@ -11,7 +12,167 @@ mod host;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 
+use host::fmi3::{Fmu3, Instance3};
 use host::*;
+
+/// What the fuzzer does to an instance, for either FMI version.
+trait Driver {
+    fn setup(&mut self, t: f64) -> Status;
+    fn enter(&mut self) -> Status;
+    fn exit(&mut self) -> Status;
+    fn step(&mut self, t: f64, h: f64) -> Status;
+    fn set_real(&mut self, vr: u32, x: f64) -> Status;
+    fn set_integer(&mut self, vr: u32, x: i32) -> Status;
+    fn set_boolean(&mut self, vr: u32, x: i32) -> Status;
+    fn get_real(&mut self, vr: u32) -> (Status, f64);
+    fn get_state(&mut self) -> (Status, *mut std::ffi::c_void);
+    fn set_state(&mut self, s: *mut std::ffi::c_void) -> Status;
+    fn free_state(&mut self, s: *mut std::ffi::c_void) -> Status;
+    fn serialize(&mut self, s: *mut std::ffi::c_void) -> Vec<u8>;
+    fn deserialize(&mut self, bytes: &[u8]) -> (Status, *mut std::ffi::c_void);
+    fn reset(&mut self) -> Status;
+    fn terminate(&mut self) -> Status;
+    fn debug(&mut self, on: bool) -> Status;
+    /// FMI 3.0's mode changes (0: EnterEventMode, 1: EnterStepMode, 2: UpdateDiscreteStates);
+    /// FMI 2.0 has none.
+    fn mode(&mut self, which: u8) -> Status;
+    fn last_message(&self) -> String;
+}
+
+impl Driver for Instance<'_> {
+    fn setup(&mut self, t: f64) -> Status {
+        Instance::setup(self, t)
+    }
+    fn enter(&mut self) -> Status {
+        self.enter_init()
+    }
+    fn exit(&mut self) -> Status {
+        self.exit_init()
+    }
+    fn step(&mut self, t: f64, h: f64) -> Status {
+        self.do_step(t, h)
+    }
+    fn set_real(&mut self, vr: u32, x: f64) -> Status {
+        Instance::set_real(self, &[vr], &[x])
+    }
+    fn set_integer(&mut self, vr: u32, x: i32) -> Status {
+        Instance::set_integer(self, &[vr], &[x])
+    }
+    fn set_boolean(&mut self, vr: u32, x: i32) -> Status {
+        Instance::set_boolean(self, &[vr], &[x])
+    }
+    fn get_real(&mut self, vr: u32) -> (Status, f64) {
+        let (s, y) = Instance::get_real(self, &[vr]);
+        (s, y[0])
+    }
+    fn get_state(&mut self) -> (Status, *mut std::ffi::c_void) {
+        Instance::get_state(self)
+    }
+    fn set_state(&mut self, s: *mut std::ffi::c_void) -> Status {
+        Instance::set_state(self, s)
+    }
+    fn free_state(&mut self, s: *mut std::ffi::c_void) -> Status {
+        Instance::free_state(self, s)
+    }
+    fn serialize(&mut self, s: *mut std::ffi::c_void) -> Vec<u8> {
+        Instance::serialize(self, s)
+    }
+    fn deserialize(&mut self, bytes: &[u8]) -> (Status, *mut std::ffi::c_void) {
+        Instance::deserialize(self, bytes)
+    }
+    fn reset(&mut self) -> Status {
+        Instance::reset(self)
+    }
+    fn terminate(&mut self) -> Status {
+        Instance::terminate(self)
+    }
+    fn debug(&mut self, on: bool) -> Status {
+        type DebugLogging = unsafe extern "C" fn(Component, i32, usize, *const *const std::ffi::c_char) -> Status;
+        let debug: libloading::Symbol<DebugLogging> = self.fmu.symbol("fmi2SetDebugLogging").unwrap();
+        unsafe { debug(self.c, on as i32, 0, std::ptr::null()) }
+    }
+    fn mode(&mut self, _which: u8) -> Status {
+        OK
+    }
+    fn last_message(&self) -> String {
+        Instance::last_message(self)
+    }
+}
+
+/// FMI 3.0: fmi3EnterInitializationMode takes the start time that Setup gave.
+struct Driver3<'a> {
+    i: Instance3<'a>,
+    start: f64,
+}
+
+impl Driver for Driver3<'_> {
+    fn setup(&mut self, t: f64) -> Status {
+        self.start = t;
+        OK
+    }
+    fn enter(&mut self) -> Status {
+        self.i.enter_init(self.start, None)
+    }
+    fn exit(&mut self) -> Status {
+        self.i.exit_init()
+    }
+    fn step(&mut self, t: f64, h: f64) -> Status {
+        self.i.do_step(t, h).0
+    }
+    fn set_real(&mut self, vr: u32, x: f64) -> Status {
+        self.i.set_float64(&[vr], &[x])
+    }
+    fn set_integer(&mut self, vr: u32, x: i32) -> Status {
+        self.i.set_int32(&[vr], &[x])
+    }
+    fn set_boolean(&mut self, vr: u32, x: i32) -> Status {
+        type SetBoolean = unsafe extern "C" fn(*mut std::ffi::c_void, *const u32, usize, *const bool, usize) -> Status;
+        let f: libloading::Symbol<SetBoolean> = self.i.fmu.symbol("fmi3SetBoolean").unwrap();
+        unsafe { f(self.i.c, [vr].as_ptr(), 1, [x != 0].as_ptr(), 1) }
+    }
+    fn get_real(&mut self, vr: u32) -> (Status, f64) {
+        let (s, y) = self.i.get_float64(&[vr]);
+        (s, y[0])
+    }
+    fn get_state(&mut self) -> (Status, *mut std::ffi::c_void) {
+        self.i.get_state()
+    }
+    fn set_state(&mut self, s: *mut std::ffi::c_void) -> Status {
+        self.i.set_state(s)
+    }
+    fn free_state(&mut self, s: *mut std::ffi::c_void) -> Status {
+        self.i.free_state(s)
+    }
+    fn serialize(&mut self, s: *mut std::ffi::c_void) -> Vec<u8> {
+        self.i.serialize(s)
+    }
+    fn deserialize(&mut self, bytes: &[u8]) -> (Status, *mut std::ffi::c_void) {
+        self.i.deserialize(bytes)
+    }
+    fn reset(&mut self) -> Status {
+        self.start = 0.0;
+        self.i.simple("fmi3Reset")
+    }
+    fn terminate(&mut self) -> Status {
+        self.i.simple("fmi3Terminate")
+    }
+    fn debug(&mut self, on: bool) -> Status {
+        type DebugLogging =
+            unsafe extern "C" fn(*mut std::ffi::c_void, bool, usize, *const *const std::ffi::c_char) -> Status;
+        let debug: libloading::Symbol<DebugLogging> = self.i.fmu.symbol("fmi3SetDebugLogging").unwrap();
+        unsafe { debug(self.i.c, on, 0, std::ptr::null()) }
+    }
+    fn mode(&mut self, which: u8) -> Status {
+        match which {
+            0 => self.i.simple("fmi3EnterEventMode"),
+            1 => self.i.simple("fmi3EnterStepMode"),
+            _ => self.i.update_discrete_states().0,
+        }
+    }
+    fn last_message(&self) -> String {
+        self.i.last_message()
+    }
+}
 
 #[derive(Clone, Debug)]
 enum Call {
@@ -31,6 +192,7 @@ enum Call {
     Reset,
     Terminate,
     Debug(bool),
+    Mode(u8),
 }
 
 fn value() -> impl Strategy<Value = f64> {
@@ -79,6 +241,7 @@ fn call() -> impl Strategy<Value = Call> {
         1 => Just(Call::Reset),
         1 => Just(Call::Terminate),
         1 => any::<bool>().prop_map(Call::Debug),
+        2 => (0..3u8).prop_map(Call::Mode),
     ]
 }
 
@@ -86,37 +249,34 @@ fn valid(s: Status) -> bool {
     (0..=4).contains(&s)
 }
 
-fn play(fmu: &Fmu, guid: &str, calls: &[Call]) -> Result<(), TestCaseError> {
-    let i = fmu.instantiate(guid);
+fn play(i: &mut dyn Driver, calls: &[Call]) -> Result<(), TestCaseError> {
     let mut time = 0.0;
     let mut states: Vec<*mut std::ffi::c_void> = Vec::new();
-    type DebugLogging = unsafe extern "C" fn(Component, i32, usize, *const *const std::ffi::c_char) -> Status;
-    let debug: libloading::Symbol<DebugLogging> = fmu.symbol("fmi2SetDebugLogging").unwrap();
     for c in calls {
         let status = match c {
             Call::Setup(t) => i.setup(*t),
-            Call::Enter => i.enter_init(),
-            Call::Exit => i.exit_init(),
+            Call::Enter => i.enter(),
+            Call::Exit => i.exit(),
             Call::Step(h) => {
-                let s = i.do_step(time, *h);
+                let s = i.step(time, *h);
                 if s == OK {
                     time += h;
                 }
                 s
             }
             Call::StepAt(t, h) => {
-                let s = i.do_step(*t, *h);
+                let s = i.step(*t, *h);
                 if s == OK {
                     time = t + h;
                 }
                 s
             }
-            Call::SetReal(v, x) => i.set_real(&[*v], &[*x]),
-            Call::SetInteger(v, x) => i.set_integer(&[*v], &[*x]),
-            Call::SetBoolean(v, x) => i.set_boolean(&[*v], &[*x]),
+            Call::SetReal(v, x) => i.set_real(*v, *x),
+            Call::SetInteger(v, x) => i.set_integer(*v, *x),
+            Call::SetBoolean(v, x) => i.set_boolean(*v, *x),
             Call::GetReal(v) => {
-                let (s, y) = i.get_real(&[*v]);
-                prop_assert!(s != OK || y[0].is_finite(), "GetReal({v}) OK with {}", y[0]);
+                let (s, y) = i.get_real(*v);
+                prop_assert!(s != OK || y.is_finite(), "GetReal({v}) OK with {y}");
                 s
             }
             Call::GetState => {
@@ -162,7 +322,8 @@ fn play(fmu: &Fmu, guid: &str, calls: &[Call]) -> Result<(), TestCaseError> {
                 s
             }
             Call::Terminate => i.terminate(),
-            Call::Debug(on) => unsafe { debug(i.c, *on as i32, 0, std::ptr::null()) },
+            Call::Debug(on) => i.debug(*on),
+            Call::Mode(which) => i.mode(*which),
         };
         prop_assert!(valid(status), "{c:?} returned {status}");
         if matches!(c, Call::Setup(_) | Call::Reset) && status == OK {
@@ -186,7 +347,9 @@ fn random_call_sequences_never_crash_or_answer_garbage() {
     let cases: u32 = std::env::var("FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(200);
     let seconds: f64 = std::env::var("FUZZ_SECONDS").ok().and_then(|v| v.parse().ok()).unwrap_or(0.0);
     let fmus = [(Fmu::load("EpsPlant"), EPS_PLANT_GUID), (Fmu::load("RackForceObserver"), OBSERVER_GUID)];
-    let strategy = (0..2usize, proptest::collection::vec(call(), 1..60));
+    let fmus3 = [Fmu3::load("EpsPlant"), Fmu3::load("RackForceObserver")];
+    // 0, 1: FMI 2.0 plant, observer; 2, 3: FMI 3.0; 4, 5: FMI 3.0 with eventModeUsed.
+    let strategy = (0..6usize, proptest::collection::vec(call(), 1..60));
     let started = std::time::Instant::now();
     let played = std::cell::Cell::new(0u64);
     let calls_made = std::cell::Cell::new(0u64);
@@ -200,8 +363,12 @@ fn random_call_sequences_never_crash_or_answer_garbage() {
         let result = runner.run(&strategy, |(which, calls)| {
             played.set(played.get() + 1);
             calls_made.set(calls_made.get() + calls.len() as u64);
-            let (fmu, guid) = &fmus[which];
-            play(fmu, guid, &calls)
+            let (fmu, guid) = &fmus[which % 2];
+            if which < 2 {
+                play(&mut fmu.instantiate(guid), &calls)
+            } else {
+                play(&mut Driver3 { i: fmus3[which % 2].instantiate(guid, which >= 4), start: 0.0 }, &calls)
+            }
         });
         result.unwrap();
         round += 1;

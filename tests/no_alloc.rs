@@ -1,10 +1,10 @@
-//! fmi2DoStep allocates nothing: a counting global allocator around many steps of each model
-//! (in process, through the safe FMI layer that the C ABI calls).
+//! fmi2DoStep and fmi3DoStep allocate nothing: a counting global allocator around many steps of
+//! each model (in process, through the safe FMI layer that both C ABIs call).
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use eps_fmu::fmi::{logger::LogSink, Instance, Status, VarType};
+use eps_fmu::fmi::{logger::LogSink, Api, Instance, LifeCycle, Status, VarType};
 use eps_fmu::models::{eps_plant, rack_force_observer};
 
 struct Counting;
@@ -42,12 +42,26 @@ fn initialised(info: &'static eps_fmu::fmi::ModelInfo, order: Option<f64>) -> In
     i
 }
 
+/// An FMI 3.0 instance with eventModeUsed, initialised and switched to Step Mode.
+fn initialised3(info: &'static eps_fmu::fmi::ModelInfo) -> Instance {
+    let mut i = Instance::new_for(Api::Fmi3, true, info, "alloc3", Box::new(Silent), false);
+    assert_eq!(i.enter_initialization_mode_with(None, 0.0, None), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    assert_eq!(i.state(), LifeCycle::EventMode);
+    assert_eq!(
+        i.switch_mode("fmi3EnterStepMode", eps_fmu::fmi::instance::allowed3::EVENT_MODE, LifeCycle::StepComplete),
+        Status::Ok
+    );
+    i
+}
+
 #[test]
 fn stepping_allocates_nothing() {
     use eps_plant::variables::V as P;
     use rack_force_observer::variables::V as O;
     let mut plants: Vec<Instance> =
         [4.0, 3.0, 2.0, 1.0].iter().map(|o| initialised(&eps_plant::INFO, Some(*o))).collect();
+    plants.push(initialised3(&eps_plant::INFO));
     let mut observer = initialised(&rack_force_observer::INFO, None);
     let refs = [P::T_em_ref as u32, P::F_r as u32, P::T_ha as u32];
     let obs_refs = [O::T_em as u32, O::phi_ro as u32, O::omega_ro as u32];
@@ -68,7 +82,7 @@ fn stepping_allocates_nothing() {
         step(k, &mut plants, &mut observer);
     }
     let during = ALLOCATIONS.load(Ordering::SeqCst) - before;
-    assert_eq!(during, 0, "{during} allocations in 3000 steps of 5 instances");
+    assert_eq!(during, 0, "{during} allocations in 3000 steps of 6 instances (one of them FMI 3.0)");
     // The counter works: a state snapshot allocates.
     let _ = plants[0].snapshot();
     assert!(ALLOCATIONS.load(Ordering::SeqCst) > before);

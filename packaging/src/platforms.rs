@@ -35,7 +35,8 @@ pub const PLATFORMS: [Platform; 3] = [
     Platform {
         folder: "linux64",
         folder3: "x86_64-linux",
-        triple: None, built: "libeps_fmu.so",
+        triple: None,
+        built: "libeps_fmu.so",
         extension: "so",
         cc: "cc",
         strip: "strip",

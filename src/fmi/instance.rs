@@ -151,7 +151,8 @@ pub mod allowed {
 /// without the Configuration and Intermediate Update modes, which these FMUs do not have).
 pub mod allowed3 {
     use super::{States, L};
-    pub const ANY_BUT_FATAL: States = super::allowed::ANY_BUT_FATAL;
+    pub const ANY_BUT_FATAL: States =
+        States::of(&[L::Instantiated, L::InitializationMode, L::EventMode, L::StepComplete, L::Terminated, L::Error]);
     pub const INSTANTIATED: States = States::of(&[L::Instantiated]);
     pub const INIT_MODE: States = States::of(&[L::InitializationMode]);
     pub const GET: States =
@@ -424,10 +425,8 @@ impl Instance {
             return s;
         }
         if !self.event_mode_used {
-            return self.fail(
-                function,
-                "the instance was instantiated with eventModeUsed = false, so it has no Event Mode",
-            );
+            return self
+                .fail(function, "the instance was instantiated with eventModeUsed = false, so it has no Event Mode");
         }
         self.state = to;
         Status::Ok
@@ -571,8 +570,10 @@ impl Instance {
             return self.check_state(&f(), self.rules().do_step).unwrap_err();
         }
         if !t.is_finite() || !time_matches(t, self.time) {
-            return self
-                .fail(&f(), &format!("currentCommunicationPoint {t} does not match the instance's time {}", self.time));
+            return self.fail(
+                &f(),
+                &format!("currentCommunicationPoint {t} does not match the instance's time {}", self.time),
+            );
         }
         if !(h.is_finite() && h > 0.0) {
             return self.fail(&f(), &format!("communicationStepSize {h} must be a positive number"));

@@ -196,7 +196,12 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
 }
 
 /// Logs a refused instantiation through the host's callback (there is no instance yet).
-fn refuse(log: fmi3LogMessageCallback, environment: fmi3InstanceEnvironment, name: &str, message: &str) -> fmi3Instance {
+fn refuse(
+    log: fmi3LogMessageCallback,
+    environment: fmi3InstanceEnvironment,
+    name: &str,
+    message: &str,
+) -> fmi3Instance {
     HostLogger { log, environment, instance_name: name.to_owned() }.emit(Status::Error, "logStatusError", message);
     std::ptr::null_mut()
 }
@@ -395,9 +400,8 @@ unsafe fn get_values<T>(
     function: &'static str,
     ty: VarType,
     vr: *const fmi3ValueReference,
-    nvr: usize,
+    (nvr, n_values): (usize, usize),
     value: *mut T,
-    n_values: usize,
     convert: fn(f64) -> T,
 ) -> fmi3Status {
     let sizes = with_instance(instance, function, |inst| match scalars(inst, function, nvr, n_values) {
@@ -415,9 +419,8 @@ unsafe fn set_values<T: Copy>(
     function: &'static str,
     ty: VarType,
     vr: *const fmi3ValueReference,
-    nvr: usize,
+    (nvr, n_values): (usize, usize),
     value: *const T,
-    n_values: usize,
     convert: fn(T) -> f64,
 ) -> fmi3Status {
     let sizes = with_instance(instance, function, |inst| match scalars(inst, function, nvr, n_values) {
@@ -462,7 +465,6 @@ unsafe fn no_such_type(
         )
     })
 }
-
 
 macro_rules! absent_getters {
     ($($function:ident : $t:ty, $name:literal;)*) => {$(
@@ -530,7 +532,7 @@ pub unsafe extern "C" fn fmi3GetFloat64(
     values: *mut fmi3Float64,
     n_values: usize,
 ) -> fmi3Status {
-    get_values(instance, "fmi3GetFloat64", VarType::Real, vr, nvr, values, n_values, |x| x)
+    get_values(instance, "fmi3GetFloat64", VarType::Real, vr, (nvr, n_values), values, |x| x)
 }
 
 /// # Safety
@@ -543,7 +545,7 @@ pub unsafe extern "C" fn fmi3GetInt32(
     values: *mut fmi3Int32,
     n_values: usize,
 ) -> fmi3Status {
-    get_values(instance, "fmi3GetInt32", VarType::Integer, vr, nvr, values, n_values, |x| x as fmi3Int32)
+    get_values(instance, "fmi3GetInt32", VarType::Integer, vr, (nvr, n_values), values, |x| x as fmi3Int32)
 }
 
 /// # Safety
@@ -556,7 +558,7 @@ pub unsafe extern "C" fn fmi3GetBoolean(
     values: *mut fmi3Boolean,
     n_values: usize,
 ) -> fmi3Status {
-    get_values(instance, "fmi3GetBoolean", VarType::Boolean, vr, nvr, values, n_values, |x| x != 0.0)
+    get_values(instance, "fmi3GetBoolean", VarType::Boolean, vr, (nvr, n_values), values, |x| x != 0.0)
 }
 
 /// # Safety
@@ -569,7 +571,7 @@ pub unsafe extern "C" fn fmi3GetString(
     values: *mut fmi3String,
     n_values: usize,
 ) -> fmi3Status {
-    get_values(instance, "fmi3GetString", VarType::String, vr, nvr, values, n_values, |_| std::ptr::null())
+    get_values(instance, "fmi3GetString", VarType::String, vr, (nvr, n_values), values, |_| std::ptr::null())
 }
 
 /// # Safety
@@ -608,7 +610,7 @@ pub unsafe extern "C" fn fmi3SetFloat64(
     values: *const fmi3Float64,
     n_values: usize,
 ) -> fmi3Status {
-    set_values(instance, "fmi3SetFloat64", VarType::Real, vr, nvr, values, n_values, |x| x)
+    set_values(instance, "fmi3SetFloat64", VarType::Real, vr, (nvr, n_values), values, |x| x)
 }
 
 /// # Safety
@@ -621,7 +623,7 @@ pub unsafe extern "C" fn fmi3SetInt32(
     values: *const fmi3Int32,
     n_values: usize,
 ) -> fmi3Status {
-    set_values(instance, "fmi3SetInt32", VarType::Integer, vr, nvr, values, n_values, |x| x as f64)
+    set_values(instance, "fmi3SetInt32", VarType::Integer, vr, (nvr, n_values), values, |x| x as f64)
 }
 
 /// # Safety
@@ -634,7 +636,7 @@ pub unsafe extern "C" fn fmi3SetBoolean(
     values: *const fmi3Boolean,
     n_values: usize,
 ) -> fmi3Status {
-    set_values(instance, "fmi3SetBoolean", VarType::Boolean, vr, nvr, values, n_values, |x| x as u8 as f64)
+    set_values(instance, "fmi3SetBoolean", VarType::Boolean, vr, (nvr, n_values), values, |x| x as u8 as f64)
 }
 
 /// # Safety
@@ -647,7 +649,7 @@ pub unsafe extern "C" fn fmi3SetString(
     values: *const fmi3String,
     n_values: usize,
 ) -> fmi3Status {
-    set_values(instance, "fmi3SetString", VarType::String, vr, nvr, values, n_values, |_| 0.0)
+    set_values(instance, "fmi3SetString", VarType::String, vr, (nvr, n_values), values, |_| 0.0)
 }
 
 /// # Safety

@@ -49,7 +49,9 @@ unsafe extern "C" fn record(
     log.lock().unwrap().push((status, text(category), text(message)));
 }
 
-static EXTRACTING: Mutex<()> = Mutex::new(());
+pub static EXTRACTING: Mutex<()> = Mutex::new(());
+
+pub mod fmi3;
 
 /// The folder under `binaries/` and the library extension of the platform this host runs on.
 pub const PLATFORM: (&str, &str) = if cfg!(windows) {
