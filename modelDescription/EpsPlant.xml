@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in src/models by the packaging crate (make model-descriptions); do not edit. -->
 <fmiModelDescription fmiVersion="2.0" modelName="EpsPlant" guid="{3f6c1a52-8e0b-4d1e-9a57-eb5f0c4a2001}" description="Rack-assist electric power steering: nonlinear 4-mass model with friction on every body, motor lag and dead time (Fankem, Weiskircher, Mueller, eq. 1-5); 3-, 2- and 1-mass models selectable" author="eps-fmu developers" version="0.1.0" generationTool="eps-fmu packaging" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="EpsPlant" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="EpsPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -9,16 +10,20 @@
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
     <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
+    <Unit name="N.m/s"><BaseUnit kg="1" m="2" s="-3"/></Unit>
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="W"><BaseUnit kg="1" m="2" s="-3"/></Unit>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
     <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="mm" factor="1000"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/><DisplayUnit name="mm/s" factor="1000"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
     <Unit name="rad/m"><BaseUnit rad="1" m="-1"/></Unit>
     <Unit name="rad/m3"><BaseUnit rad="1" m="-3"/></Unit>
     <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/></Unit>
     <Unit name="s"><BaseUnit s="1"/><DisplayUnit name="ms" factor="1000"/></Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -47,7 +52,7 @@
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="omega_sw" valueReference="4" causality="output" variability="continuous" initial="calculated" description="Steering wheel speed (body 1)">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real derivative="4" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="T_sen" valueReference="5" causality="output" variability="continuous" initial="calculated" description="Torque sensor signal c_sen (phi_sw - i_pi x_r) (eq. 6); 1-mass model: torque the rigid column transmits">
@@ -59,7 +64,7 @@
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="v_r" valueReference="7" causality="output" variability="continuous" initial="calculated" description="Rack speed (body 2)">
-      <Real unit="m/s" displayUnit="mm/s"/>
+      <Real derivative="7" unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="phi_ba" valueReference="8" causality="output" variability="continuous" initial="calculated" description="Ball nut angle (body 3)">
@@ -67,7 +72,7 @@
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="omega_ba" valueReference="9" causality="output" variability="continuous" initial="calculated" description="Ball nut speed (body 3)">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real derivative="9" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="phi_ro" valueReference="10" causality="output" variability="continuous" initial="calculated" description="Motor rotor angle (body 4)">
@@ -75,7 +80,7 @@
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="omega_ro" valueReference="11" causality="output" variability="continuous" initial="calculated" description="Motor rotor speed (body 4)">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real derivative="11" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="T_em" valueReference="12" causality="output" variability="continuous" initial="calculated" description="Motor torque acting on the rotor after dead time and lag (eq. 2e)">
@@ -285,25 +290,66 @@
     <ScalarVariable name="solver" valueReference="63" causality="parameter" variability="fixed" description="Integration method: 1 ROS2 (order 2, the first release's), 2 RODAS3 (order 3), 3 RODAS4 (order 4); L-stable Rosenbrock methods with embedded error estimates">
       <Integer start="2" min="1" max="3"/>
     </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="alpha_sw" valueReference="64" causality="local" variability="continuous" initial="calculated" description="Steering wheel angular acceleration, derivative of omega_sw (eq. 2a)">
+      <Real derivative="5" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="a_r" valueReference="65" causality="local" variability="continuous" initial="calculated" description="Rack acceleration, derivative of v_r (eq. 2b)">
+      <Real derivative="8" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="alpha_ba" valueReference="66" causality="local" variability="continuous" initial="calculated" description="Ball nut angular acceleration, derivative of omega_ba (eq. 2c)">
+      <Real derivative="10" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="alpha_ro" valueReference="67" causality="local" variability="continuous" initial="calculated" description="Rotor angular acceleration, derivative of omega_ro (eq. 2d)">
+      <Real derivative="12" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="T_em_rate" valueReference="68" causality="local" variability="continuous" initial="calculated" description="Rate of the motor torque, derivative of T_em (eq. 2e)">
+      <Real derivative="13" unit="N.m/s"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="P_in" valueReference="69" causality="local" variability="continuous" initial="calculated" description="Input power of T_ha, T_em and F_r, derivative of W_in">
+      <Real derivative="15" unit="W"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="P_diss" valueReference="70" causality="local" variability="continuous" initial="calculated" description="Power dissipated by friction, dampers and the end stop, derivative of W_diss">
+      <Real derivative="16" unit="W"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
+      <Unknown index="4" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
+      <Unknown index="5" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
+      <Unknown index="6" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
+      <Unknown index="7" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
+      <Unknown index="8" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
+      <Unknown index="9" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
+      <Unknown index="10" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
+      <Unknown index="11" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
+      <Unknown index="12" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
+      <Unknown index="13" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
+      <Unknown index="14" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
+      <Unknown index="15" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
+      <Unknown index="16" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
+      <Unknown index="17" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
+      <Unknown index="63" dependencies="4 5 7 8 9 10 11 12 13 15 16"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="5"/>
+      <Unknown index="8"/>
+      <Unknown index="10"/>
+      <Unknown index="12"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="4" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
       <Unknown index="5" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
@@ -320,6 +366,13 @@
       <Unknown index="16" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
       <Unknown index="17" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
       <Unknown index="63" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
+      <Unknown index="65" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
+      <Unknown index="66" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
+      <Unknown index="67" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
+      <Unknown index="68" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
+      <Unknown index="69" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
+      <Unknown index="70" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
+      <Unknown index="71" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -44,6 +44,9 @@ pub fn unit_definition(unit: &str) -> (BaseUnits, DisplayUnit) {
         "m.s/rad" => (&[("m", 1), ("s", 1), ("rad", -1)], None),
         "N/(s.rad)" => (&[("kg", 1), ("m", 1), ("s", -3), ("rad", -1)], None),
         "Hz" => (&[("s", -1)], None),
+        "rad/s2" => (&[("rad", 1), ("s", -2)], None),
+        "m/s2" => (&[("m", 1), ("s", -2)], None),
+        "N.m/s" => (&[("kg", 1), ("m", 2), ("s", -3)], None),
         "1" => (&[], None),
         other => panic!("unit {other} has no definition in model_description.rs"),
     }
@@ -84,10 +87,33 @@ pub fn start_text(v: &Variable) -> String {
     }
 }
 
-fn type_element(v: &Variable) -> String {
+/// Model Exchange: the value reference of the state whose derivative `vr` is.
+pub fn derivative_of(info: &ModelInfo, vr: u32) -> Option<u32> {
+    info.model_exchange?.iter().find(|(_, d)| *d == vr).map(|(state, _)| *state)
+}
+
+/// Whether a variable belongs in the initial unknowns: calculated, and for a local, a state
+/// derivative (FMI 2.0 sec. 2.2.8, FMI 3.0 sec. 2.4.8).
+fn initial_unknown(info: &ModelInfo, vr: u32, v: &Variable) -> bool {
+    v.is_calculated() && (v.causality != Causality::Local || derivative_of(info, vr).is_some())
+}
+
+/// The value references the outputs depend on: none in Co-Simulation (no direct feedthrough),
+/// the continuous states with Model Exchange.
+fn output_dependencies(info: &ModelInfo, to_text: impl Fn(u32) -> String) -> String {
+    let mut states: Vec<u32> = info.model_exchange.unwrap_or(&[]).iter().map(|(s, _)| *s).collect();
+    states.sort_unstable();
+    states.dedup();
+    states.into_iter().map(to_text).collect::<Vec<_>>().join(" ")
+}
+
+fn type_element(v: &Variable, derivative: Option<u32>) -> String {
     let mut attrs = String::new();
     if !v.is_calculated() {
         write!(attrs, " start=\"{}\"", start_text(v)).unwrap();
+    }
+    if let Some(state) = derivative {
+        write!(attrs, " derivative=\"{}\"", state + 1).unwrap();
     }
     match v.ty {
         VarType::Real => {
@@ -166,6 +192,14 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
         env!("CARGO_PKG_VERSION")
     )
     .unwrap();
+    if info.model_exchange.is_some() {
+        writeln!(
+            x,
+            "  <ModelExchange modelIdentifier=\"{}\" needsExecutionTool=\"false\" completedIntegratorStepNotNeeded=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>",
+            info.model_identifier
+        )
+        .unwrap();
+    }
     writeln!(
         x,
         "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>",
@@ -186,23 +220,32 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
             causality(v),
             variability(v),
             escape(v.description),
-            type_element(v)
+            type_element(v, derivative_of(info, vr as u32))
         )
         .unwrap();
     }
     writeln!(x, "  </ModelVariables>").unwrap();
 
-    // Outputs depend on the state only (no direct feedthrough): empty dependency lists.
-    // Initial unknowns: every output and calculated parameter, depending on the parameters and
-    // the inputs (the 1-mass plant's T_sen includes T_ha).
+    // Outputs depend on the state only (no direct feedthrough): on no input, and with Model
+    // Exchange on the continuous states. Derivatives: on everything (no list).
+    // Initial unknowns: every output, calculated parameter and state derivative, depending on the
+    // parameters and the inputs (the 1-mass plant's T_sen includes T_ha).
     writeln!(x, "  <ModelStructure>").unwrap();
     writeln!(x, "    <Outputs>").unwrap();
+    let dependencies = output_dependencies(info, |vr| (vr + 1).to_string());
     for (vr, v) in info.variables.iter().enumerate() {
         if v.causality == Causality::Output {
-            writeln!(x, "      <Unknown index=\"{}\" dependencies=\"\"/>", vr + 1).unwrap();
+            writeln!(x, "      <Unknown index=\"{}\" dependencies=\"{dependencies}\"/>", vr + 1).unwrap();
         }
     }
     writeln!(x, "    </Outputs>").unwrap();
+    if let Some(states) = info.model_exchange {
+        writeln!(x, "    <Derivatives>").unwrap();
+        for (_, derivative) in states {
+            writeln!(x, "      <Unknown index=\"{}\"/>", derivative + 1).unwrap();
+        }
+        writeln!(x, "    </Derivatives>").unwrap();
+    }
     let knowns: Vec<String> = info
         .variables
         .iter()
@@ -212,7 +255,7 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
         .collect();
     writeln!(x, "    <InitialUnknowns>").unwrap();
     for (vr, v) in info.variables.iter().enumerate() {
-        if v.is_calculated() {
+        if initial_unknown(info, vr as u32, v) {
             writeln!(x, "      <Unknown index=\"{}\" dependencies=\"{}\"/>", vr + 1, knowns.join(" ")).unwrap();
         }
     }
@@ -232,8 +275,9 @@ pub fn fmi3_type_name(ty: VarType) -> &'static str {
     }
 }
 
-/// A variable's element in an FMI 3.0 modelDescription (`Float64`, `Int32`, `Boolean`).
-fn variable_element3(vr: u32, v: &Variable) -> String {
+/// A variable's element in an FMI 3.0 modelDescription (`Float64`, `Int32`, `Boolean`);
+/// `derivative`: the state whose derivative it is.
+fn variable_element3(vr: u32, v: &Variable, derivative: Option<u32>) -> String {
     let mut attrs = format!(
         "name=\"{}\" valueReference=\"{vr}\" description=\"{}\" causality=\"{}\" variability=\"{}\"",
         v.name,
@@ -247,6 +291,9 @@ fn variable_element3(vr: u32, v: &Variable) -> String {
         write!(attrs, " start=\"{}\"", start_text(v)).unwrap();
     }
     let element = fmi3_type_name(v.ty);
+    if let Some(state) = derivative {
+        write!(attrs, " derivative=\"{state}\"").unwrap();
+    }
     if v.ty == VarType::Real && !v.unit.is_empty() {
         write!(attrs, " unit=\"{}\"", v.unit).unwrap();
         if let (_, Some((display, _))) = unit_definition(v.unit) {
@@ -281,6 +328,14 @@ pub fn model_description_xml3(info: &ModelInfo) -> String {
         env!("CARGO_PKG_VERSION")
     )
     .unwrap();
+    if info.model_exchange.is_some() {
+        writeln!(
+            x,
+            "  <ModelExchange modelIdentifier=\"{}\" needsExecutionTool=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivative=\"false\" providesAdjointDerivatives=\"false\" providesPerElementDependencies=\"false\" needsCompletedIntegratorStep=\"true\" providesEvaluateDiscreteStates=\"false\"/>",
+            info.model_identifier
+        )
+        .unwrap();
+    }
     writeln!(
         x,
         "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivative=\"false\" providesAdjointDerivatives=\"false\" providesPerElementDependencies=\"false\" canHandleVariableCommunicationStepSize=\"true\" maxOutputDerivativeOrder=\"0\" providesIntermediateUpdate=\"false\" mightReturnEarlyFromDoStep=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\" hasEventMode=\"true\" providesEvaluateDiscreteStates=\"false\"/>",
@@ -289,19 +344,23 @@ pub fn model_description_xml3(info: &ModelInfo) -> String {
     .unwrap();
     common_sections(&mut x, info);
     writeln!(x, "  <ModelVariables>").unwrap();
-    writeln!(x, "{}", variable_element3(TIME_VR, &TIME)).unwrap();
+    writeln!(x, "{}", variable_element3(TIME_VR, &TIME, None)).unwrap();
     for (vr, v) in info.variables.iter().enumerate() {
-        writeln!(x, "{}", variable_element3(vr as u32, v)).unwrap();
+        writeln!(x, "{}", variable_element3(vr as u32, v, derivative_of(info, vr as u32))).unwrap();
     }
     writeln!(x, "  </ModelVariables>").unwrap();
 
     // As in FMI 2.0: outputs depend on the state only; initial unknowns on every parameter and
     // input. FMI 3.0 lists dependencies by value reference.
     writeln!(x, "  <ModelStructure>").unwrap();
+    let dependencies = output_dependencies(info, |vr| vr.to_string());
     for (vr, v) in info.variables.iter().enumerate() {
         if v.causality == Causality::Output {
-            writeln!(x, "    <Output valueReference=\"{vr}\" dependencies=\"\"/>").unwrap();
+            writeln!(x, "    <Output valueReference=\"{vr}\" dependencies=\"{dependencies}\"/>").unwrap();
         }
+    }
+    for (_, derivative) in info.model_exchange.unwrap_or(&[]) {
+        writeln!(x, "    <ContinuousStateDerivative valueReference=\"{derivative}\"/>").unwrap();
     }
     let knowns: Vec<String> = info
         .variables
@@ -311,7 +370,7 @@ pub fn model_description_xml3(info: &ModelInfo) -> String {
         .map(|(vr, _)| vr.to_string())
         .collect();
     for (vr, v) in info.variables.iter().enumerate() {
-        if v.is_calculated() {
+        if initial_unknown(info, vr as u32, v) {
             writeln!(x, "    <InitialUnknown valueReference=\"{vr}\" dependencies=\"{}\"/>", knowns.join(" ")).unwrap();
         }
     }

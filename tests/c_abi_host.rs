@@ -13,6 +13,9 @@ fn vr<T: Into<usize>>(v: T) -> u32 {
 
 #[test]
 fn only_fmi2_symbols_are_exported() {
+    // 34 common and Co-Simulation functions and the 10 of Model Exchange (EpsPlant has both
+    // interface types; the observer's library carries the same FMI layer and refuses Model
+    // Exchange at fmi2Instantiate).
     for id in ["EpsPlant", "RackForceObserver"] {
         let path = packaged_library(id);
         let out = std::process::Command::new("nm").args(["-D", "--defined-only"]).arg(&path).output().expect("nm");
@@ -25,7 +28,7 @@ fn only_fmi2_symbols_are_exported() {
         {
             assert!(names.contains(&required), "{id} lacks {required}");
         }
-        assert_eq!(names.len(), 34, "{id}: {names:?}");
+        assert_eq!(names.len(), 44, "{id}: {names:?}");
     }
 }
 
@@ -34,7 +37,7 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
     let fmu = Fmu::load("EpsPlant");
     let cases = [
         ("host", 1, "{not-a-guid}", Some("file:///tmp"), "unknown fmuGUID"),
-        ("host", 0, EPS_PLANT_GUID, Some("file:///tmp"), "Co-Simulation only"),
+        ("host", 7, EPS_PLANT_GUID, Some("file:///tmp"), "fmuType 7 is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"),
         ("", 1, EPS_PLANT_GUID, Some("file:///tmp"), "instanceName is null or empty"),
     ];
     for (name, ty, guid, res, expected) in cases {
@@ -51,6 +54,10 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
     let obs = Fmu::load("RackForceObserver");
     let (inst, _) = obs.instantiate_with("host", 1, EPS_PLANT_GUID, None);
     assert!(inst.is_none());
+    // The observer is a sampled ECU task: Co-Simulation only.
+    let (inst, log) = obs.instantiate_with("host", 0, OBSERVER_GUID, None);
+    assert!(inst.is_none());
+    assert!(log.lock().unwrap().iter().any(|(_, _, m)| m.contains("RackForceObserver supports Co-Simulation only")), "{log:?}");
 }
 
 #[test]

@@ -186,7 +186,8 @@ fn bad_instantiation_is_refused_with_a_message_and_a_null_logger_is_accepted() {
     assert!(inst.is_none());
     assert!(format!("{:?}", log.lock().unwrap()).contains("providesIntermediateUpdate"));
 
-    // Model Exchange is not this FMU's interface type (yet): refused through the logger.
+    // The observer is Co-Simulation only: its Model Exchange instantiation is refused.
+    let fmu_observer = Fmu3::load("RackForceObserver");
     type InstantiateMe = unsafe extern "C" fn(
         *const std::ffi::c_char,
         *const std::ffi::c_char,
@@ -196,9 +197,9 @@ fn bad_instantiation_is_refused_with_a_message_and_a_null_logger_is_accepted() {
         *mut std::ffi::c_void,
         *const std::ffi::c_void,
     ) -> *mut std::ffi::c_void;
-    let me: libloading::Symbol<InstantiateMe> = fmu.symbol("fmi3InstantiateModelExchange").unwrap();
+    let me: libloading::Symbol<InstantiateMe> = fmu_observer.symbol("fmi3InstantiateModelExchange").unwrap();
     let name = std::ffi::CString::new("me").unwrap();
-    let token = std::ffi::CString::new(EPS_PLANT_GUID).unwrap();
+    let token = std::ffi::CString::new(OBSERVER_GUID).unwrap();
     let c = unsafe {
         me(name.as_ptr(), token.as_ptr(), std::ptr::null(), false, false, std::ptr::null_mut(), std::ptr::null())
     };
@@ -253,7 +254,7 @@ fn misused_getters_and_setters_change_nothing_and_say_why() {
     // The functions of what these FMUs do not have answer fmi3Error with the reason.
     for (name, says) in [
         ("fmi3EnterConfigurationMode", "no structural parameters"),
-        ("fmi3EnterContinuousTimeMode", "Co-Simulation only"),
+        ("fmi3EnterContinuousTimeMode", "instantiated for Co-Simulation; it is a Model Exchange function"),
         ("fmi3EvaluateDiscreteStates", "providesEvaluateDiscreteStates"),
     ] {
         assert_eq!(i.simple(name), ERROR, "{name}");

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in src/models by the packaging crate (make model-descriptions); do not edit. -->
 <fmiModelDescription fmiVersion="3.0" modelName="EpsPlant" instantiationToken="{3f6c1a52-8e0b-4d1e-9a57-eb5f0c4a2001}" description="Rack-assist electric power steering: nonlinear 4-mass model with friction on every body, motor lag and dead time (Fankem, Weiskircher, Mueller, eq. 1-5); 3-, 2- and 1-mass models selectable" author="eps-fmu developers" version="0.1.0" generationTool="eps-fmu packaging" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="EpsPlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="EpsPlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -9,16 +10,20 @@
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
     <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
+    <Unit name="N.m/s"><BaseUnit kg="1" m="2" s="-3"/></Unit>
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="W"><BaseUnit kg="1" m="2" s="-3"/></Unit>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
     <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="mm" factor="1000"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/><DisplayUnit name="mm/s" factor="1000"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
     <Unit name="rad/m"><BaseUnit rad="1" m="-1"/></Unit>
     <Unit name="rad/m3"><BaseUnit rad="1" m="-3"/></Unit>
     <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/></Unit>
     <Unit name="s"><BaseUnit s="1"/><DisplayUnit name="ms" factor="1000"/></Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -34,14 +39,14 @@
     <Float64 name="T_em_ref" valueReference="1" description="Motor torque reference from the EPS ECU (eq. 2e), limited to +-T_em_max" causality="input" variability="continuous" start="0" unit="N.m"/>
     <Float64 name="F_r" valueReference="2" description="Rack force from the tie rods (eq. 3); positive F_r pushes the rack toward negative x_r" causality="input" variability="continuous" start="0" unit="N"/>
     <Float64 name="phi_sw" valueReference="3" description="Steering wheel angle (body 1)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="omega_sw" valueReference="4" description="Steering wheel speed (body 1)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="omega_sw" valueReference="4" description="Steering wheel speed (body 1)" causality="output" variability="continuous" initial="calculated" derivative="3" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="T_sen" valueReference="5" description="Torque sensor signal c_sen (phi_sw - i_pi x_r) (eq. 6); 1-mass model: torque the rigid column transmits" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="x_r" valueReference="6" description="Rack position (body 2)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="v_r" valueReference="7" description="Rack speed (body 2)" causality="output" variability="continuous" initial="calculated" unit="m/s" displayUnit="mm/s"/>
+    <Float64 name="v_r" valueReference="7" description="Rack speed (body 2)" causality="output" variability="continuous" initial="calculated" derivative="6" unit="m/s" displayUnit="mm/s"/>
     <Float64 name="phi_ba" valueReference="8" description="Ball nut angle (body 3)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="omega_ba" valueReference="9" description="Ball nut speed (body 3)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="omega_ba" valueReference="9" description="Ball nut speed (body 3)" causality="output" variability="continuous" initial="calculated" derivative="8" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="phi_ro" valueReference="10" description="Motor rotor angle (body 4)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="omega_ro" valueReference="11" description="Motor rotor speed (body 4)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="omega_ro" valueReference="11" description="Motor rotor speed (body 4)" causality="output" variability="continuous" initial="calculated" derivative="10" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="T_em" valueReference="12" description="Motor torque acting on the rotor after dead time and lag (eq. 2e)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="E_stored" valueReference="13" description="Kinetic energy of all bodies plus energy in the torsion bar, ball screw, belt and end stop" causality="output" variability="continuous" initial="calculated" unit="J"/>
     <Float64 name="W_in" valueReference="14" description="Work done on the plant since the start by T_ha, T_em and F_r" causality="output" variability="continuous" initial="calculated" unit="J"/>
@@ -94,23 +99,41 @@
     <Float64 name="b_ro" valueReference="61" description="Viscous friction of the rotor (eq. 4)" causality="parameter" variability="fixed" start="0.00005" unit="N.m.s/rad" min="0"/>
     <Float64 name="F_stop" valueReference="62" description="End-stop force on the rack beyond |x_r| &gt; x_r_max, signed like F_r (positive pushes the rack toward negative x_r); 0 off the stop" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Int32 name="solver" valueReference="63" description="Integration method: 1 ROS2 (order 2, the first release's), 2 RODAS3 (order 3), 3 RODAS4 (order 4); L-stable Rosenbrock methods with embedded error estimates" causality="parameter" variability="fixed" start="2" min="1" max="3"/>
+    <Float64 name="alpha_sw" valueReference="64" description="Steering wheel angular acceleration, derivative of omega_sw (eq. 2a)" causality="local" variability="continuous" initial="calculated" derivative="4" unit="rad/s2"/>
+    <Float64 name="a_r" valueReference="65" description="Rack acceleration, derivative of v_r (eq. 2b)" causality="local" variability="continuous" initial="calculated" derivative="7" unit="m/s2"/>
+    <Float64 name="alpha_ba" valueReference="66" description="Ball nut angular acceleration, derivative of omega_ba (eq. 2c)" causality="local" variability="continuous" initial="calculated" derivative="9" unit="rad/s2"/>
+    <Float64 name="alpha_ro" valueReference="67" description="Rotor angular acceleration, derivative of omega_ro (eq. 2d)" causality="local" variability="continuous" initial="calculated" derivative="11" unit="rad/s2"/>
+    <Float64 name="T_em_rate" valueReference="68" description="Rate of the motor torque, derivative of T_em (eq. 2e)" causality="local" variability="continuous" initial="calculated" derivative="12" unit="N.m/s"/>
+    <Float64 name="P_in" valueReference="69" description="Input power of T_ha, T_em and F_r, derivative of W_in" causality="local" variability="continuous" initial="calculated" derivative="14" unit="W"/>
+    <Float64 name="P_diss" valueReference="70" description="Power dissipated by friction, dampers and the end stop, derivative of W_diss" causality="local" variability="continuous" initial="calculated" derivative="15" unit="W"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="3" dependencies=""/>
-    <Output valueReference="4" dependencies=""/>
-    <Output valueReference="5" dependencies=""/>
-    <Output valueReference="6" dependencies=""/>
-    <Output valueReference="7" dependencies=""/>
-    <Output valueReference="8" dependencies=""/>
-    <Output valueReference="9" dependencies=""/>
-    <Output valueReference="10" dependencies=""/>
-    <Output valueReference="11" dependencies=""/>
-    <Output valueReference="12" dependencies=""/>
-    <Output valueReference="13" dependencies=""/>
-    <Output valueReference="14" dependencies=""/>
-    <Output valueReference="15" dependencies=""/>
-    <Output valueReference="16" dependencies=""/>
-    <Output valueReference="62" dependencies=""/>
+    <Output valueReference="3" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <Output valueReference="4" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <Output valueReference="5" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <Output valueReference="6" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <Output valueReference="7" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <Output valueReference="8" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <Output valueReference="9" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <Output valueReference="10" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <Output valueReference="11" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <Output valueReference="12" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <Output valueReference="13" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <Output valueReference="14" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <Output valueReference="15" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <Output valueReference="16" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <Output valueReference="62" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
+    <ContinuousStateDerivative valueReference="4"/>
+    <ContinuousStateDerivative valueReference="7"/>
+    <ContinuousStateDerivative valueReference="9"/>
+    <ContinuousStateDerivative valueReference="11"/>
+    <ContinuousStateDerivative valueReference="64"/>
+    <ContinuousStateDerivative valueReference="65"/>
+    <ContinuousStateDerivative valueReference="66"/>
+    <ContinuousStateDerivative valueReference="67"/>
+    <ContinuousStateDerivative valueReference="68"/>
+    <ContinuousStateDerivative valueReference="69"/>
+    <ContinuousStateDerivative valueReference="70"/>
     <InitialUnknown valueReference="3" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
     <InitialUnknown valueReference="4" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
     <InitialUnknown valueReference="5" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
@@ -126,5 +149,12 @@
     <InitialUnknown valueReference="15" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
     <InitialUnknown valueReference="16" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
     <InitialUnknown valueReference="62" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
+    <InitialUnknown valueReference="64" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
+    <InitialUnknown valueReference="65" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
+    <InitialUnknown valueReference="66" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
+    <InitialUnknown valueReference="67" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
+    <InitialUnknown valueReference="68" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
+    <InitialUnknown valueReference="69" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
+    <InitialUnknown valueReference="70" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
   </ModelStructure>
 </fmiModelDescription>

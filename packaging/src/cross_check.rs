@@ -18,6 +18,9 @@ pub const STOP: f64 = 2.0;
 pub const STEP: f64 = 1e-3;
 /// Relative tolerance of the comparison, written to `_ref.opt` (of each column's range).
 pub const REL_TOL: f64 = 1e-6;
+/// The same for Model Exchange at the importer's default tolerance (measured 4.7e-4 with fmpy's
+/// CVode, tests/python/test_model_exchange.py).
+pub const REL_TOL_ME: f64 = 1e-3;
 
 struct Stderr;
 impl LogSink for Stderr {
@@ -66,8 +69,10 @@ fn simulate(
         row.extend(outputs.iter().map(|(r, _)| inst.values().get(*r as usize)));
         outs.push(row);
     };
-    let mut t = START;
+    // Communication points k * STEP (not a running sum, which drifts a few ulp off the grid that
+    // importers such as fmpy compute the same way).
     for k in 0..=n {
+        let t = START + k as f64 * STEP;
         let u = inputs(k, t);
         let mut row = vec![t];
         row.extend(u.iter().map(|(_, x)| *x));
@@ -82,8 +87,7 @@ fn simulate(
             record(&inst, t, &mut outs);
         }
         ok(inst.do_step(t, STEP), "step")?;
-        t += STEP;
-        record(&inst, t, &mut outs);
+        record(&inst, START + (k + 1) as f64 * STEP, &mut outs);
     }
     Ok(((input_names, ins), (outputs.iter().map(|(_, n)| n.to_string()).collect(), outs)))
 }
@@ -123,7 +127,7 @@ fn write_model(
     )
     .map_err(io)?;
     let readme = format!(
-        "# {id}: cross-check reference\n\n{about}\n\n* `{id}_in.csv`: the inputs, one row per communication point, held over the step that starts there.\n* `{id}_ref.csv`: the outputs at every communication point from {START} s to {STOP} s, step {STEP} s, computed by the same library this FMU carries.\n* `{id}_ref.opt`: start, stop, step and the relative tolerance of the comparison ({REL_TOL} of each column's range).\n\nRe-simulate with the FMU's default parameters, apply each input row at its time before {fmi}DoStep, and compare every output column of `_ref.csv`.\n"
+        "# {id}: cross-check reference\n\n{about}\n\n* `{id}_in.csv`: the inputs, one row per communication point, held over the step that starts there.\n* `{id}_ref.csv`: the outputs at every communication point from {START} s to {STOP} s, step {STEP} s, computed by the same library this FMU carries.\n* `{id}_ref.opt`: start, stop, step and the relative tolerance of the comparison ({REL_TOL} of each column's range).\n\nRe-simulate with the FMU's default parameters, apply each input row at its time (before {fmi}DoStep, or for Model Exchange at an event there), and compare every output column of `_ref.csv`.\n"
     );
     fs::write(dir.join("ReadMe.md"), readme).map_err(io)?;
     Ok(())
@@ -157,6 +161,19 @@ pub fn write(
         write_model(fmi, &observer_dir, observer.0, &fmus[1].1, (&oin, &oins), (&oout, &oouts),
             "The observer at nominal parameters fed with the plant reference run's signals: T_em_ref as T_em, and T_sen, phi_ro, omega_ro from the plant's outputs.")?;
         dirs.extend([plant_dir, observer_dir]);
+    }
+    // Model Exchange: the plant only, against the same reference (an importer's solver instead
+    // of the FMU's own, so to the looser tolerance REL_TOL_ME).
+    for (fmi, layout, fmu) in [("fmi2", "fmus/2.0/me/linux64", &fmus2[0]), ("fmi3", "fmus/3.0/me/x86_64-linux", &fmus3[0])] {
+        let dir = root.join(layout).join("eps-fmu").join(env!("CARGO_PKG_VERSION")).join(plant.0.model_identifier);
+        write_model(fmi, &dir, plant.0, &fmu.1, (&pin, &pins), (&pout, &pouts),
+            "Model Exchange: the same inputs and reference as the Co-Simulation folder; the importer's solver integrates the plant (the inputs change at events, every 1 ms).")?;
+        fs::write(
+            dir.join(format!("{}_ref.opt", plant.0.model_identifier)),
+            format!("StartTime, {START}\nStopTime, {STOP}\nStepSize, {STEP}\nRelTol, {REL_TOL_ME}\n"),
+        )
+        .map_err(|e| e.to_string())?;
+        dirs.push(dir);
     }
     Ok(dirs)
 }

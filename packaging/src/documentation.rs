@@ -35,13 +35,18 @@ fn bounds(v: &Variable) -> String {
 }
 
 /// What the page says about the FMI version of its FMU.
-fn interface(fmi: Fmi) -> &'static str {
-    match fmi {
+fn interface(info: &ModelInfo, fmi: Fmi) -> String {
+    let me = if info.model_exchange.is_some() { " and Model Exchange (see below)" } else { "" };
+    let text = match fmi {
         Fmi::V2 => "FMI 2.0 Co-Simulation",
         Fmi::V3 => "FMI 3.0 Co-Simulation (with Event Mode for importers that use it; the model has no events, so \
             <code>fmi3UpdateDiscreteStates</code> reports none). The variables and their value references are those of the \
             FMI 2.0 FMU (Real is Float64, Integer is Int32), plus the independent variable <code>time</code> (value reference \
             1000000). The instantiation token is the GUID above. Results equal the FMI 2.0 FMU's bit for bit",
+    };
+    match fmi {
+        Fmi::V2 => format!("{text}{me}"),
+        Fmi::V3 => format!("{text}{}", if me.is_empty() { "" } else { "; also Model Exchange (see below)" }),
     }
 }
 
@@ -90,7 +95,7 @@ Fixed parameters can be set before <code>{exit}</code> only.</p>
         step = info.default_experiment.3,
         prose = prose(info.model_identifier),
         platforms = platforms.join(", "),
-        interface = interface(fmi),
+        interface = interface(info, fmi),
         exit = match fmi {
             Fmi::V2 => "fmi2ExitInitializationMode",
             Fmi::V3 => "fmi3ExitInitializationMode",

@@ -55,9 +55,18 @@ pub enum LifeCycle {
     Error,
     Fatal,
     EventMode,
+    /// Model Exchange between events.
+    ContinuousTimeMode,
 }
 
-const ALL_STATES: [LifeCycle; 8] = [
+/// The interface type an instance was instantiated as.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    CoSimulation,
+    ModelExchange,
+}
+
+const ALL_STATES: [LifeCycle; 9] = [
     LifeCycle::Instantiated,
     LifeCycle::InitializationMode,
     LifeCycle::StepComplete,
@@ -66,11 +75,12 @@ const ALL_STATES: [LifeCycle; 8] = [
     LifeCycle::Error,
     LifeCycle::Fatal,
     LifeCycle::EventMode,
+    LifeCycle::ContinuousTimeMode,
 ];
 
 impl LifeCycle {
-    const fn bit(self) -> u8 {
-        1 << self as u8
+    const fn bit(self) -> u16 {
+        1 << self as u16
     }
 
     pub fn name(self) -> &'static str {
@@ -83,6 +93,7 @@ impl LifeCycle {
             LifeCycle::Error => "error",
             LifeCycle::Fatal => "fatal",
             LifeCycle::EventMode => "eventMode",
+            LifeCycle::ContinuousTimeMode => "continuousTimeMode",
         }
     }
 
@@ -105,7 +116,7 @@ impl LifeCycle {
 
 /// Sets of states in which a function may be called.
 #[derive(Clone, Copy)]
-pub struct States(u8);
+pub struct States(u16);
 
 impl States {
     const fn of(list: &[LifeCycle]) -> States {
@@ -131,8 +142,16 @@ use LifeCycle as L;
 /// Where each group of functions is allowed (the state table of the FMI 2.0 CS chapter).
 pub mod allowed {
     use super::{States, L};
-    pub const ANY_BUT_FATAL: States =
-        States::of(&[L::Instantiated, L::InitializationMode, L::StepComplete, L::StepFailed, L::Terminated, L::Error]);
+    pub const ANY_BUT_FATAL: States = States::of(&[
+        L::Instantiated,
+        L::InitializationMode,
+        L::EventMode,
+        L::ContinuousTimeMode,
+        L::StepComplete,
+        L::StepFailed,
+        L::Terminated,
+        L::Error,
+    ]);
     pub const INSTANTIATED: States = States::of(&[L::Instantiated]);
     pub const INIT_MODE: States = States::of(&[L::InitializationMode]);
     pub const GET: States =
@@ -151,8 +170,7 @@ pub mod allowed {
 /// without the Configuration and Intermediate Update modes, which these FMUs do not have).
 pub mod allowed3 {
     use super::{States, L};
-    pub const ANY_BUT_FATAL: States =
-        States::of(&[L::Instantiated, L::InitializationMode, L::EventMode, L::StepComplete, L::Terminated, L::Error]);
+    pub const ANY_BUT_FATAL: States = super::allowed::ANY_BUT_FATAL;
     pub const INSTANTIATED: States = States::of(&[L::Instantiated]);
     pub const INIT_MODE: States = States::of(&[L::InitializationMode]);
     pub const GET: States =
@@ -169,6 +187,19 @@ pub mod allowed3 {
     pub const DIRECTIONAL_DERIVATIVE: States = GET;
     /// fmi3EnterConfigurationMode.
     pub const CONFIGURATION: States = States::of(&[L::Instantiated, L::EventMode, L::StepComplete]);
+}
+
+/// Model Exchange, FMI 2.0 (sec. 3.2.3) and FMI 3.0 (sec. 3.2) alike for what these FMUs have.
+pub mod allowed_me {
+    use super::{States, L};
+    /// fmi2NewDiscreteStates / fmi3UpdateDiscreteStates, EnterContinuousTimeMode.
+    pub const EVENT_MODE: States = States::of(&[L::EventMode]);
+    /// CompletedIntegratorStep, EnterEventMode.
+    pub const CONTINUOUS: States = States::of(&[L::ContinuousTimeMode]);
+    /// SetTime, SetContinuousStates.
+    pub const SET_TIME: States = States::of(&[L::EventMode, L::ContinuousTimeMode]);
+    /// GetDerivatives, GetContinuousStates, GetNominals, GetEventIndicators.
+    pub const EVALUATE: States = States::of(&[L::EventMode, L::ContinuousTimeMode, L::Terminated, L::Error]);
 }
 
 /// The state sets the instance's own methods check, per standard.
@@ -192,6 +223,16 @@ const RULES2: Rules = Rules {
     do_step: allowed::DO_STEP,
 };
 
+const RULES_ME: Rules = Rules {
+    enter_init: allowed::INSTANTIATED,
+    exit_init: allowed::INIT_MODE,
+    terminate: States::of(&[L::EventMode, L::ContinuousTimeMode]),
+    reset: allowed::ANY_BUT_FATAL,
+    get: States::of(&[L::InitializationMode, L::EventMode, L::ContinuousTimeMode, L::Terminated, L::Error]),
+    set: States::of(&[L::Instantiated, L::InitializationMode, L::EventMode, L::ContinuousTimeMode]),
+    do_step: States::of(&[]),
+};
+
 const RULES3: Rules = Rules {
     enter_init: allowed3::INSTANTIATED,
     exit_init: allowed3::INIT_MODE,
@@ -208,8 +249,13 @@ pub struct Instance {
     pub name: String,
     pub log: Logger,
     api: Api,
+    interface: Interface,
     /// FMI 3.0: the importer instantiated with eventModeUsed (Event Mode after initialisation).
     event_mode_used: bool,
+    /// Model Exchange: scratch for the derivatives (allocated once) and whether time, states or
+    /// inputs changed since the outputs were last evaluated.
+    me_dx: Vec<f64>,
+    me_stale: bool,
     state: LifeCycle,
     values: Values,
     model: Box<dyn Model>,
@@ -219,6 +265,14 @@ pub struct Instance {
     tolerance: Option<f64>,
     /// In initialization mode: a set happened since outputs were last computed.
     initial_unknowns_stale: bool,
+}
+
+/// What [`Instance::me_read`] reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MeRead {
+    Derivatives,
+    States,
+    Nominals,
 }
 
 /// Relative tolerance for matching a communication point with the instance's time.
@@ -248,7 +302,10 @@ impl Instance {
             name: name.to_owned(),
             log: Logger::new(sink, info.log_categories, debug_logging),
             api,
+            interface: Interface::CoSimulation,
             event_mode_used: event_mode_used && api == Api::Fmi3,
+            me_dx: vec![0.0; info.model_exchange.map_or(0, |s| s.len())],
+            me_stale: true,
             state: L::Instantiated,
             values: Values::from_table(info.variables),
             model: (info.create)(),
@@ -262,6 +319,30 @@ impl Instance {
 
     pub fn state(&self) -> LifeCycle {
         self.state
+    }
+
+    /// A Model Exchange instance of a model with continuous states (the caller checks that
+    /// `info.model_exchange` is set).
+    pub fn new_model_exchange(
+        api: Api,
+        info: &'static ModelInfo,
+        name: &str,
+        sink: Box<dyn LogSink>,
+        debug_logging: bool,
+    ) -> Self {
+        let mut i = Self::new_for(api, false, info, name, sink, debug_logging);
+        i.interface = Interface::ModelExchange;
+        i
+    }
+
+    pub fn interface(&self) -> Interface {
+        self.interface
+    }
+
+    /// Number of continuous states of the model (a Co-Simulation instance has them too, for
+    /// the locals it computes from them).
+    pub fn n_states(&self) -> usize {
+        self.me_dx.len()
     }
 
     pub fn api(&self) -> Api {
@@ -278,9 +359,10 @@ impl Instance {
     }
 
     fn rules(&self) -> &'static Rules {
-        match self.api {
-            Api::Fmi2 => &RULES2,
-            Api::Fmi3 => &RULES3,
+        match (self.interface, self.api) {
+            (Interface::ModelExchange, _) => &RULES_ME,
+            (_, Api::Fmi2) => &RULES2,
+            (_, Api::Fmi3) => &RULES3,
         }
     }
 
@@ -416,6 +498,16 @@ impl Instance {
         self.model.initialize(&mut self.values);
         self.initial_unknowns_stale = false;
         self.state = if self.event_mode_used { L::EventMode } else { L::StepComplete };
+        if self.interface == Interface::ModelExchange {
+            // Model Exchange continues in Event Mode; the inputs at the start are the first
+            // point of the model's input history.
+            self.state = L::EventMode;
+            self.me_stale = true;
+            if let Err(e) = self.model.accept(&self.values, self.time, false) {
+                self.state = L::Error;
+                return self.fail(&f, &e);
+            }
+        }
         Status::Ok
     }
 
@@ -447,6 +539,7 @@ impl Instance {
         self.values = Values::from_table(self.info.variables);
         self.model = (self.info.create)();
         self.state = L::Instantiated;
+        self.me_stale = true;
         self.time = 0.0;
         self.start_time = 0.0;
         self.stop_time = None;
@@ -506,16 +599,28 @@ impl Instance {
         if let Err(s) = self.check_state(function, self.rules().get) {
             return s;
         }
-        let mut needs_refresh = false;
+        let (mut needs_refresh, mut needs_locals) = (false, false);
         for &vr in vrs {
             match self.lookup(function, vr, ty) {
-                Ok(v) => needs_refresh |= v.is_calculated(),
+                Ok(v) => {
+                    needs_refresh |= v.is_calculated();
+                    needs_locals |= v.causality == Causality::Local;
+                }
                 Err(s) => return s,
             }
         }
         if needs_refresh {
-            if let Err(s) = self.refresh_initial_unknowns(function) {
+            if let Err(s) = self.refresh_initial_unknowns(function).and_then(|_| self.refresh_me(function)) {
                 return s;
+            }
+        }
+        if needs_locals
+            && self.interface == Interface::CoSimulation
+            && matches!(self.state, L::StepComplete | L::StepFailed | L::Terminated | L::EventMode)
+        {
+            // Locals are derived quantities: computed from the current state when read.
+            if let Err(e) = self.model.evaluate(&mut self.values, self.time, &mut self.me_dx) {
+                return self.fail(function, &format!("cannot compute the local variables: {e}"));
             }
         }
         for (i, &vr) in vrs.iter().enumerate() {
@@ -559,6 +664,7 @@ impl Instance {
             self.values.set(vr as usize, value(i));
         }
         self.initial_unknowns_stale = true;
+        self.me_stale = true;
         Status::Ok
     }
 
@@ -604,7 +710,10 @@ impl Instance {
     /// The instance's complete state as bytes (fmi2GetFMUstate and fmi2SerializeFMUstate).
     pub fn snapshot(&self) -> Vec<u8> {
         let mut model_state = Vec::new();
-        if matches!(self.state, L::StepComplete | L::StepFailed | L::Terminated | L::Error | L::EventMode) {
+        if matches!(
+            self.state,
+            L::StepComplete | L::StepFailed | L::Terminated | L::Error | L::EventMode | L::ContinuousTimeMode
+        ) {
             self.model.save_state(&mut model_state);
         }
         state_bytes::encode(&Snapshot {
@@ -626,10 +735,21 @@ impl Instance {
         let mut values = Values::from_table(self.info.variables);
         values.as_mut_slice().copy_from_slice(&s.values);
         let mut model = (self.info.create)();
-        if s.state == L::EventMode && !self.event_mode_used {
+        let me = self.interface == Interface::ModelExchange;
+        if s.state == L::EventMode && !self.event_mode_used && !me {
             return Err("the state is in Event Mode, which this instance (eventModeUsed = false) does not have".into());
         }
-        if matches!(s.state, L::StepComplete | L::StepFailed | L::Terminated | L::Error | L::EventMode) {
+        if (s.state == L::ContinuousTimeMode) != me && matches!(s.state, L::ContinuousTimeMode | L::StepComplete) {
+            return Err(format!(
+                "the state is in {}, which a {} instance does not have",
+                s.state.name_in(self.api),
+                if me { "Model Exchange" } else { "Co-Simulation" }
+            ));
+        }
+        if matches!(
+            s.state,
+            L::StepComplete | L::StepFailed | L::Terminated | L::Error | L::EventMode | L::ContinuousTimeMode
+        ) {
             model.configure(&values).map_err(|e| format!("the stored parameters are refused: {e}"))?;
             model.load_state(&s.model)?;
         }
@@ -641,6 +761,138 @@ impl Instance {
         self.stop_time = s.stop_time;
         self.tolerance = s.tolerance;
         self.initial_unknowns_stale = true;
+        self.me_stale = true;
         Ok(())
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // Model Exchange.
+
+    /// Model Exchange: after time, states or inputs changed, evaluates the model before its
+    /// outputs or derivatives are read.
+    fn refresh_me(&mut self, function: &str) -> Result<(), Status> {
+        if self.interface != Interface::ModelExchange
+            || !self.me_stale
+            || !matches!(self.state, L::EventMode | L::ContinuousTimeMode)
+        {
+            return Ok(());
+        }
+        match self.model.evaluate(&mut self.values, self.time, &mut self.me_dx) {
+            Ok(()) => {
+                self.me_stale = false;
+                Ok(())
+            }
+            Err(e) => Err(self.fail(function, &format!("at t = {} s: {e}", self.time))),
+        }
+    }
+
+    /// The checks of every Model Exchange function: the interface type, then the state.
+    fn check_me(&self, function: &str, allowed: States) -> Result<(), Status> {
+        if self.interface != Interface::ModelExchange && self.state != L::Fatal {
+            return Err(self.fail(function, "this instance was instantiated for Co-Simulation; it is a Model Exchange function"));
+        }
+        self.check_state(function, allowed)
+    }
+
+    /// EnterEventMode (continuous-time mode to Event Mode): the solution up to now is final.
+    pub fn me_enter_event_mode(&mut self, function: &str) -> Status {
+        if let Err(s) = self.check_me(function, allowed_me::CONTINUOUS) {
+            return s;
+        }
+        if let Err(e) = self.model.accept(&self.values, self.time, false) {
+            return self.fail(function, &e);
+        }
+        self.state = L::EventMode;
+        Status::Ok
+    }
+
+    /// fmi2NewDiscreteStates / fmi3UpdateDiscreteStates of a Model Exchange instance: the
+    /// model's next time event.
+    pub fn me_event_update(&mut self, function: &str) -> Result<Option<f64>, Status> {
+        self.check_me(function, allowed_me::EVENT_MODE)?;
+        self.me_stale = true;
+        self.model.event(&self.values, self.time).map_err(|e| self.fail(function, &e))
+    }
+
+    pub fn me_enter_continuous_time_mode(&mut self, function: &str) -> Status {
+        if let Err(s) = self.check_me(function, allowed_me::EVENT_MODE) {
+            return s;
+        }
+        self.state = L::ContinuousTimeMode;
+        Status::Ok
+    }
+
+    pub fn me_completed_integrator_step(&mut self, function: &str) -> Status {
+        if let Err(s) = self.check_me(function, allowed_me::CONTINUOUS) {
+            return s;
+        }
+        match self.model.accept(&self.values, self.time, true) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.fail(function, &e),
+        }
+    }
+
+    pub fn me_set_time(&mut self, function: &str, t: f64) -> Status {
+        if let Err(s) = self.check_me(function, allowed_me::SET_TIME) {
+            return s;
+        }
+        if !t.is_finite() {
+            return self.fail(function, &format!("time {t} is not finite"));
+        }
+        self.time = t;
+        self.me_stale = true;
+        Status::Ok
+    }
+
+    fn me_count(&self, function: &str, n: usize) -> Result<(), Status> {
+        if n == self.n_states() {
+            Ok(())
+        } else {
+            Err(self.fail(
+                function,
+                &format!("{n} continuous states passed; {} has {}", self.info.model_identifier, self.n_states()),
+            ))
+        }
+    }
+
+    pub fn me_set_states(&mut self, function: &str, x: &[f64]) -> Status {
+        if let Err(s) = self.check_me(function, allowed_me::SET_TIME).and_then(|_| self.me_count(function, x.len())) {
+            return s;
+        }
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            return self.fail(function, &format!("continuous state {k} = {} is not a finite number", x[k]));
+        }
+        self.model.set_continuous_states(x);
+        self.me_stale = true;
+        Status::Ok
+    }
+
+    /// GetDerivatives, GetContinuousStates, GetNominalsOfContinuousStates.
+    pub fn me_read(&mut self, function: &str, what: MeRead, out: &mut [f64]) -> Status {
+        if let Err(s) = self.check_me(function, allowed_me::EVALUATE).and_then(|_| self.me_count(function, out.len())) {
+            return s;
+        }
+        match what {
+            MeRead::Derivatives => {
+                if let Err(s) = self.refresh_me(function) {
+                    return s;
+                }
+                out.copy_from_slice(&self.me_dx);
+            }
+            MeRead::States => self.model.get_continuous_states(out),
+            MeRead::Nominals => self.model.nominals(out),
+        }
+        Status::Ok
+    }
+
+    /// GetEventIndicators: the models have none (the documentation says why).
+    pub fn me_event_indicators(&mut self, function: &str, n: usize) -> Status {
+        if let Err(s) = self.check_me(function, allowed_me::EVALUATE) {
+            return s;
+        }
+        if n != 0 {
+            return self.fail(function, &format!("{n} event indicators asked for; {} has none", self.info.model_identifier));
+        }
+        Status::Ok
     }
 }

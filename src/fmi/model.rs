@@ -17,6 +17,9 @@ pub struct ModelInfo {
     pub default_experiment: (f64, f64, f64, f64),
     /// A fresh model with default (not yet configured) contents.
     pub create: fn() -> Box<dyn Model>,
+    /// Model Exchange: the continuous states as (state, derivative) value references, in the
+    /// order of the state vector; `None` for a Co-Simulation-only model.
+    pub model_exchange: Option<&'static [(u32, u32)]>,
 }
 
 impl ModelInfo {
@@ -46,4 +49,36 @@ pub trait Model: Send {
 
     /// Restores what [`Model::save_state`] wrote; the model is configured already.
     fn load_state(&mut self, data: &[f64]) -> Result<(), String>;
+
+    // Model Exchange (only models whose [`ModelInfo::model_exchange`] lists states; the layer
+    // calls none of these otherwise). Slices have the length of that list.
+
+    /// Writes the continuous states.
+    fn get_continuous_states(&self, _x: &mut [f64]) {}
+
+    /// Takes new continuous states (finite: checked by the layer).
+    fn set_continuous_states(&mut self, _x: &[f64]) {}
+
+    /// Evaluates the model at time `t` with the inputs in `values` and the current states:
+    /// the state derivatives into `dx`, every output and local into `values`. Must not allocate.
+    /// A Co-Simulation instance calls it to bring its locals up to date before they are read.
+    fn evaluate(&mut self, _values: &mut Values, _t: f64, _dx: &mut [f64]) -> Result<(), String> {
+        Err("this model has no Model Exchange interface".into())
+    }
+
+    /// Nominal magnitudes of the states, for the importer's error control.
+    fn nominals(&self, _out: &mut [f64]) {}
+
+    /// The importer's solution is final at `t` (the end of initialisation, a completed
+    /// integrator step, the start of an event): the model records what it needs, such as the
+    /// input history of a dead time. `completed_step`: the importer completed an integrator step.
+    fn accept(&mut self, _values: &Values, _t: f64, _completed_step: bool) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// An event at `t` with the inputs set in Event Mode: the model records them, lets the
+    /// discrete changes due at `t` take effect, and answers its next time event.
+    fn event(&mut self, _values: &Values, _t: f64) -> Result<Option<f64>, String> {
+        Ok(None)
+    }
 }

@@ -53,7 +53,7 @@ pub struct Variable {
 impl Variable {
     /// Whether the variable has `initial="calculated"` (no start value in the XML).
     pub fn is_calculated(&self) -> bool {
-        matches!(self.causality, Causality::Output | Causality::CalculatedParameter)
+        matches!(self.causality, Causality::Output | Causality::CalculatedParameter | Causality::Local)
     }
 
     /// Whether the FMI 2.0 rules allow fmi2Set* on it before initialisation ends

@@ -10,17 +10,18 @@
 //!
 //! The linker exports only the `fmi2*` symbols (version script from build.rs).
 
-use std::ffi::{c_char, CString};
+use std::ffi::{c_char, c_void, CString};
 use std::panic::catch_unwind;
 
 use fmi_sys::fmi2 as sys;
 use sys::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2ComponentEnvironment,
-    fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
+    fmi2EventInfo, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type,
+    fmi2ValueReference,
 };
 
 use crate::fmi::c_abi::{self, c_text, text};
-use crate::fmi::instance::{allowed, Instance, LifeCycle, States, Status};
+use crate::fmi::instance::{allowed, Api, Instance, LifeCycle, MeRead, States, Status};
 use crate::fmi::logger::LogSink;
 use crate::fmi::VarType;
 use crate::models;
@@ -69,6 +70,16 @@ pin! {
     fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE,
     fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE,
     fmi2GetStringStatus: fmi2GetStringStatusTYPE,
+    fmi2EnterEventMode: fmi2EnterEventModeTYPE,
+    fmi2NewDiscreteStates: fmi2NewDiscreteStatesTYPE,
+    fmi2EnterContinuousTimeMode: fmi2EnterContinuousTimeModeTYPE,
+    fmi2CompletedIntegratorStep: fmi2CompletedIntegratorStepTYPE,
+    fmi2SetTime: fmi2SetTimeTYPE,
+    fmi2SetContinuousStates: fmi2SetContinuousStatesTYPE,
+    fmi2GetDerivatives: fmi2GetDerivativesTYPE,
+    fmi2GetEventIndicators: fmi2GetEventIndicatorsTYPE,
+    fmi2GetContinuousStates: fmi2GetContinuousStatesTYPE,
+    fmi2GetNominalsOfContinuousStates: fmi2GetNominalsOfContinuousStatesTYPE,
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -175,18 +186,26 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(info) => info,
             Err(e) => return refuse(e),
         };
-        if fmu_type != sys::fmi2Type_fmi2CoSimulation {
+        let model_exchange = fmu_type == sys::fmi2Type_fmi2ModelExchange;
+        if model_exchange && info.model_exchange.is_none() {
             return refuse(format!(
-                "{} supports Co-Simulation only (fmuType {fmu_type} requested)",
+                "{} supports Co-Simulation only (fmuType {fmu_type}, Model Exchange, requested)",
                 info.model_identifier
             ));
+        }
+        if !model_exchange && fmu_type != sys::fmi2Type_fmi2CoSimulation {
+            return refuse(format!("fmuType {fmu_type} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"));
         }
         // Neither model reads resources (the FMUs have no resources/ folder), so the location
         // may be null or empty, as importers such as fmusim pass for such FMUs; a given one may
         // be a file:///abs/path or file:/abs/path URI (both mandatory forms of the standard).
         let resources = text(resource_location).unwrap_or("");
         let sink = HostLogger { logger, environment: env, instance_name: c_text(name, true) };
-        let instance = Instance::new(info, name, Box::new(sink), logging_on != 0);
+        let instance = if model_exchange {
+            Instance::new_model_exchange(Api::Fmi2, info, name, Box::new(sink), logging_on != 0)
+        } else {
+            Instance::new(info, name, Box::new(sink), logging_on != 0)
+        };
         instance.calls(|| {
             format!(
                 "fmi2Instantiate: {} instance \"{name}\" (fmuResourceLocation {}, not used)",
@@ -648,4 +667,121 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     value: *mut fmi2String,
 ) -> fmi2Status {
     get_status(c, "fmi2GetStringStatus", value, |_| Err(format!("status kind {kind}: {NO_PENDING}")))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Model Exchange functions (EpsPlant; the observer refuses Model Exchange at fmi2Instantiate).
+
+/// # Safety
+/// `c` is a component of this library.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2EnterEventMode", |inst| inst.me_enter_event_mode("fmi2EnterEventMode"))
+}
+
+/// # Safety
+/// `event_info` is writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, event_info: *mut fmi2EventInfo) -> fmi2Status {
+    const F: &str = "fmi2NewDiscreteStates";
+    with_instance(c, F, |inst| {
+        let Some(info) = event_info.as_mut() else {
+            return inst.fail(F, "fmi2EventInfo is a null pointer");
+        };
+        match inst.me_event_update(F) {
+            Ok(next) => {
+                // No discrete states, no iteration; a delayed jump of T_em_ref is a time event.
+                info.newDiscreteStatesNeeded = sys::fmi2False as fmi2Boolean;
+                info.terminateSimulation = sys::fmi2False as fmi2Boolean;
+                info.nominalsOfContinuousStatesChanged = sys::fmi2False as fmi2Boolean;
+                info.valuesOfContinuousStatesChanged = sys::fmi2False as fmi2Boolean;
+                info.nextEventTimeDefined = next.is_some() as fmi2Boolean;
+                info.nextEventTime = next.unwrap_or(0.0);
+                Status::Ok
+            }
+            Err(s) => s,
+        }
+    })
+}
+
+/// # Safety
+/// `c` is a component of this library.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2EnterContinuousTimeMode", |inst| inst.me_enter_continuous_time_mode("fmi2EnterContinuousTimeMode"))
+}
+
+/// # Safety
+/// The out-pointers are writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate_simulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2CompletedIntegratorStep";
+    with_instance(c, F, |inst| {
+        let (Some(enter), Some(terminate)) = (enter_event_mode.as_mut(), terminate_simulation.as_mut()) else {
+            return inst.fail(F, "enterEventMode or terminateSimulation is a null pointer");
+        };
+        let status = inst.me_completed_integrator_step(F);
+        *enter = sys::fmi2False as fmi2Boolean;
+        *terminate = sys::fmi2False as fmi2Boolean;
+        status
+    })
+}
+
+/// # Safety
+/// `c` is a component of this library.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    with_instance(c, "fmi2SetTime", |inst| inst.me_set_time("fmi2SetTime", time))
+}
+
+/// # Safety
+/// `x` is valid for `nx` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
+    const F: &str = "fmi2SetContinuousStates";
+    with_instance(c, F, |inst| match c_abi::array_ok(inst, F, "x", x as *const c_void, nx) {
+        Err(s) => s,
+        Ok(()) => inst.me_set_states(F, c_abi::slice(x, nx)),
+    })
+}
+
+/// The common part of the functions that read nx reals of the continuous state.
+unsafe fn me_read(c: fmi2Component, function: &'static str, what: MeRead, out: *mut fmi2Real, n: usize) -> fmi2Status {
+    with_instance(c, function, |inst| match c_abi::array_ok(inst, function, "the array", out as *const c_void, n) {
+        Err(s) => s,
+        Ok(()) => inst.me_read(function, what, c_abi::slice_mut(out, n)),
+    })
+}
+
+/// # Safety
+/// `derivatives` is writable for `nx` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) -> fmi2Status {
+    me_read(c, "fmi2GetDerivatives", MeRead::Derivatives, derivatives, nx)
+}
+
+/// # Safety
+/// `x` is writable for `nx` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
+    me_read(c, "fmi2GetContinuousStates", MeRead::States, x, nx)
+}
+
+/// # Safety
+/// `x_nominal` is writable for `nx` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize) -> fmi2Status {
+    me_read(c, "fmi2GetNominalsOfContinuousStates", MeRead::Nominals, x_nominal, nx)
+}
+
+/// # Safety
+/// `indicators` is writable for `ni` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _indicators: *mut fmi2Real, ni: usize) -> fmi2Status {
+    with_instance(c, "fmi2GetEventIndicators", |inst| inst.me_event_indicators("fmi2GetEventIndicators", ni))
 }

@@ -4,9 +4,10 @@
 //! of `fmi3FunctionTypes.h`, from the fmi-sys crate, see `pin!`), checks its pointers, and runs
 //! behind the panic guard of [`c_abi::with_instance`]. Every function of `fmi3Functions.h` is
 //! exported, so an importer that resolves them all loads the library; those of interface types
-//! and features these FMUs do not have (Model Exchange, Scheduled Execution, clocks,
-//! configuration mode, derivatives) check the state and answer fmi3Error with a message that
-//! says what the FMU provides. The linker exports the `fmi3*` symbols only (build.rs).
+//! and features these FMUs do not have (Scheduled Execution, clocks, configuration mode,
+//! directional derivatives) check the state and answer fmi3Error with a message that says what
+//! the FMU provides. Model Exchange is EpsPlant's (the layer's Model Exchange functions). The
+//! linker exports the `fmi3*` symbols only (build.rs).
 //!
 //! What FMI 3.0 adds over the FMI 2.0 layer:
 //! * Event Mode, for importers that instantiate with eventModeUsed (hasEventMode="true"): the
@@ -29,7 +30,7 @@ use sys::{
 };
 
 use crate::fmi::c_abi::{self, array_ok, c_text, slice, text};
-use crate::fmi::instance::{allowed3, Api, Instance, LifeCycle, States, Status};
+use crate::fmi::instance::{allowed3, Api, Instance, Interface, LifeCycle, MeRead, States, Status};
 use crate::fmi::logger::LogSink;
 use crate::fmi::variables::TIME_VR;
 use crate::fmi::VarType;
@@ -172,8 +173,6 @@ fn not_provided(instance: fmi3Instance, function: &str, allowed: States, why: &s
     code(c_abi::not_provided(instance, function, allowed, why))
 }
 
-const NOT_ME: &str = "these FMUs implement Co-Simulation only in FMI 3.0 (no <ModelExchange> element)";
-
 // ---------------------------------------------------------------------------------------------
 // Common functions.
 
@@ -271,16 +270,40 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
 #[no_mangle]
 pub unsafe extern "C" fn fmi3InstantiateModelExchange(
     instance_name: fmi3String,
-    _instantiation_token: fmi3String,
-    _resource_path: fmi3String,
+    instantiation_token: fmi3String,
+    resource_path: fmi3String,
     _visible: fmi3Boolean,
-    _logging_on: fmi3Boolean,
+    logging_on: fmi3Boolean,
     instance_environment: fmi3InstanceEnvironment,
     log_message: fmi3LogMessageCallback,
 ) -> fmi3Instance {
+    const F: &str = "fmi3InstantiateModelExchange";
     catch_unwind(|| {
         let name = text(instance_name).unwrap_or("");
-        refuse(log_message, instance_environment, name, &format!("fmi3InstantiateModelExchange: {NOT_ME}"))
+        let refuse = |message: String| refuse(log_message, instance_environment, name, &format!("{F}: {message}"));
+        if name.trim().is_empty() {
+            return refuse("instanceName is null or empty".into());
+        }
+        let Some(token) = text(instantiation_token) else {
+            return refuse("instantiationToken is a null pointer".into());
+        };
+        let info = match models::find(token, "instantiationToken") {
+            Ok(info) => info,
+            Err(e) => return refuse(e),
+        };
+        if info.model_exchange.is_none() {
+            return refuse(format!("{} is Co-Simulation only (a sampled ECU task; no <ModelExchange>)", info.model_identifier));
+        }
+        let sink = HostLogger { log: log_message, environment: instance_environment, instance_name: name.to_owned() };
+        let inst = Instance::new_model_exchange(Api::Fmi3, info, name, Box::new(sink), logging_on);
+        inst.calls(|| {
+            format!(
+                "{F}: {} instance \"{name}\" (resourcePath {}, not used)",
+                info.model_identifier,
+                text(resource_path).map_or("null".to_string(), |r| format!("\"{r}\""))
+            )
+        });
+        c_abi::into_component(inst)
     })
     .unwrap_or(std::ptr::null_mut())
 }
@@ -354,7 +377,10 @@ pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Statu
     const F: &str = "fmi3EnterEventMode";
     with_instance(instance, F, |inst| {
         inst.calls(|| F.into());
-        inst.switch_mode(F, allowed3::ENTER_EVENT_MODE, LifeCycle::EventMode)
+        match inst.interface() {
+            Interface::ModelExchange => inst.me_enter_event_mode(F),
+            Interface::CoSimulation => inst.switch_mode(F, allowed3::ENTER_EVENT_MODE, LifeCycle::EventMode),
+        }
     })
 }
 
@@ -895,13 +921,21 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
 ) -> fmi3Status {
     const F: &str = "fmi3UpdateDiscreteStates";
     with_instance(instance, F, |inst| {
-        if let Err(s) = inst.check_state(F, allowed3::EVENT_MODE) {
-            return s;
-        }
         if next_event_time.is_null() {
             return inst.fail(F, "nextEventTime is a null pointer");
         }
-        // The models have no discrete states and no events: nothing to update, ever.
+        // No discrete states. Co-Simulation: no events at all. Model Exchange: a delayed jump of
+        // T_em_ref is the next time event.
+        let next = match inst.interface() {
+            Interface::ModelExchange => match inst.me_event_update(F) {
+                Ok(next) => next,
+                Err(s) => return s,
+            },
+            Interface::CoSimulation => match inst.check_state(F, allowed3::EVENT_MODE) {
+                Ok(()) => None,
+                Err(s) => return s,
+            },
+        };
         let status = write_outputs(
             inst,
             F,
@@ -910,42 +944,142 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
                 ("terminateSimulation", terminate_simulation, false),
                 ("nominalsOfContinuousStatesChanged", nominals_of_continuous_states_changed, false),
                 ("valuesOfContinuousStatesChanged", values_of_continuous_states_changed, false),
-                ("nextEventTimeDefined", next_event_time_defined, false),
+                ("nextEventTimeDefined", next_event_time_defined, next.is_some()),
             ],
         );
         if status == Status::Ok {
-            *next_event_time = 0.0;
+            *next_event_time = next.unwrap_or(0.0);
         }
         status
     })
 }
 
 // ---------------------------------------------------------------------------------------------
-// Model Exchange functions: not this FMU's interface type.
+// Model Exchange functions (EpsPlant; the observer refuses fmi3InstantiateModelExchange). The
+// layer refuses them on a Co-Simulation instance.
 
-macro_rules! model_exchange_functions {
-    ($($function:ident ( $($arg:ident : $t:ty),* );)*) => {$(
-        /// # Safety
-        /// Called by an FMI host with the arguments the standard describes.
-        #[no_mangle]
-        pub unsafe extern "C" fn $function(instance: fmi3Instance, $($arg: $t),*) -> fmi3Status {
-            $( let _ = $arg; )*
-            not_provided(instance, stringify!($function), allowed3::ANY_BUT_FATAL, NOT_ME)
-        }
-    )*};
+/// # Safety
+/// `instance` is an instance of this library.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
+    const F: &str = "fmi3EnterContinuousTimeMode";
+    with_instance(instance, F, |inst| inst.me_enter_continuous_time_mode(F))
 }
 
-model_exchange_functions! {
-    fmi3EnterContinuousTimeMode();
-    fmi3CompletedIntegratorStep(no_set_prior: fmi3Boolean, enter_event_mode: *mut fmi3Boolean, terminate_simulation: *mut fmi3Boolean);
-    fmi3SetTime(time: fmi3Float64);
-    fmi3SetContinuousStates(states: *const fmi3Float64, n: usize);
-    fmi3GetContinuousStateDerivatives(derivatives: *mut fmi3Float64, n: usize);
-    fmi3GetEventIndicators(indicators: *mut fmi3Float64, n: usize);
-    fmi3GetContinuousStates(states: *mut fmi3Float64, n: usize);
-    fmi3GetNominalsOfContinuousStates(nominals: *mut fmi3Float64, n: usize);
-    fmi3GetNumberOfEventIndicators(n: *mut usize);
-    fmi3GetNumberOfContinuousStates(n: *mut usize);
+/// # Safety
+/// The out-pointers are writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+    instance: fmi3Instance,
+    _no_set_fmu_state_prior_to_current_point: fmi3Boolean,
+    enter_event_mode: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    const F: &str = "fmi3CompletedIntegratorStep";
+    with_instance(instance, F, |inst| {
+        let (Some(enter), Some(terminate)) = (enter_event_mode.as_mut(), terminate_simulation.as_mut()) else {
+            return inst.fail(F, "enterEventMode or terminateSimulation is a null pointer");
+        };
+        let status = inst.me_completed_integrator_step(F);
+        *enter = false;
+        *terminate = false;
+        status
+    })
+}
+
+/// # Safety
+/// `instance` is an instance of this library.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+    with_instance(instance, "fmi3SetTime", |inst| inst.me_set_time("fmi3SetTime", time))
+}
+
+/// # Safety
+/// `states` is valid for `n` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetContinuousStates(instance: fmi3Instance, states: *const fmi3Float64, n: usize) -> fmi3Status {
+    const F: &str = "fmi3SetContinuousStates";
+    with_instance(instance, F, |inst| match array_ok(inst, F, "continuousStates", states as *const c_void, n) {
+        Err(s) => s,
+        Ok(()) => inst.me_set_states(F, slice(states, n)),
+    })
+}
+
+/// The common part of the functions that read n reals of the continuous state.
+unsafe fn me_read(instance: fmi3Instance, function: &'static str, what: MeRead, out: *mut fmi3Float64, n: usize) -> fmi3Status {
+    with_instance(instance, function, |inst| match array_ok(inst, function, "the array", out as *const c_void, n) {
+        Err(s) => s,
+        Ok(()) => inst.me_read(function, what, c_abi::slice_mut(out, n)),
+    })
+}
+
+/// # Safety
+/// `derivatives` is writable for `n` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+    instance: fmi3Instance,
+    derivatives: *mut fmi3Float64,
+    n: usize,
+) -> fmi3Status {
+    me_read(instance, "fmi3GetContinuousStateDerivatives", MeRead::Derivatives, derivatives, n)
+}
+
+/// # Safety
+/// `states` is writable for `n` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetContinuousStates(instance: fmi3Instance, states: *mut fmi3Float64, n: usize) -> fmi3Status {
+    me_read(instance, "fmi3GetContinuousStates", MeRead::States, states, n)
+}
+
+/// # Safety
+/// `nominals` is writable for `n` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+    instance: fmi3Instance,
+    nominals: *mut fmi3Float64,
+    n: usize,
+) -> fmi3Status {
+    me_read(instance, "fmi3GetNominalsOfContinuousStates", MeRead::Nominals, nominals, n)
+}
+
+/// # Safety
+/// Called by an FMI host with the arguments the standard describes.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetEventIndicators(instance: fmi3Instance, _indicators: *mut fmi3Float64, n: usize) -> fmi3Status {
+    with_instance(instance, "fmi3GetEventIndicators", |inst| inst.me_event_indicators("fmi3GetEventIndicators", n))
+}
+
+/// The common part of the two counts.
+unsafe fn me_count(instance: fmi3Instance, function: &'static str, n: *mut usize, count: fn(&Instance) -> usize) -> fmi3Status {
+    with_instance(instance, function, |inst| {
+        if let Err(s) = inst.check_state(function, allowed3::ANY_BUT_FATAL) {
+            return s;
+        }
+        if inst.interface() != Interface::ModelExchange {
+            return inst.fail(function, "this instance was instantiated for Co-Simulation; it is a Model Exchange function");
+        }
+        match n.as_mut() {
+            Some(n) => {
+                *n = count(inst);
+                Status::Ok
+            }
+            None => inst.fail(function, "the count is a null pointer"),
+        }
+    })
+}
+
+/// # Safety
+/// `n` is writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, n: *mut usize) -> fmi3Status {
+    me_count(instance, "fmi3GetNumberOfEventIndicators", n, |_| 0)
+}
+
+/// # Safety
+/// `n` is writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(instance: fmi3Instance, n: *mut usize) -> fmi3Status {
+    me_count(instance, "fmi3GetNumberOfContinuousStates", n, Instance::n_states)
 }
 
 // ---------------------------------------------------------------------------------------------

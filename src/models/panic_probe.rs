@@ -19,6 +19,7 @@ pub static INFO: ModelInfo = ModelInfo {
     log_categories: &[],
     default_experiment: (0.0, 1.0, 1e-6, 1e-3),
     create: || Box::new(PanicProbe),
+    model_exchange: None,
 };
 
 struct PanicProbe;

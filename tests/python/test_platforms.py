@@ -105,7 +105,7 @@ def test_aarch64_library_is_aarch64_and_exports_the_fmi2_functions_only(model, t
     nm = subprocess.run([need("aarch64-linux-gnu-nm"), "-D", "--defined-only", str(so)], capture_output=True,
                         text=True, check=True).stdout
     names = [line.split()[-1] for line in nm.splitlines()]
-    assert len(names) == 34 and all(n.startswith("fmi2") for n in names), names
+    assert len(names) == 44 and all(n.startswith("fmi2") for n in names), names
 
 
 def run_host(platform, model):

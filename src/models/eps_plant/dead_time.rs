@@ -78,9 +78,173 @@ impl DeadTime {
     }
 }
 
+/// Model Exchange: the dead time over the importer's own steps. The reference is recorded at
+/// each point where the importer's solution is final (initialisation, completed integrator
+/// steps, the start and the end of each event) and read back at t - T_t by linear interpolation
+/// between records. Two records at one time are a jump (an input changed at an event); the
+/// delayed jump is a time event at record time + T_t, announced to the importer, and takes
+/// effect there once the event is handled (left-continuous before, right-continuous after), so
+/// an input that the importer holds between events is delayed exactly, as in Co-Simulation.
+/// Before the first record takes effect the delayed reference is 0, as in Co-Simulation.
+#[derive(Clone, Debug)]
+pub struct DelayLine {
+    delay: f64,
+    /// (time, value), in time order.
+    records: VecDeque<(f64, f64)>,
+    /// Delayed jumps at or before this time have taken effect (the last event's time).
+    applied_until: f64,
+}
+
+/// Records a delay line holds within T_t; more within one dead time is refused.
+pub const LINE_CAPACITY: usize = 1 << 12;
+
+impl DelayLine {
+    /// Allocates the buffer (at initialisation, not while stepping).
+    pub fn new(delay: f64) -> Self {
+        DelayLine { delay, records: VecDeque::with_capacity(LINE_CAPACITY), applied_until: f64::NEG_INFINITY }
+    }
+
+    /// Records `value` as the reference at time `t`. A first record is preceded by the 0 in
+    /// force before it. Records after `t` (a rolled-back importer) are dropped first.
+    pub fn record(&mut self, t: f64, value: f64) -> Result<(), String> {
+        while self.records.back().is_some_and(|r| r.0 > t + eps(t)) {
+            self.records.pop_back();
+        }
+        match self.records.back() {
+            None => self.records.push_back((t, 0.0)),
+            Some(&(last_t, last_v)) if value == last_v && (t - last_t).abs() <= eps(t) => return Ok(()),
+            _ => {}
+        }
+        self.prune(t);
+        if self.records.len() >= LINE_CAPACITY {
+            return Err(format!(
+                "the dead-time history holds {LINE_CAPACITY} points within T_t = {} s: the importer's steps are too small for this dead time",
+                self.delay
+            ));
+        }
+        // Three equal values in a row: the middle one adds nothing to the interpolation.
+        let n = self.records.len();
+        if n >= 2 && self.records[n - 1].1 == value && self.records[n - 2].1 == value {
+            self.records[n - 1].0 = t;
+        } else {
+            self.records.push_back((t, value));
+        }
+        Ok(())
+    }
+
+    /// Drops records that no longer matter at time `t` and later (one record at or before
+    /// t - T_t stays, for the interpolation).
+    fn prune(&mut self, t: f64) {
+        let tau = t - self.delay;
+        while self.records.len() >= 3 && self.records[1].0 < tau - eps(tau) && self.records[2].0 <= tau {
+            self.records.pop_front();
+        }
+    }
+
+    /// The delayed reference at time `s`.
+    pub fn value_at(&self, s: f64) -> f64 {
+        let tau = s - self.delay;
+        let r = &self.records;
+        // First record later than tau (or at tau, for a jump not yet in effect).
+        let applied = s <= self.applied_until + eps(s);
+        let j = r.partition_point(|x| x.0 < tau - eps(tau) || ((x.0 - tau).abs() <= eps(tau) && applied));
+        if j == 0 {
+            return 0.0;
+        }
+        let a = r[j - 1];
+        match r.get(j) {
+            None => a.1,
+            Some(&b) if b.0 - a.0 <= eps(b.0) => a.1,
+            Some(&b) => {
+                let w = ((tau - a.0) / (b.0 - a.0)).clamp(0.0, 1.0);
+                a.1 + (b.1 - a.1) * w
+            }
+        }
+    }
+
+    /// The first delayed jump after time `s`: the importer's next time event.
+    pub fn next_jump_after(&self, s: f64) -> Option<f64> {
+        self.records
+            .iter()
+            .zip(self.records.iter().skip(1))
+            .filter(|(a, b)| (b.0 - a.0).abs() <= eps(b.0) && a.1 != b.1)
+            .map(|(a, _)| a.0 + self.delay)
+            .find(|t| *t > s + eps(s))
+    }
+
+    /// An event at `t`: delayed jumps due at `t` take effect.
+    pub fn apply_through(&mut self, t: f64) {
+        self.applied_until = t;
+    }
+
+    pub fn save(&self, out: &mut Vec<f64>) {
+        out.extend([self.applied_until, self.records.len() as f64]);
+        for (t, v) in &self.records {
+            out.extend([*t, *v]);
+        }
+    }
+
+    pub fn load(&mut self, data: &[f64]) -> Result<usize, String> {
+        if data.len() < 2 {
+            return Err("dead-time history missing".into());
+        }
+        let n = data[1] as usize;
+        if n > LINE_CAPACITY || data.len() < 2 + 2 * n {
+            return Err("dead-time history truncated or too long".into());
+        }
+        self.applied_until = data[0];
+        self.records.clear();
+        for i in 0..n {
+            self.records.push_back((data[2 + 2 * i], data[3 + 2 * i]));
+        }
+        Ok(2 + 2 * n)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_held_input_is_delayed_exactly_with_its_jump_as_a_time_event() {
+        let mut d = DelayLine::new(1.5e-3);
+        d.record(0.0, 2.0).unwrap(); // initialisation: 0 before, 2 from t = 0
+        d.apply_through(0.0);
+        for k in 1..=4 {
+            d.record(k as f64 * 2.5e-4, 2.0).unwrap(); // completed steps, input held
+        }
+        assert_eq!(d.value_at(1.0e-3), 0.0, "before T_t the delayed reference is 0");
+        assert_eq!(d.next_jump_after(0.0), Some(1.5e-3));
+        assert_eq!(d.value_at(1.5e-3), 0.0, "left-continuous until the event is handled");
+        d.apply_through(1.5e-3);
+        assert_eq!(d.value_at(1.5e-3), 2.0);
+        // An input event at 1 ms: recorded before and after.
+        d.record(1.0e-3, 2.0).unwrap();
+        d.record(1.0e-3, -1.0).unwrap();
+        d.record(1.8e-3, -1.0).unwrap();
+        assert_eq!(d.value_at(2.4e-3), 2.0);
+        assert_eq!(d.next_jump_after(1.6e-3), Some(2.5e-3));
+        assert_eq!(d.value_at(2.5e-3), 2.0);
+        d.apply_through(2.5e-3);
+        assert_eq!(d.value_at(2.5e-3), -1.0);
+        assert_eq!(d.value_at(3.0e-3), -1.0);
+    }
+
+    #[test]
+    fn a_changing_input_is_interpolated_and_history_stays_bounded() {
+        let mut d = DelayLine::new(1e-3);
+        d.record(0.0, 0.0).unwrap();
+        for k in 1..100_000 {
+            let t = k as f64 * 1e-5;
+            d.record(t, t).unwrap(); // a ramp
+        }
+        let s = 0.999995; // after the last record, as the importer asks (older records are pruned)
+        assert!((d.value_at(s) - (s - 1e-3)).abs() < 1e-12, "{}", d.value_at(s));
+        assert!(d.records.len() < 200, "{} records kept", d.records.len());
+        // A rolled-back importer: later records are dropped.
+        d.record(0.5, 7.0).unwrap();
+        assert!(d.records.back().unwrap().0 <= 0.5);
+    }
 
     #[test]
     fn delay_inside_a_step() {

@@ -7,7 +7,12 @@
 //! * [`dynamics`]: forces on the four bodies (eq. 2a-2d), energy and power.
 //! * [`reduced`]: the chain in the coordinates of the selected model order, integrated by the
 //!   Rosenbrock method of the `solver` parameter (RODAS3 by default).
-//! * [`dead_time`]: the exact motor dead time (eq. 2e).
+//! * [`dead_time`]: the exact motor dead time (eq. 2e), over communication steps and, for Model
+//!   Exchange, over the importer's own steps.
+//!
+//! Model Exchange (FMI 2.0 and 3.0): the importer integrates the body state of
+//! `reduced::Chain::body_state` (`variables::STATES`); `evaluate` gives its derivatives from the same
+//! equations as the Co-Simulation integrator.
 
 pub mod dead_time;
 pub mod dynamics;
@@ -17,10 +22,10 @@ pub mod reduced;
 pub mod variables;
 
 use crate::fmi::{Model, ModelInfo, Values};
-use dead_time::DeadTime;
+use dead_time::{DeadTime, DelayLine};
 use dynamics::Inputs;
 use params::Params;
-use reduced::{BodyOutputs, Chain};
+use reduced::{BodyOutputs, BodyState, Chain, BODY_STATES};
 use variables::{V, VARIABLES};
 
 pub static INFO: ModelInfo = ModelInfo {
@@ -32,6 +37,7 @@ pub static INFO: ModelInfo = ModelInfo {
     log_categories: &[],
     default_experiment: (0.0, 10.0, 1e-6, 1e-3),
     create: || Box::new(EpsPlant::default()),
+    model_exchange: Some(variables::STATES),
 };
 
 /// The chain of the selected model order.
@@ -57,6 +63,38 @@ macro_rules! with_chain {
 #[derive(Default)]
 pub struct EpsPlant {
     configured: Option<(Params, Solver, DeadTime)>,
+    /// Model Exchange: the importer's state and the reference history (from the first
+    /// `accept`, which only a Model Exchange instance calls).
+    me: Option<Exchange>,
+}
+
+/// The state of a Model Exchange instance.
+#[derive(Clone, Debug)]
+struct Exchange {
+    x: BodyState,
+    history: DelayLine,
+    /// Completed integrator steps (reported as solver_steps).
+    steps: u64,
+}
+
+/// Nominal magnitudes of the body state for the importer's error control: 10 mm of rack
+/// travel and 0.5 m/s of rack speed referred to each body by its ratio, 1 N m, 1 J.
+fn nominals(p: &Params) -> BodyState {
+    let to_rack = p.rigid_ratios();
+    let mut n = [1.0; BODY_STATES];
+    for b in 0..4 {
+        n[b] = 0.01 * to_rack[b];
+        n[4 + b] = 0.5 * to_rack[b];
+    }
+    n
+}
+
+/// The locals: the derivatives of the speeds, of T_em and of the two works.
+fn write_locals(values: &mut Values, dx: &BodyState) {
+    let locals = [V::alpha_sw, V::a_r, V::alpha_ba, V::alpha_ro, V::T_em_rate, V::P_in, V::P_diss];
+    for (vr, x) in locals.iter().zip(&dx[4..]) {
+        values.set(*vr, *x);
+    }
 }
 
 fn inputs(values: &Values, p: &Params) -> (f64, f64, f64) {
@@ -93,6 +131,17 @@ impl EpsPlant {
             with_chain!(solver, c => write_outputs(values, &c.outputs(p, u), c.w_in, c.w_diss, c.steps));
         }
     }
+
+    /// The inputs at time `t` with the delayed reference of the interface in use.
+    fn inputs_at(&self, values: &Values, t: f64) -> Option<Inputs> {
+        let (p, _, dead_time) = self.configured.as_ref()?;
+        let (t_ha, f_r, _) = inputs(values, p);
+        let t_em_ref_delayed = match &self.me {
+            Some(me) => me.history.value_at(t),
+            None => dead_time.value_at(t),
+        };
+        Some(Inputs { t_ha, f_r, t_em_ref_delayed })
+    }
 }
 
 impl Model for EpsPlant {
@@ -110,9 +159,12 @@ impl Model for EpsPlant {
     }
 
     fn initialize(&mut self, values: &mut Values) {
-        if let Some((p, _, _)) = &self.configured {
+        if let Some((p, solver, _)) = &self.configured {
             let (t_ha, f_r, _) = inputs(values, p);
-            self.report(values, &Inputs { t_ha, f_r, t_em_ref_delayed: 0.0 });
+            let u = Inputs { t_ha, f_r, t_em_ref_delayed: 0.0 };
+            self.report(values, &u);
+            let dx = with_chain!(solver, c => c.body_rates(p, &u, &c.body_state()).0);
+            write_locals(values, &dx);
         }
     }
 
@@ -138,11 +190,81 @@ impl Model for EpsPlant {
         Ok(())
     }
 
+    fn get_continuous_states(&self, x: &mut [f64]) {
+        match (&self.me, &self.configured) {
+            (Some(me), _) => x.copy_from_slice(&me.x),
+            (None, Some((_, solver, _))) => x.copy_from_slice(&with_chain!(solver, c => c.body_state())),
+            (None, None) => x.fill(0.0),
+        }
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        if let Some(me) = &mut self.me {
+            me.x.copy_from_slice(x);
+        }
+    }
+
+    fn nominals(&self, out: &mut [f64]) {
+        if let Some((p, _, _)) = &self.configured {
+            out.copy_from_slice(&nominals(p));
+        }
+    }
+
+    /// Model Exchange: derivatives, outputs and locals at the importer's state. Co-Simulation:
+    /// the locals at the current state (the outputs are current already).
+    fn evaluate(&mut self, values: &mut Values, t: f64, dx: &mut [f64]) -> Result<(), String> {
+        let u = self.inputs_at(values, t).ok_or("not initialised")?;
+        let (p, solver, _) = self.configured.as_ref().ok_or("not initialised")?;
+        let (x, steps) = match &self.me {
+            Some(me) => (me.x, Some(me.steps)),
+            None => (with_chain!(solver, c => c.body_state()), None),
+        };
+        let (rates, o) = with_chain!(solver, c => c.body_rates(p, &u, &x));
+        if let Some(k) = rates.iter().position(|r| !r.is_finite()) {
+            return Err(format!("the derivative of state {k} is not finite"));
+        }
+        dx.copy_from_slice(&rates);
+        write_locals(values, &rates);
+        if let Some(steps) = steps {
+            write_outputs(values, &o, x[9], x[10], steps);
+        }
+        Ok(())
+    }
+
+    fn accept(&mut self, values: &Values, t: f64, completed_step: bool) -> Result<(), String> {
+        let (p, solver, _) = self.configured.as_ref().ok_or("not initialised")?;
+        let (_, _, t_em_ref) = inputs(values, p);
+        let me = self.me.get_or_insert_with(|| Exchange {
+            x: with_chain!(solver, c => c.body_state()),
+            history: DelayLine::new(p.t_t),
+            steps: 0,
+        });
+        me.steps += completed_step as u64;
+        me.history.record(t, t_em_ref)
+    }
+
+    fn event(&mut self, values: &Values, t: f64) -> Result<Option<f64>, String> {
+        self.accept(values, t, false)?;
+        let me = self.me.as_mut().ok_or("not initialised")?;
+        me.history.apply_through(t);
+        Ok(me.history.next_jump_after(t))
+    }
+
     fn save_state(&self, out: &mut Vec<f64>) {
         if let Some((p, solver, dead_time)) = &self.configured {
             out.push(p.model_order as f64);
             with_chain!(solver, c => c.save(out));
             dead_time.save(out);
+            // Model Exchange: a flag, then the importer's state and the reference history.
+            match &self.me {
+                None => out.push(0.0),
+                Some(me) => {
+                    out.push(1.0);
+                    out.extend(me.x);
+                    out.push(me.steps as f64);
+                    me.history.save(out);
+                }
+            }
         }
     }
 
@@ -154,7 +276,23 @@ impl Model for EpsPlant {
         let used = with_chain!(solver, c => c.load(&data[1..]))?;
         let rest = &data[1 + used..];
         let used_dt = dead_time.load(rest)?;
-        if used_dt != rest.len() {
+        let rest = &rest[used_dt..];
+        let used_me = match rest.first() {
+            Some(&flag) if flag == 0.0 => {
+                self.me = None;
+                1
+            }
+            Some(&flag) if flag == 1.0 && rest.len() > 1 + BODY_STATES => {
+                let mut x = [0.0; BODY_STATES];
+                x.copy_from_slice(&rest[1..1 + BODY_STATES]);
+                let mut history = DelayLine::new(p.t_t);
+                let used = history.load(&rest[2 + BODY_STATES..])?;
+                self.me = Some(Exchange { x, history, steps: rest[1 + BODY_STATES] as u64 });
+                2 + BODY_STATES + used
+            }
+            _ => return Err("the stored plant state has no valid Model Exchange part".into()),
+        };
+        if used_me != rest.len() {
             return Err("the stored plant state has trailing words".into());
         }
         Ok(())

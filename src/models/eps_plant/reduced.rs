@@ -255,6 +255,11 @@ impl<const N: usize, const S: usize> StiffOde<S> for ChainOde<'_, N> {
     }
 }
 
+/// Number of states of the body state (see [`Chain::body_state`]).
+pub const BODY_STATES: usize = 11;
+/// [positions (4), speeds (4), T_em, W_in, W_diss].
+pub type BodyState = [f64; BODY_STATES];
+
 /// What the plant reports at a communication point.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct BodyOutputs {
@@ -338,11 +343,16 @@ impl<const N: usize, const S: usize> Chain<N, S> {
     }
 
     pub fn outputs(&self, p: &Params, u: &Inputs) -> BodyOutputs {
-        let m = self.lump.motion(&self.y);
+        self.outputs_of(p, u, &self.y)
+    }
+
+    /// The outputs at the chain state `y`.
+    fn outputs_of(&self, p: &Params, u: &Inputs, y: &SVector<f64, S>) -> BodyOutputs {
+        let m = self.lump.motion(y);
         let t_sen = if self.lump.rigid[TORSION_BAR] {
             // 1-mass model: what the rigid column passes on, T_ha - T_f,1 - J_1 phi_1''.
-            let ode = ChainOde { p, lump: &self.lump, u: *u, t_em_start: self.y[2 * N], quadrature: Cell::default() };
-            let dy = ode.eval::<S>(0.0, &self.y, None);
+            let ode = ChainOde { p, lump: &self.lump, u: *u, t_em_start: y[2 * N], quadrature: Cell::default() };
+            let dy = ode.eval::<S>(0.0, y, None);
             let phi1_acc = self.lump.ratio[0] * dy[N];
             u.t_ha - p.friction[0].eval(m.vel[0]).0 - p.inertia[0] * phi1_acc
         } else {
@@ -357,6 +367,53 @@ impl<const N: usize, const S: usize> Chain<N, S> {
             energy: stored_energy(p, &self.lump.rigid, &m),
             f_stop: end_stop_force(p, m.pos[1], m.vel[1]),
         }
+    }
+
+    /// The body state [positions (4), speeds (4), T_em, W_in, W_diss] of the chain's state: what
+    /// Model Exchange integrates (see `variables::STATES`) and what the locals are computed from.
+    pub fn body_state(&self) -> BodyState {
+        let m = self.lump.motion(&self.y);
+        let mut x = [0.0; BODY_STATES];
+        x[..4].copy_from_slice(m.pos.as_slice());
+        x[4..8].copy_from_slice(m.vel.as_slice());
+        x[8] = m.t_em;
+        x[9] = self.w_in;
+        x[10] = self.w_diss;
+        x
+    }
+
+    /// The chain state of a body state: each coordinate from the first body of its group.
+    fn chain_state(&self, x: &BodyState) -> SVector<f64, S> {
+        let mut y = SVector::<f64, S>::zeros();
+        for k in 0..N {
+            let b = self.lump.group.iter().position(|g| *g == k).expect("every coordinate has a body");
+            y[k] = x[b] / self.lump.ratio[b];
+            y[N + k] = x[4 + b] / self.lump.ratio[b];
+        }
+        y[2 * N] = x[8];
+        y
+    }
+
+    /// Derivatives of the body state (eq. 2a-2e, the powers for W_in and W_diss) and the outputs,
+    /// at inputs `u` (with the delayed reference in force). Rigidly linked bodies get
+    /// proportional derivatives, so their states stay proportional.
+    pub fn body_rates(&self, p: &Params, u: &Inputs, x: &BodyState) -> (BodyState, BodyOutputs) {
+        let y = self.chain_state(x);
+        let ode = ChainOde { p, lump: &self.lump, u: *u, t_em_start: x[8], quadrature: Cell::default() };
+        let dy = ode.eval::<S>(0.0, &y, None);
+        let mut dx = [0.0; BODY_STATES];
+        for b in 0..4 {
+            dx[b] = x[4 + b];
+            dx[4 + b] = self.lump.ratio[b] * dy[N + self.lump.group[b]];
+        }
+        dx[8] = dy[2 * N];
+        let m = self.lump.motion(&y);
+        (dx[9], dx[10]) = powers(p, &self.lump.rigid, &m, u);
+        let mut o = self.outputs_of(p, u, &y);
+        o.pos.copy_from_slice(&x[..4]);
+        o.vel.copy_from_slice(&x[4..8]);
+        o.t_em = x[8];
+        (dx, o)
     }
 
     pub fn save(&self, out: &mut Vec<f64>) {

@@ -76,4 +76,30 @@ model_variables! {
     // Outputs added after the first release (appended, so earlier value references stay)
     F_stop: Real Output Continuous = 0.0, "N", "End-stop force on the rack beyond |x_r| > x_r_max, signed like F_r (positive pushes the rack toward negative x_r); 0 off the stop";
     solver: Integer Parameter Fixed = 2.0, "", "Integration method: 1 ROS2 (order 2, the first release's), 2 RODAS3 (order 3), 3 RODAS4 (order 4); L-stable Rosenbrock methods with embedded error estimates", min = 1.0, max = 3.0;
+    // The state derivatives that Model Exchange needs beside the state outputs (also computed in
+    // Co-Simulation, at each communication point)
+    alpha_sw: Real Local Continuous = 0.0, "rad/s2", "Steering wheel angular acceleration, derivative of omega_sw (eq. 2a)";
+    a_r: Real Local Continuous = 0.0, "m/s2", "Rack acceleration, derivative of v_r (eq. 2b)";
+    alpha_ba: Real Local Continuous = 0.0, "rad/s2", "Ball nut angular acceleration, derivative of omega_ba (eq. 2c)";
+    alpha_ro: Real Local Continuous = 0.0, "rad/s2", "Rotor angular acceleration, derivative of omega_ro (eq. 2d)";
+    T_em_rate: Real Local Continuous = 0.0, "N.m/s", "Rate of the motor torque, derivative of T_em (eq. 2e)";
+    P_in: Real Local Continuous = 0.0, "W", "Input power of T_ha, T_em and F_r, derivative of W_in";
+    P_diss: Real Local Continuous = 0.0, "W", "Power dissipated by friction, dampers and the end stop, derivative of W_diss";
 }
+
+/// Model Exchange: the continuous states and their derivatives, in state-vector order. In every
+/// model order all four bodies are states; a rigid link keeps its bodies' states proportional
+/// (their derivatives are, and an importer's integrator preserves linear invariants).
+pub static STATES: &[(u32, u32)] = &[
+    (V::phi_sw as u32, V::omega_sw as u32),
+    (V::x_r as u32, V::v_r as u32),
+    (V::phi_ba as u32, V::omega_ba as u32),
+    (V::phi_ro as u32, V::omega_ro as u32),
+    (V::omega_sw as u32, V::alpha_sw as u32),
+    (V::v_r as u32, V::a_r as u32),
+    (V::omega_ba as u32, V::alpha_ba as u32),
+    (V::omega_ro as u32, V::alpha_ro as u32),
+    (V::T_em as u32, V::T_em_rate as u32),
+    (V::W_in as u32, V::P_in as u32),
+    (V::W_diss as u32, V::P_diss as u32),
+];

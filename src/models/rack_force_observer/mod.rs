@@ -44,6 +44,7 @@ pub static INFO: ModelInfo = ModelInfo {
     log_categories: &[],
     default_experiment: (0.0, 10.0, 1e-6, 1e-3),
     create: || Box::new(RackForceObserver::default()),
+    model_exchange: None,
 };
 
 /// Most samples one fmi2DoStep processes (a communication step of 1e8 T_s is an error).
