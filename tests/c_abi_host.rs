@@ -37,7 +37,13 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
     let fmu = Fmu::load("EpsPlant");
     let cases = [
         ("host", 1, "{not-a-guid}", Some("file:///tmp"), "unknown fmuGUID"),
-        ("host", 7, EPS_PLANT_GUID, Some("file:///tmp"), "fmuType 7 is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"),
+        (
+            "host",
+            7,
+            EPS_PLANT_GUID,
+            Some("file:///tmp"),
+            "fmuType 7 is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)",
+        ),
         ("", 1, EPS_PLANT_GUID, Some("file:///tmp"), "instanceName is null or empty"),
     ];
     for (name, ty, guid, res, expected) in cases {
@@ -57,7 +63,10 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
     // The observer is a sampled ECU task: Co-Simulation only.
     let (inst, log) = obs.instantiate_with("host", 0, OBSERVER_GUID, None);
     assert!(inst.is_none());
-    assert!(log.lock().unwrap().iter().any(|(_, _, m)| m.contains("RackForceObserver supports Co-Simulation only")), "{log:?}");
+    assert!(
+        log.lock().unwrap().iter().any(|(_, _, m)| m.contains("RackForceObserver supports Co-Simulation only")),
+        "{log:?}"
+    );
 }
 
 #[test]

@@ -224,7 +224,7 @@ fn misuse_matrix() {
     }
     // Instantiation refusals (no instance: the message goes to the host's logger).
     for (situation, ty, guid, res) in [
-        ("wrong fmuType (Model Exchange)", 0u32, EPS_PLANT_GUID, Some("file:///tmp")),
+        ("fmuType neither Model Exchange nor Co-Simulation (7)", 7u32, EPS_PLANT_GUID, Some("file:///tmp")),
         ("unknown GUID", 1, "{00000000-0000-0000-0000-000000000000}", Some("file:///tmp")),
     ] {
         let (inst, log) = fmu.instantiate_with("host", ty, guid, res);

@@ -2,17 +2,28 @@
 //! each model (in process, through the safe FMI layer that both C ABIs call).
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
+use eps_fmu::fmi::instance::MeRead;
 use eps_fmu::fmi::{logger::LogSink, Api, Instance, LifeCycle, Status, VarType};
 use eps_fmu::models::{eps_plant, rack_force_observer};
 
+/// Counts the allocations of each thread (the test harness allocates on its own threads while
+/// a test runs).
 struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    static COUNT: Cell<usize> = const { Cell::new(0) };
+}
+
+/// Allocations of the calling thread so far.
+fn allocations() -> usize {
+    COUNT.with(|c| c.get())
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        let _ = COUNT.try_with(|c| c.set(c.get() + 1));
         System.alloc(layout)
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -77,13 +88,52 @@ fn stepping_allocates_nothing() {
         assert_eq!(observer.do_step(t, 1e-3), Status::Ok);
     };
     step(0, &mut plants, &mut observer);
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = allocations();
     for k in 1..3000 {
         step(k, &mut plants, &mut observer);
     }
-    let during = ALLOCATIONS.load(Ordering::SeqCst) - before;
+    let during = allocations() - before;
     assert_eq!(during, 0, "{during} allocations in 3000 steps of 6 instances (one of them FMI 3.0)");
     // The counter works: a state snapshot allocates.
     let _ = plants[0].snapshot();
-    assert!(ALLOCATIONS.load(Ordering::SeqCst) > before);
+    assert!(allocations() > before);
+}
+
+#[test]
+fn model_exchange_allocates_nothing_per_importer_step() {
+    use eps_plant::variables::V as P;
+    let mut i = Instance::new_model_exchange(Api::Fmi2, &eps_plant::INFO, "alloc-me", Box::new(Silent), false);
+    i.setup_experiment(None, 0.0, None);
+    i.enter_initialization_mode();
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    assert!(i.me_event_update("update").is_ok());
+    assert_eq!(i.me_enter_continuous_time_mode("enter"), Status::Ok);
+    let (mut x, mut dx) = ([0.0; 11], [0.0; 11]);
+    let h = 1e-5;
+    let mut step = |k: usize, i: &mut Instance| {
+        let t = k as f64 * h;
+        let u = [(70.0 * t).sin(), 2.0 * (30.0 * t).cos()];
+        assert_eq!(i.set("u", VarType::Real, &[P::T_ha as u32, P::T_em_ref as u32], &|j| u[j]), Status::Ok);
+        assert_eq!(i.me_read("x", MeRead::States, &mut x), Status::Ok);
+        assert_eq!(i.me_read("dx", MeRead::Derivatives, &mut dx), Status::Ok);
+        for (x, d) in x.iter_mut().zip(&dx) {
+            *x += h * d;
+        }
+        assert_eq!(i.me_set_time("t", t + h), Status::Ok);
+        assert_eq!(i.me_set_states("x", &x), Status::Ok);
+        assert_eq!(i.me_completed_integrator_step("done"), Status::Ok);
+        if k % 100 == 99 {
+            // An event now and then, as an importer's input event.
+            assert_eq!(i.me_enter_event_mode("event"), Status::Ok);
+            assert!(i.me_event_update("update").is_ok());
+            assert_eq!(i.me_enter_continuous_time_mode("enter"), Status::Ok);
+        }
+    };
+    step(0, &mut i);
+    let before = allocations();
+    for k in 1..5000 {
+        step(k, &mut i);
+    }
+    let during = allocations() - before;
+    assert_eq!(during, 0, "{during} allocations in 5000 Model Exchange steps");
 }

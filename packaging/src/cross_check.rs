@@ -86,8 +86,10 @@ fn simulate(
         if k == 0 {
             record(&inst, t, &mut outs);
         }
-        ok(inst.do_step(t, STEP), "step")?;
-        record(&inst, START + (k + 1) as f64 * STEP, &mut outs);
+        // From this row's time to the next row's, as a master reading `_in.csv` steps.
+        let next = START + (k + 1) as f64 * STEP;
+        ok(inst.do_step(t, next - t), "step")?;
+        record(&inst, next, &mut outs);
     }
     Ok(((input_names, ins), (outputs.iter().map(|(_, n)| n.to_string()).collect(), outs)))
 }
@@ -164,7 +166,9 @@ pub fn write(
     }
     // Model Exchange: the plant only, against the same reference (an importer's solver instead
     // of the FMU's own, so to the looser tolerance REL_TOL_ME).
-    for (fmi, layout, fmu) in [("fmi2", "fmus/2.0/me/linux64", &fmus2[0]), ("fmi3", "fmus/3.0/me/x86_64-linux", &fmus3[0])] {
+    for (fmi, layout, fmu) in
+        [("fmi2", "fmus/2.0/me/linux64", &fmus2[0]), ("fmi3", "fmus/3.0/me/x86_64-linux", &fmus3[0])]
+    {
         let dir = root.join(layout).join("eps-fmu").join(env!("CARGO_PKG_VERSION")).join(plant.0.model_identifier);
         write_model(fmi, &dir, plant.0, &fmu.1, (&pin, &pins), (&pout, &pouts),
             "Model Exchange: the same inputs and reference as the Co-Simulation folder; the importer's solver integrates the plant (the inputs change at events, every 1 ms).")?;

@@ -789,7 +789,8 @@ impl Instance {
     /// The checks of every Model Exchange function: the interface type, then the state.
     fn check_me(&self, function: &str, allowed: States) -> Result<(), Status> {
         if self.interface != Interface::ModelExchange && self.state != L::Fatal {
-            return Err(self.fail(function, "this instance was instantiated for Co-Simulation; it is a Model Exchange function"));
+            return Err(self
+                .fail(function, "this instance was instantiated for Co-Simulation; it is a Model Exchange function"));
         }
         self.check_state(function, allowed)
     }
@@ -891,7 +892,8 @@ impl Instance {
             return s;
         }
         if n != 0 {
-            return self.fail(function, &format!("{n} event indicators asked for; {} has none", self.info.model_identifier));
+            return self
+                .fail(function, &format!("{n} event indicators asked for; {} has none", self.info.model_identifier));
         }
         Status::Ok
     }

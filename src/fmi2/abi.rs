@@ -708,7 +708,9 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, event_info: *mu
 /// `c` is a component of this library.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-    with_instance(c, "fmi2EnterContinuousTimeMode", |inst| inst.me_enter_continuous_time_mode("fmi2EnterContinuousTimeMode"))
+    with_instance(c, "fmi2EnterContinuousTimeMode", |inst| {
+        inst.me_enter_continuous_time_mode("fmi2EnterContinuousTimeMode")
+    })
 }
 
 /// # Safety
@@ -775,7 +777,11 @@ pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2R
 /// # Safety
 /// `x_nominal` is writable for `nx` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
     me_read(c, "fmi2GetNominalsOfContinuousStates", MeRead::Nominals, x_nominal, nx)
 }
 

@@ -292,7 +292,10 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
             Err(e) => return refuse(e),
         };
         if info.model_exchange.is_none() {
-            return refuse(format!("{} is Co-Simulation only (a sampled ECU task; no <ModelExchange>)", info.model_identifier));
+            return refuse(format!(
+                "{} is Co-Simulation only (a sampled ECU task; no <ModelExchange>)",
+                info.model_identifier
+            ));
         }
         let sink = HostLogger { log: log_message, environment: instance_environment, instance_name: name.to_owned() };
         let inst = Instance::new_model_exchange(Api::Fmi3, info, name, Box::new(sink), logging_on);
@@ -997,7 +1000,11 @@ pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) 
 /// # Safety
 /// `states` is valid for `n` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SetContinuousStates(instance: fmi3Instance, states: *const fmi3Float64, n: usize) -> fmi3Status {
+pub unsafe extern "C" fn fmi3SetContinuousStates(
+    instance: fmi3Instance,
+    states: *const fmi3Float64,
+    n: usize,
+) -> fmi3Status {
     const F: &str = "fmi3SetContinuousStates";
     with_instance(instance, F, |inst| match array_ok(inst, F, "continuousStates", states as *const c_void, n) {
         Err(s) => s,
@@ -1006,7 +1013,13 @@ pub unsafe extern "C" fn fmi3SetContinuousStates(instance: fmi3Instance, states:
 }
 
 /// The common part of the functions that read n reals of the continuous state.
-unsafe fn me_read(instance: fmi3Instance, function: &'static str, what: MeRead, out: *mut fmi3Float64, n: usize) -> fmi3Status {
+unsafe fn me_read(
+    instance: fmi3Instance,
+    function: &'static str,
+    what: MeRead,
+    out: *mut fmi3Float64,
+    n: usize,
+) -> fmi3Status {
     with_instance(instance, function, |inst| match array_ok(inst, function, "the array", out as *const c_void, n) {
         Err(s) => s,
         Ok(()) => inst.me_read(function, what, c_abi::slice_mut(out, n)),
@@ -1027,7 +1040,11 @@ pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
 /// # Safety
 /// `states` is writable for `n` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetContinuousStates(instance: fmi3Instance, states: *mut fmi3Float64, n: usize) -> fmi3Status {
+pub unsafe extern "C" fn fmi3GetContinuousStates(
+    instance: fmi3Instance,
+    states: *mut fmi3Float64,
+    n: usize,
+) -> fmi3Status {
     me_read(instance, "fmi3GetContinuousStates", MeRead::States, states, n)
 }
 
@@ -1045,18 +1062,28 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
 /// # Safety
 /// Called by an FMI host with the arguments the standard describes.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetEventIndicators(instance: fmi3Instance, _indicators: *mut fmi3Float64, n: usize) -> fmi3Status {
+pub unsafe extern "C" fn fmi3GetEventIndicators(
+    instance: fmi3Instance,
+    _indicators: *mut fmi3Float64,
+    n: usize,
+) -> fmi3Status {
     with_instance(instance, "fmi3GetEventIndicators", |inst| inst.me_event_indicators("fmi3GetEventIndicators", n))
 }
 
 /// The common part of the two counts.
-unsafe fn me_count(instance: fmi3Instance, function: &'static str, n: *mut usize, count: fn(&Instance) -> usize) -> fmi3Status {
+unsafe fn me_count(
+    instance: fmi3Instance,
+    function: &'static str,
+    n: *mut usize,
+    count: fn(&Instance) -> usize,
+) -> fmi3Status {
     with_instance(instance, function, |inst| {
         if let Err(s) = inst.check_state(function, allowed3::ANY_BUT_FATAL) {
             return s;
         }
         if inst.interface() != Interface::ModelExchange {
-            return inst.fail(function, "this instance was instantiated for Co-Simulation; it is a Model Exchange function");
+            return inst
+                .fail(function, "this instance was instantiated for Co-Simulation; it is a Model Exchange function");
         }
         match n.as_mut() {
             Some(n) => {

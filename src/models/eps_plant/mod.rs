@@ -278,7 +278,7 @@ impl Model for EpsPlant {
         let used_dt = dead_time.load(rest)?;
         let rest = &rest[used_dt..];
         let used_me = match rest.first() {
-            Some(&flag) if flag == 0.0 => {
+            Some(0.0) => {
                 self.me = None;
                 1
             }
