@@ -1,6 +1,7 @@
 //! A C-ABI host for valgrind (`make memcheck`): a coupled plant-observer run on the bench
 //! spring, then 1,000 instantiate/initialise/step/state/free cycles of each FMU, FMI 2.0 and
-//! FMI 3.0 (with Event Mode). valgrind memcheck must find no error and no leak.
+//! FMI 3.0 (with Event Mode), and of EpsPlant as Model Exchange. valgrind memcheck must find no
+//! error and no leak.
 
 #[path = "../tests/host/mod.rs"]
 mod host;
@@ -85,6 +86,61 @@ fn cycles3(fmu: &fmi3::Fmu3, token: &str, n: usize) {
     }
 }
 
+/// EpsPlant as FMI 2.0 Model Exchange: events, a few explicit Euler steps through the Model
+/// Exchange functions, a state round trip, an error path.
+fn cycles_me(fmu: &Fmu, n: usize) {
+    type Arr = unsafe extern "C" fn(Component, *mut f64, usize) -> Status;
+    let sym = |name: &str| -> libloading::Symbol<'_, Arr> { fmu.symbol(name).unwrap() };
+    let call0 = |i: &Instance, name: &str| {
+        let f: libloading::Symbol<unsafe extern "C" fn(Component) -> Status> = fmu.symbol(name).unwrap();
+        unsafe { f(i.c) }
+    };
+    let set_time: libloading::Symbol<unsafe extern "C" fn(Component, f64) -> Status> =
+        fmu.symbol("fmi2SetTime").unwrap();
+    let update: libloading::Symbol<unsafe extern "C" fn(Component, *mut [f64; 4]) -> Status> =
+        fmu.symbol("fmi2NewDiscreteStates").unwrap();
+    let done: libloading::Symbol<unsafe extern "C" fn(Component, i32, *mut i32, *mut i32) -> Status> =
+        fmu.symbol("fmi2CompletedIntegratorStep").unwrap();
+    for k in 0..n {
+        let (i, _) = fmu.instantiate_with("me", 0, EPS_PLANT_GUID, None);
+        let i = i.expect("Model Exchange instance");
+        assert_eq!(i.setup(0.0), OK);
+        assert_eq!(i.enter_init(), OK);
+        assert_eq!(i.exit_init(), OK);
+        let mut info = [0.0f64; 4];
+        assert_eq!(unsafe { update(i.c, &mut info) }, OK);
+        assert_eq!(call0(&i, "fmi2EnterContinuousTimeMode"), OK);
+        let (mut x, mut dx) = ([0.0; 11], [0.0; 11]);
+        for s in 0..5 {
+            assert_eq!(i.set_real(&[P::T_em_ref as u32], &[s as f64]), OK);
+            assert_eq!(unsafe { sym("fmi2GetContinuousStates")(i.c, x.as_mut_ptr(), 11) }, OK);
+            assert_eq!(unsafe { sym("fmi2GetDerivatives")(i.c, dx.as_mut_ptr(), 11) }, OK);
+            for (x, d) in x.iter_mut().zip(&dx) {
+                *x += 1e-5 * d;
+            }
+            assert_eq!(unsafe { set_time(i.c, (s + 1) as f64 * 1e-5) }, OK);
+            let set: libloading::Symbol<unsafe extern "C" fn(Component, *const f64, usize) -> Status> =
+                fmu.symbol("fmi2SetContinuousStates").unwrap();
+            assert_eq!(unsafe { set(i.c, x.as_ptr(), 11) }, OK);
+            let (mut a, mut b) = (0, 0);
+            assert_eq!(unsafe { done(i.c, 1, &mut a, &mut b) }, OK);
+            assert_eq!(call0(&i, "fmi2EnterEventMode"), OK);
+            assert_eq!(unsafe { update(i.c, &mut info) }, OK);
+            assert_eq!(call0(&i, "fmi2EnterContinuousTimeMode"), OK);
+        }
+        let (_, state) = i.get_state();
+        let bytes = i.serialize(state);
+        let (_, copy) = i.deserialize(&bytes);
+        assert_eq!(i.set_state(copy), OK);
+        assert_eq!(i.free_state(copy), OK);
+        assert_eq!(i.free_state(state), OK);
+        if k % 100 == 0 {
+            assert_eq!(unsafe { sym("fmi2GetDerivatives")(i.c, dx.as_mut_ptr(), 3) }, ERROR);
+        }
+        assert_eq!(i.terminate(), OK);
+    }
+}
+
 fn main() {
     let plant = Fmu::load("EpsPlant");
     let observer = Fmu::load("RackForceObserver");
@@ -96,4 +152,6 @@ fn main() {
     cycles3(&fmi3::Fmu3::load("EpsPlant"), EPS_PLANT_GUID, 1000);
     cycles3(&fmi3::Fmu3::load("RackForceObserver"), OBSERVER_GUID, 1000);
     println!("1000 instantiate/free cycles of each FMI 3.0 FMU done");
+    cycles_me(&plant, 1000);
+    println!("1000 Model Exchange cycles of EpsPlant done");
 }

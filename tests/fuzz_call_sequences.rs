@@ -99,6 +99,112 @@ impl Driver for Instance<'_> {
     }
 }
 
+/// FMI 2.0 Model Exchange (EpsPlant): a step is an explicit Euler step through the Model
+/// Exchange functions; the mode changes are the Model Exchange ones.
+struct DriverMe<'a>(Instance<'a>);
+
+impl DriverMe<'_> {
+    fn call(&self, name: &str) -> Status {
+        let f: libloading::Symbol<unsafe extern "C" fn(Component) -> Status> = self.0.fmu.symbol(name).unwrap();
+        unsafe { f(self.0.c) }
+    }
+
+    fn array(&self, name: &str, x: &mut [f64]) -> Status {
+        let f: libloading::Symbol<unsafe extern "C" fn(Component, *mut f64, usize) -> Status> =
+            self.0.fmu.symbol(name).unwrap();
+        unsafe { f(self.0.c, x.as_mut_ptr(), x.len()) }
+    }
+}
+
+impl Driver for DriverMe<'_> {
+    fn setup(&mut self, t: f64) -> Status {
+        self.0.setup(t)
+    }
+    fn enter(&mut self) -> Status {
+        self.0.enter()
+    }
+    fn exit(&mut self) -> Status {
+        self.0.exit()
+    }
+    fn step(&mut self, t: f64, h: f64) -> Status {
+        let (mut x, mut dx) = ([0.0; 11], [0.0; 11]);
+        let s = self.array("fmi2GetContinuousStates", &mut x);
+        if s != OK {
+            return s;
+        }
+        let s = self.array("fmi2GetDerivatives", &mut dx);
+        if s != OK {
+            return s;
+        }
+        let mut next: Vec<f64> = x.iter().zip(&dx).map(|(x, d)| x + h * d).collect();
+        let set_time: libloading::Symbol<unsafe extern "C" fn(Component, f64) -> Status> =
+            self.0.fmu.symbol("fmi2SetTime").unwrap();
+        let s = unsafe { set_time(self.0.c, t + h) };
+        if s != OK {
+            return s;
+        }
+        let s = self.array("fmi2SetContinuousStates", &mut next);
+        if s != OK {
+            return s;
+        }
+        let done: libloading::Symbol<unsafe extern "C" fn(Component, i32, *mut i32, *mut i32) -> Status> =
+            self.0.fmu.symbol("fmi2CompletedIntegratorStep").unwrap();
+        let (mut a, mut b) = (0, 0);
+        unsafe { done(self.0.c, 1, &mut a, &mut b) }
+    }
+    fn set_real(&mut self, vr: u32, x: f64) -> Status {
+        Driver::set_real(&mut self.0, vr, x)
+    }
+    fn set_integer(&mut self, vr: u32, x: i32) -> Status {
+        Driver::set_integer(&mut self.0, vr, x)
+    }
+    fn set_boolean(&mut self, vr: u32, x: i32) -> Status {
+        Driver::set_boolean(&mut self.0, vr, x)
+    }
+    fn get_real(&mut self, vr: u32) -> (Status, f64) {
+        Driver::get_real(&mut self.0, vr)
+    }
+    fn get_state(&mut self) -> (Status, *mut std::ffi::c_void) {
+        Driver::get_state(&mut self.0)
+    }
+    fn set_state(&mut self, s: *mut std::ffi::c_void) -> Status {
+        Driver::set_state(&mut self.0, s)
+    }
+    fn free_state(&mut self, s: *mut std::ffi::c_void) -> Status {
+        Driver::free_state(&mut self.0, s)
+    }
+    fn serialize(&mut self, s: *mut std::ffi::c_void) -> Vec<u8> {
+        Driver::serialize(&mut self.0, s)
+    }
+    fn deserialize(&mut self, bytes: &[u8]) -> (Status, *mut std::ffi::c_void) {
+        Driver::deserialize(&mut self.0, bytes)
+    }
+    fn reset(&mut self) -> Status {
+        Driver::reset(&mut self.0)
+    }
+    fn terminate(&mut self) -> Status {
+        Driver::terminate(&mut self.0)
+    }
+    fn debug(&mut self, on: bool) -> Status {
+        Driver::debug(&mut self.0, on)
+    }
+    fn mode(&mut self, which: u8) -> Status {
+        match which {
+            0 => self.call("fmi2EnterEventMode"),
+            1 => self.call("fmi2EnterContinuousTimeMode"),
+            _ => {
+                let f: libloading::Symbol<unsafe extern "C" fn(Component, *mut [f64; 4]) -> Status> =
+                    self.0.fmu.symbol("fmi2NewDiscreteStates").unwrap();
+                let mut info = [0.0f64; 4]; // fmi2EventInfo: 5 ints and a double fit in 32 bytes
+                unsafe { f(self.0.c, &mut info) }
+            }
+        }
+    }
+    fn last_message(&self) -> String {
+        self.0.last_message()
+    }
+}
+
 /// FMI 3.0: fmi3EnterInitializationMode takes the start time that Setup gave.
 struct Driver3<'a> {
     i: Instance3<'a>,
@@ -348,8 +454,9 @@ fn random_call_sequences_never_crash_or_answer_garbage() {
     let seconds: f64 = std::env::var("FUZZ_SECONDS").ok().and_then(|v| v.parse().ok()).unwrap_or(0.0);
     let fmus = [(Fmu::load("EpsPlant"), EPS_PLANT_GUID), (Fmu::load("RackForceObserver"), OBSERVER_GUID)];
     let fmus3 = [Fmu3::load("EpsPlant"), Fmu3::load("RackForceObserver")];
-    // 0, 1: FMI 2.0 plant, observer; 2, 3: FMI 3.0; 4, 5: FMI 3.0 with eventModeUsed.
-    let strategy = (0..6usize, proptest::collection::vec(call(), 1..60));
+    // 0, 1: FMI 2.0 plant, observer; 2, 3: FMI 3.0; 4, 5: FMI 3.0 with eventModeUsed; 6: the
+    // FMI 2.0 plant as Model Exchange.
+    let strategy = (0..7usize, proptest::collection::vec(call(), 1..60));
     let started = std::time::Instant::now();
     let played = std::cell::Cell::new(0u64);
     let calls_made = std::cell::Cell::new(0u64);
@@ -364,7 +471,10 @@ fn random_call_sequences_never_crash_or_answer_garbage() {
             played.set(played.get() + 1);
             calls_made.set(calls_made.get() + calls.len() as u64);
             let (fmu, guid) = &fmus[which % 2];
-            if which < 2 {
+            if which == 6 {
+                let (i, _) = fmus[0].0.instantiate_with("fuzz-me", 0, EPS_PLANT_GUID, None);
+                play(&mut DriverMe(i.expect("Model Exchange instance")), &calls)
+            } else if which < 2 {
                 play(&mut fmu.instantiate(guid), &calls)
             } else {
                 play(&mut Driver3 { i: fmus3[which % 2].instantiate(guid, which >= 4), start: 0.0 }, &calls)

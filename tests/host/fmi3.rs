@@ -23,25 +23,40 @@ unsafe extern "C" fn record(env: *mut c_void, status: Status, category: *const c
     log.lock().unwrap().push((status, text(category), text(message)));
 }
 
-/// Extracts `binaries/x86_64-linux/<id>.so` from `target/fmu/fmi3/<id>.fmu`.
-pub fn packaged_library3(id: &str) -> PathBuf {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let fmu = root.join("target/fmu/fmi3").join(format!("{id}.fmu"));
-    let dir = std::env::temp_dir().join(format!("eps-fmu-host3-{}-{id}", std::process::id()));
+/// The FMI 3.0 platform tuple (folder under `binaries/`) and library extension of this host.
+pub const PLATFORM3: (&str, &str) = if cfg!(windows) {
+    ("x86_64-windows", "dll")
+} else if cfg!(target_arch = "aarch64") {
+    ("aarch64-linux", "so")
+} else {
+    ("x86_64-linux", "so")
+};
+
+/// Extracts this platform's library from the FMI 3.0 FMU at `fmu` into `dir`.
+pub fn extract_library3(fmu: &Path, id: &str, dir: &Path) -> PathBuf {
     let _guard = super::EXTRACTING.lock().unwrap_or_else(|e| e.into_inner());
-    let file = std::fs::File::open(&fmu).unwrap_or_else(|e| panic!("{}: {e}; run `make fmus` first", fmu.display()));
+    let (folder, ext) = PLATFORM3;
+    let file = std::fs::File::open(fmu).unwrap_or_else(|e| panic!("{}: {e}; run `make fmus` first", fmu.display()));
     let mut zip = zip::ZipArchive::new(file).expect("FMU is a zip");
-    let name = format!("binaries/x86_64-linux/{id}.so");
+    let name = format!("binaries/{folder}/{id}.{ext}");
     let mut entry = zip.by_name(&name).unwrap_or_else(|e| panic!("{name} in {}: {e}", fmu.display()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(format!("{id}.so"));
+    std::fs::create_dir_all(dir).unwrap();
+    let path = dir.join(format!("{id}.{ext}"));
     if !path.exists() {
-        let partial = dir.join(format!("{id}.so.partial"));
+        let partial = dir.join(format!("{id}.{ext}.partial"));
         let mut out = std::fs::File::create(&partial).unwrap();
         std::io::copy(&mut entry, &mut out).unwrap();
         std::fs::rename(&partial, &path).unwrap();
     }
     path
+}
+
+/// Extracts this platform's library from `target/fmu/fmi3/<id>.fmu`.
+pub fn packaged_library3(id: &str) -> PathBuf {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let fmu = root.join("target/fmu/fmi3").join(format!("{id}.fmu"));
+    let dir = std::env::temp_dir().join(format!("eps-fmu-host3-{}-{id}", std::process::id()));
+    extract_library3(&fmu, id, &dir)
 }
 
 pub struct Fmu3 {

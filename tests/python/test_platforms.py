@@ -21,6 +21,10 @@ FMU_DIR = ROOT / "target" / "fmu"
 MODELS = ["EpsPlant", "RackForceObserver"]
 CROSS = ROOT / "target" / "cross-check" / "fmus" / "2.0" / "cs" / "linux64" / "eps-fmu" / "0.1.0"
 TOLERANCE = 1e-9
+# FMI version -> (FMU folder, the platform's binaries/ folder name); the FMI 3.0 FMUs carry the
+# same binaries under FMI 3.0's platform tuples and are replayed against the same reference.
+VERSIONS = {"2.0": FMU_DIR, "3.0": FMU_DIR / "fmi3"}
+FOLDER3 = {"linux64": "x86_64-linux", "win64": "x86_64-windows", "aarch64-linux": "aarch64-linux"}
 
 PLATFORMS = {
     "linux64": {
@@ -60,11 +64,12 @@ def fmu_names(path):
         return z.namelist()
 
 
-def packed_binary(model, platform, tmp_path):
-    with zipfile.ZipFile(FMU_DIR / f"{model}.fmu") as z:
-        name = f"binaries/{platform}/{model}.{EXT[platform]}"
+def packed_binary(model, platform, tmp_path, version="2.0"):
+    folder = platform if version == "2.0" else FOLDER3[platform]
+    with zipfile.ZipFile(VERSIONS[version] / f"{model}.fmu") as z:
+        name = f"binaries/{folder}/{model}.{EXT[platform]}"
         assert name in z.namelist(), f"{name} is not in {model}.fmu: `make fmus` skipped {platform} (its output says why)"
-        out = tmp_path / f"{model}.{EXT[platform]}"
+        out = tmp_path / f"{model}-{version}.{EXT[platform]}"
         out.write_bytes(z.read(name))
     return out
 
@@ -78,15 +83,19 @@ def test_every_fmu_carries_every_platform_also_inside_the_ssp(model):
         assert expected <= set(inner.namelist())
 
 
+@pytest.mark.parametrize("version", list(VERSIONS))
 @pytest.mark.parametrize("model", MODELS)
-def test_windows_dll_exports_the_fmi2_functions_only_and_imports_system_dlls_only(model, tmp_path):
-    dll = packed_binary(model, "win64", tmp_path)
+def test_windows_dll_exports_the_fmi2_functions_only_and_imports_system_dlls_only(model, version, tmp_path):
+    # (and the FMI 3.0 DLL the fmi3 functions only)
+    dll = packed_binary(model, "win64", tmp_path, version)
     text = subprocess.run([need("x86_64-w64-mingw32-objdump"), "-p", str(dll)], capture_output=True, text=True,
                           check=True).stdout
     table = text[text.index("[Ordinal/Name Pointer] Table"):]
     exports = re.findall(r"^\s*\[\s*\d+\]\s+(\S+)\s*$", table, re.M)
-    assert exports and all(e.startswith("fmi2") for e in exports), exports
-    so = packed_binary(model, "linux64", tmp_path)
+    prefix = "fmi2" if version == "2.0" else "fmi3"
+    assert exports and all(e.startswith(prefix) for e in exports), exports
+    assert len(exports) == (44 if version == "2.0" else 75), len(exports)
+    so = packed_binary(model, "linux64", tmp_path, version)
     nm = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True).stdout
     assert sorted(exports) == sorted(line.split()[-1] for line in nm.splitlines())
     imports = {d.lower() for d in re.findall(r"DLL Name: (\S+)", text)}
@@ -108,7 +117,7 @@ def test_aarch64_library_is_aarch64_and_exports_the_fmi2_functions_only(model, t
     assert len(names) == 44 and all(n.startswith("fmi2") for n in names), names
 
 
-def run_host(platform, model):
+def run_host(platform, model, version="2.0"):
     spec = PLATFORMS[platform]
     host = spec["host"]
     assert host.exists(), f"{host} is missing: `make platform-hosts` builds it"
@@ -120,7 +129,7 @@ def run_host(platform, model):
         assert (host.parent / "bcryptprimitives.dll").exists(), "the bcryptprimitives.dll stand-in is missing"
         env.update(WINEPREFIX=str(ROOT / "target" / "wine-prefix"), WINEDEBUG="-all",
                    WINEDLLOVERRIDES="mscoree,mshtml=")
-    out = subprocess.run(runner + [str(host), str(FMU_DIR / f"{model}.fmu"), str(CROSS / model), str(TOLERANCE)],
+    out = subprocess.run(runner + [str(host), str(VERSIONS[version] / f"{model}.fmu"), str(CROSS / model), str(TOLERANCE)],
                          capture_output=True, text=True, env=env, timeout=600)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text
@@ -134,14 +143,19 @@ def run_host(platform, model):
 RESULTS = {}
 
 
+@pytest.mark.parametrize("version", list(VERSIONS))
 @pytest.mark.parametrize("platform", list(PLATFORMS))
 @pytest.mark.parametrize("model", MODELS)
-def test_replay_on_its_platform_meets_the_linux64_reference(platform, model):
-    r = run_host(platform, model)
+def test_replay_on_its_platform_meets_the_linux64_reference(platform, model, version):
+    r = run_host(platform, model, version)
     print(r["text"])
     assert r["deviation"] <= TOLERANCE
-    assert len(r["checks"]) == 10, r["text"]
-    RESULTS[(platform, model)] = r
+    # The replay and the misuse rows: 9 for FMI 2.0, 10 for FMI 3.0 (Event Mode twice, the null logger).
+    assert len(r["checks"]) == (10 if version == "2.0" else 11), r["text"]
+    if version == "3.0":
+        assert f"on {FOLDER3[platform]} replays" in r["text"], r["text"]
+        assert "fmi3UpdateDiscreteStates reports no event" in r["checks"], r["text"]
+    RESULTS[(platform, model, version)] = r
 
 
 def agreement(r):
@@ -154,12 +168,14 @@ def agreement(r):
 def platform_table():
     rows = ["| platform (`binaries/`) | built by | tested by | EpsPlant vs linux64 reference | RackForceObserver vs linux64 reference |",
             "|---|---|---|---|---|"]
-    for platform, spec in PLATFORMS.items():
-        cells = []
-        for model in MODELS:
-            r = RESULTS.get((platform, model)) or run_host(platform, model)
-            cells.append(agreement(r))
-        rows.append(f"| `{platform}` | {spec['built']} | {spec['tested']} | {cells[0]} | {cells[1]} |")
+    for version in VERSIONS:
+        for platform, spec in PLATFORMS.items():
+            cells = []
+            for model in MODELS:
+                r = RESULTS.get((platform, model, version)) or run_host(platform, model, version)
+                cells.append(agreement(r))
+            label = f"`{platform}`" if version == "2.0" else f"`{FOLDER3[platform]}` (FMI 3.0)"
+            rows.append(f"| {label} | {spec['built']} | {spec['tested']} | {cells[0]} | {cells[1]} |")
     return "\n".join(rows) + "\n"
 
 

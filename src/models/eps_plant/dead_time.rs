@@ -141,10 +141,22 @@ impl DelayLine {
         }
     }
 
-    /// The delayed reference at time `s`.
-    pub fn value_at(&self, s: f64) -> f64 {
+    /// The delayed reference at time `s`, where the importer's current reference is `now` (not
+    /// recorded yet: it is when the importer completes its step). Past the last record the
+    /// reference is interpolated towards `now`, so a dead time shorter than the importer's step,
+    /// or none, sees the current input.
+    pub fn value_at(&self, s: f64, now: f64) -> f64 {
         let tau = s - self.delay;
         let r = &self.records;
+        if let Some(&(last_t, last_v)) = r.back() {
+            if tau > last_t + eps(tau) {
+                return if s - last_t <= eps(s) {
+                    now
+                } else {
+                    last_v + (now - last_v) * ((tau - last_t) / (s - last_t))
+                };
+            }
+        }
         // First record later than tau (or at tau, for a jump not yet in effect).
         let applied = s <= self.applied_until + eps(s);
         let j = r.partition_point(|x| x.0 < tau - eps(tau) || ((x.0 - tau).abs() <= eps(tau) && applied));
@@ -205,6 +217,26 @@ impl DelayLine {
 mod tests {
     use super::*;
 
+    impl DelayLine {
+        /// The tests' importer keeps its last recorded reference.
+        fn value_at_(&self, s: f64) -> f64 {
+            self.value_at(s, self.records.back().map_or(0.0, |r| r.1))
+        }
+    }
+
+    #[test]
+    fn without_dead_time_the_current_reference_acts_at_once() {
+        let mut d = DelayLine::new(0.0);
+        d.record(0.0, 1.0).unwrap();
+        d.apply_through(0.0);
+        assert_eq!(d.value_at(1e-3, 5.0), 5.0, "the reference set for this step, before it is recorded");
+        let mut d = DelayLine::new(0.5e-3);
+        d.record(0.0, 1.0).unwrap();
+        d.apply_through(0.0);
+        // A dead time shorter than the importer's step: between the last record and now.
+        assert!((d.value_at(1e-3, 3.0) - 2.0).abs() < 1e-12);
+    }
+
     #[test]
     fn a_held_input_is_delayed_exactly_with_its_jump_as_a_time_event() {
         let mut d = DelayLine::new(1.5e-3);
@@ -213,21 +245,21 @@ mod tests {
         for k in 1..=4 {
             d.record(k as f64 * 2.5e-4, 2.0).unwrap(); // completed steps, input held
         }
-        assert_eq!(d.value_at(1.0e-3), 0.0, "before T_t the delayed reference is 0");
+        assert_eq!(d.value_at_(1.0e-3), 0.0, "before T_t the delayed reference is 0");
         assert_eq!(d.next_jump_after(0.0), Some(1.5e-3));
-        assert_eq!(d.value_at(1.5e-3), 0.0, "left-continuous until the event is handled");
+        assert_eq!(d.value_at_(1.5e-3), 0.0, "left-continuous until the event is handled");
         d.apply_through(1.5e-3);
-        assert_eq!(d.value_at(1.5e-3), 2.0);
+        assert_eq!(d.value_at_(1.5e-3), 2.0);
         // An input event at 1 ms: recorded before and after.
         d.record(1.0e-3, 2.0).unwrap();
         d.record(1.0e-3, -1.0).unwrap();
         d.record(1.8e-3, -1.0).unwrap();
-        assert_eq!(d.value_at(2.4e-3), 2.0);
+        assert_eq!(d.value_at_(2.4e-3), 2.0);
         assert_eq!(d.next_jump_after(1.6e-3), Some(2.5e-3));
-        assert_eq!(d.value_at(2.5e-3), 2.0);
+        assert_eq!(d.value_at_(2.5e-3), 2.0);
         d.apply_through(2.5e-3);
-        assert_eq!(d.value_at(2.5e-3), -1.0);
-        assert_eq!(d.value_at(3.0e-3), -1.0);
+        assert_eq!(d.value_at_(2.5e-3), -1.0);
+        assert_eq!(d.value_at_(3.0e-3), -1.0);
     }
 
     #[test]
@@ -239,7 +271,7 @@ mod tests {
             d.record(t, t).unwrap(); // a ramp
         }
         let s = 0.999995; // after the last record, as the importer asks (older records are pruned)
-        assert!((d.value_at(s) - (s - 1e-3)).abs() < 1e-12, "{}", d.value_at(s));
+        assert!((d.value_at_(s) - (s - 1e-3)).abs() < 1e-12, "{}", d.value_at_(s));
         assert!(d.records.len() < 200, "{} records kept", d.records.len());
         // A rolled-back importer: later records are dropped.
         d.record(0.5, 7.0).unwrap();

@@ -135,9 +135,9 @@ impl EpsPlant {
     /// The inputs at time `t` with the delayed reference of the interface in use.
     fn inputs_at(&self, values: &Values, t: f64) -> Option<Inputs> {
         let (p, _, dead_time) = self.configured.as_ref()?;
-        let (t_ha, f_r, _) = inputs(values, p);
+        let (t_ha, f_r, t_em_ref) = inputs(values, p);
         let t_em_ref_delayed = match &self.me {
-            Some(me) => me.history.value_at(t),
+            Some(me) => me.history.value_at(t, t_em_ref),
             None => dead_time.value_at(t),
         };
         Some(Inputs { t_ha, f_r, t_em_ref_delayed })

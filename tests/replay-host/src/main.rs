@@ -3,6 +3,9 @@
 //!
 //! `replay_host <Model>.fmu <cross-check folder of the model> [tolerance]`
 //!
+//! An FMI 3.0 FMU (fmiVersion="3.0") is replayed through the FMI 3.0 C ABI from its
+//! `binaries/<platform tuple>/` folder, with the FMI 3.0 misuse rows.
+//!
 //! Built for linux64, win64 (run under Wine) and aarch64-linux (run under qemu-aarch64) by
 //! `make platform-hosts`; `tests/python/test_platforms.py` runs it. It extracts
 //! `binaries/<platform>/<Model>.<ext>` from the FMU, reads the value references from the FMU's
@@ -19,12 +22,15 @@ use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use host::fmi3::{extract_library3, Fmu3, Instance3, PLATFORM3};
 use host::*;
 
-/// Name -> (value reference, causality) and the GUID, from the FMU's modelDescription.xml.
+/// Name -> (value reference, causality), the GUID (FMI 3.0: instantiation token) and the FMI
+/// version, from the FMU's modelDescription.xml.
 struct Description {
     guid: String,
     variables: HashMap<String, (u32, String)>,
+    fmi3: bool,
 }
 
 fn attribute(tag: &str, name: &str) -> Option<String> {
@@ -43,15 +49,23 @@ fn description(fmu: &Path) -> Result<Description, String> {
         .read_to_string(&mut xml)
         .map_err(|e| e.to_string())?;
     let root_tag = &xml[xml.find("<fmiModelDescription").ok_or("no fmiModelDescription")?..];
-    let guid = attribute(&root_tag[..root_tag.find('>').unwrap()], "guid").ok_or("no guid")?;
+    let root_tag = &root_tag[..root_tag.find('>').unwrap()];
+    let fmi3 = attribute(root_tag, "fmiVersion").as_deref() == Some("3.0");
+    let guid = attribute(root_tag, if fmi3 { "instantiationToken" } else { "guid" }).ok_or("no guid")?;
     let mut variables = HashMap::new();
-    for chunk in xml.split("<ScalarVariable").skip(1) {
-        let tag = &chunk[..chunk.find('>').ok_or("unterminated ScalarVariable")?];
+    let elements: Vec<&str> = if fmi3 {
+        ["<Float64 ", "<Int32 ", "<Boolean "].iter().flat_map(|e| xml.split(e).skip(1)).collect()
+    } else {
+        xml.split("<ScalarVariable").skip(1).collect()
+    };
+    for chunk in elements {
+        let tag = &chunk[..chunk.find('>').ok_or("unterminated variable element")?];
+        let tag = &format!(" {tag}");
         let name = attribute(tag, "name").ok_or("ScalarVariable without name")?;
         let vr = attribute(tag, "valueReference").ok_or("no valueReference")?.parse().map_err(|e| format!("{e}"))?;
         variables.insert(name, (vr, attribute(tag, "causality").unwrap_or_else(|| "local".into())));
     }
-    Ok(Description { guid, variables })
+    Ok(Description { guid, variables, fmi3 })
 }
 
 /// Column names (without "time") and rows (with time first) of a cross-check CSV.
@@ -109,6 +123,15 @@ fn replay(fmu: &Fmu, md: &Description, id: &str, dir: &Path) -> Result<(String, 
             return Err(format!("fmi2DoStep at t = {}: {:?}", row[0], inst.messages()));
         }
     }
+    compare(&got, &out_names, &ref_rows)
+}
+
+/// (worst column, its deviation, bit-identical columns, columns) of a replay against the reference.
+fn compare(
+    got: &[Vec<f64>],
+    out_names: &[String],
+    ref_rows: &[Vec<f64>],
+) -> Result<(String, f64, usize, usize), String> {
     if got.len() != ref_rows.len() {
         return Err(format!("{} rows replayed, the reference has {}", got.len(), ref_rows.len()));
     }
@@ -130,6 +153,113 @@ fn replay(fmu: &Fmu, md: &Description, id: &str, dir: &Path) -> Result<(String, 
         }
     }
     Ok((worst, worst_dev, identical, out_names.len()))
+}
+
+/// The FMI 3.0 replay: as [`replay`], through fmi3SetFloat64 / fmi3DoStep / fmi3GetFloat64.
+fn replay3(fmu: &Fmu3, md: &Description, id: &str, dir: &Path) -> Result<(String, f64, usize, usize), String> {
+    let (in_names, in_rows) = read_csv(&dir.join(format!("{id}_in.csv")))?;
+    let (out_names, ref_rows) = read_csv(&dir.join(format!("{id}_ref.csv")))?;
+    let vr = |n: &String| md.variables.get(n).map(|v| v.0).ok_or(format!("{n} not in modelDescription.xml"));
+    let in_vr = in_names.iter().map(vr).collect::<Result<Vec<u32>, String>>()?;
+    let out_vr = out_names.iter().map(vr).collect::<Result<Vec<u32>, String>>()?;
+    let inst = fmu.instantiate(&md.guid, false);
+    if inst.enter_init(in_rows[0][0], None) != OK || inst.exit_init() != OK {
+        return Err(format!("initialisation failed: {:?}", inst.messages()));
+    }
+    let mut got = Vec::with_capacity(ref_rows.len());
+    for (k, row) in in_rows.iter().enumerate() {
+        let (s, y) = inst.get_float64(&out_vr);
+        if s != OK {
+            return Err(format!("fmi3GetFloat64 at t = {}: {:?}", row[0], inst.messages()));
+        }
+        got.push(y);
+        if k + 1 == in_rows.len() {
+            break;
+        }
+        if inst.set_float64(&in_vr, &row[1..]) != OK {
+            return Err(format!("fmi3SetFloat64 at t = {}: {:?}", row[0], inst.messages()));
+        }
+        let h = in_rows[k + 1][0] - row[0];
+        if inst.do_step(row[0], h).0 != OK {
+            return Err(format!("fmi3DoStep at t = {}: {:?}", row[0], inst.messages()));
+        }
+    }
+    compare(&got, &out_names, &ref_rows)
+}
+
+/// The FMI 3.0 misuse rows (ten, as for FMI 2.0).
+fn misuse3(fmu: &Fmu3, md: &Description, report: &mut Report) {
+    let input = md.variables.iter().filter(|(_, v)| v.1 == "input").map(|(_, v)| v.0).min().expect("an input");
+    let logged = |i: &Instance3| !i.last_message().is_empty();
+    let bystander = fmu.instantiate(&md.guid, false);
+    bystander.initialize();
+    let i = fmu.instantiate(&md.guid, false);
+    let s = i.do_step(0.0, 1e-3).0;
+    report.check(
+        "fmi3DoStep before initialisation",
+        s == ERROR && logged(&i),
+        &format!("status {s}, \"{}\"", i.last_message()),
+    );
+    drop(i);
+    let i = fmu.instantiate(&md.guid, true);
+    i.initialize();
+    let s = i.do_step(0.0, 1e-3).0;
+    report.check(
+        "fmi3DoStep in Event Mode",
+        s == ERROR && logged(&i),
+        &format!("status {s}, \"{}\"", i.last_message()),
+    );
+    let (s, flags, _) = i.update_discrete_states();
+    report.check("fmi3UpdateDiscreteStates reports no event", s == OK && flags == [false; 5], &format!("status {s}"));
+    let s = i.simple("fmi3EnterStepMode");
+    let s2 = i.set_float64(&[input], &[f64::NAN]);
+    report.check(
+        "fmi3SetFloat64 NaN input",
+        s == OK && s2 == ERROR && logged(&i),
+        &format!("status {s2}, \"{}\"", i.last_message()),
+    );
+    let s = i.set_float64(&[9999], &[1.0]);
+    report.check(
+        "fmi3SetFloat64 unknown value reference",
+        s == ERROR && logged(&i),
+        &format!("status {s}, \"{}\"", i.last_message()),
+    );
+    drop(i);
+    let i = fmu.instantiate(&md.guid, false);
+    i.initialize();
+    for k in 0..50 {
+        assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3).0, OK);
+    }
+    let (s, state) = i.get_state();
+    let bytes = i.serialize(state);
+    let (s2, restored) = i.deserialize(&bytes);
+    report.check(
+        "fmi3SerializeFMUState round trip",
+        s == OK && s2 == OK && i.set_state(restored) == OK,
+        &format!("{} bytes", bytes.len()),
+    );
+    let (s3, _) = i.deserialize(&bytes[..bytes.len() / 2]);
+    report.check(
+        "fmi3DeserializeFMUState truncated",
+        s3 == ERROR && logged(&i),
+        &format!("status {s3}, \"{}\"", i.last_message()),
+    );
+    i.free_state(state);
+    i.free_state(restored);
+    drop(i);
+    let (refused, log) =
+        fmu.instantiate_with("wrong-token", "{00000000-0000-0000-0000-000000000000}", false, &[], true);
+    let message = log.lock().unwrap().last().map(|m| m.2.clone()).unwrap_or_default();
+    report.check(
+        "fmi3InstantiateCoSimulation unknown token",
+        refused.is_none() && !message.is_empty(),
+        &format!("NULL, \"{message}\""),
+    );
+    let (quiet, _) = fmu.instantiate_with("no-logger", &md.guid, false, &[], false);
+    report.check("fmi3InstantiateCoSimulation null logMessage", quiet.is_some(), "accepted");
+    drop(quiet);
+    let s = bystander.do_step(0.0, 1e-3).0;
+    report.check("a second instance carries on", s == OK, &format!("status {s}"));
 }
 
 /// Misuse rows that need only the logger: each must return the status the standard asks for
@@ -210,17 +340,25 @@ fn run(fmu_path: &Path, dir: &Path, tolerance: f64) -> Result<usize, String> {
     let md = description(fmu_path)?;
     let id = fmu_path.file_stem().and_then(|s| s.to_str()).ok_or("FMU file name")?.to_string();
     let extract = std::env::temp_dir().join(format!("eps-fmu-replay-{}-{id}", std::process::id()));
-    let library = extract_library(fmu_path, &id, &extract);
-    let fmu = Fmu::load_path(library);
     let mut report = Report { failures: 0 };
-    let (worst, dev, identical, columns) = replay(&fmu, &md, &id, dir)?;
-    report.check(
-        &format!("{id} on {} replays {}", PLATFORM.0, dir.display()),
-        dev <= tolerance,
-        &format!("worst column {worst}: {dev:.3e} of its range (tolerance {tolerance:e}); {identical} of {columns} columns bit-identical"),
-    );
-    misuse(&fmu, &md, &mut report);
-    drop(fmu);
+    let summary = |report: &mut Report,
+                   platform: &str,
+                   (worst, dev, identical, columns): (String, f64, usize, usize)| {
+        report.check(
+            &format!("{id} on {platform} replays {}", dir.display()),
+            dev <= tolerance,
+            &format!("worst column {worst}: {dev:.3e} of its range (tolerance {tolerance:e}); {identical} of {columns} columns bit-identical"),
+        );
+    };
+    if md.fmi3 {
+        let fmu = Fmu3::load_path(extract_library3(fmu_path, &id, &extract));
+        summary(&mut report, PLATFORM3.0, replay3(&fmu, &md, &id, dir)?);
+        misuse3(&fmu, &md, &mut report);
+    } else {
+        let fmu = Fmu::load_path(extract_library(fmu_path, &id, &extract));
+        summary(&mut report, PLATFORM.0, replay(&fmu, &md, &id, dir)?);
+        misuse(&fmu, &md, &mut report);
+    }
     let _ = std::fs::remove_dir_all(&extract);
     Ok(report.failures)
 }
