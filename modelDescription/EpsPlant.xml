@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in src/models by the packaging crate (make model-descriptions); do not edit. -->
 <fmiModelDescription fmiVersion="2.0" modelName="EpsPlant" guid="{3f6c1a52-8e0b-4d1e-9a57-eb5f0c4a2001}" description="Rack-assist electric power steering: nonlinear 4-mass model with friction on every body, motor lag and dead time (Fankem, Weiskircher, Mueller, eq. 1-5); 3-, 2- and 1-mass models selectable" author="eps-fmu developers" version="0.1.0" generationTool="eps-fmu packaging" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="EpsPlant" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <ModelExchange modelIdentifier="EpsPlant" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="EpsPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>

@@ -261,3 +261,89 @@ fn a_reference_change_at_an_event_comes_back_as_a_time_event_after_the_dead_time
         assert_eq!(i.free_state(s), OK);
     }
 }
+
+impl Me<'_> {
+    fn directional(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> (Status, Vec<f64>) {
+        type Dd = unsafe extern "C" fn(Component, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> Status;
+        let f: libloading::Symbol<Dd> = self.i.fmu.symbol("fmi2GetDirectionalDerivative").unwrap();
+        let mut out = vec![f64::NAN; unknowns.len()];
+        let s = unsafe {
+            f(
+                self.i.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        (s, out)
+    }
+}
+
+#[test]
+fn directional_derivatives_equal_finite_differences_of_the_derivatives_and_outputs() {
+    let fmu = Fmu::load("EpsPlant");
+    let inputs = [P::T_ha as u32, P::T_em_ref as u32, P::F_r as u32];
+    let knowns: Vec<u32> = STATES.iter().map(|(s, _)| *s).chain(inputs).collect();
+    let unknowns: Vec<u32> =
+        STATES.iter().map(|(_, d)| *d).chain([P::T_sen as u32, P::E_stored as u32, P::F_stop as u32]).collect();
+    // 4- and 1-mass models in motion; the 4-mass one also pressed into the end stop. T_t = 0:
+    // the motor reference acts on T_em' at once, so its column is not zero.
+    let cases = [(4.0, false, "4-mass"), (1.0, false, "1-mass"), (4.0, true, "4-mass at the end stop")];
+    for (order, at_stop, label) in cases {
+        let me = Me::new(&fmu, &[(P::model_order as u32, order), (P::T_t as u32, 0.0)]);
+        assert_eq!(me.event_update().0, OK);
+        assert_eq!(me.call0("fmi2EnterContinuousTimeMode"), OK);
+        let u0 = [1.5, 2.0, 700.0];
+        assert_eq!(me.i.set_real(&inputs, &u0), OK);
+        me.euler(0.0, 1e-6, 2000);
+        let (_, nominal) = me.read("fmi2GetNominalsOfContinuousStates", NX);
+        let mut x0 = me.states();
+        if at_stop {
+            // The rack 0.6 mm into the stop and moving outward: the stop's spring and damper push.
+            x0[1] = 0.0756;
+            x0[5] = 0.01;
+            assert_eq!(me.set_states(&x0), OK);
+        }
+        // A direction with every component at its own scale.
+        let scales: Vec<f64> = nominal.iter().copied().chain([1.0, 1.0, 100.0]).collect();
+        let seed: Vec<f64> =
+            scales.iter().enumerate().map(|(k, s)| s * (0.3 + 0.7 * ((k * 7 + 3) % 11) as f64 / 11.0)).collect();
+        let (s, analytic) = me.directional(&unknowns, &knowns, &seed);
+        assert_eq!(s, OK, "{label}: {:?}", me.i.messages());
+        let at = |e: f64| -> Vec<f64> {
+            let x: Vec<f64> = x0.iter().zip(&seed).map(|(x, d)| x + e * d).collect();
+            let u: Vec<f64> = u0.iter().zip(&seed[NX..]).map(|(u, d)| u + e * d).collect();
+            assert_eq!(me.set_states(&x), OK);
+            assert_eq!(me.i.set_real(&inputs, &u), OK);
+            let mut y = me.derivatives();
+            y.extend([P::T_sen, P::E_stored, P::F_stop].map(|v| me.i.real(v as u32)));
+            y
+        };
+        let h = 1e-6;
+        let (plus, minus) = (at(h), at(-h));
+        for (k, unknown) in unknowns.iter().enumerate() {
+            let fd = (plus[k] - minus[k]) / (2.0 * h);
+            let scale = analytic[k].abs().max(fd.abs()).max(1e-6 * plus[k].abs()).max(1e-9);
+            assert!(
+                (analytic[k] - fd).abs() <= 2e-4 * scale,
+                "{label}: d {} along the seed: analytic {}, finite difference {fd}",
+                eps_fmu::models::eps_plant::variables::VARIABLES[*unknown as usize].name,
+                analytic[k]
+            );
+        }
+        if at_stop {
+            let k = unknowns.iter().position(|u| *u == P::F_stop as u32).unwrap();
+            assert!(analytic[k].abs() > 0.0, "{label}: the stop pushes, its force has a derivative");
+        }
+        // What it has no derivative for, it says.
+        let (s, _) = me.directional(&[P::solver_steps as u32], &knowns[..1], &seed[..1]);
+        assert_eq!(s, ERROR);
+        assert!(me.i.last_message().contains("solver_steps"), "{}", me.i.last_message());
+        let (s, _) = me.directional(&unknowns[..1], &[P::m_r as u32], &[1.0]);
+        assert_eq!(s, ERROR);
+        assert!(me.i.last_message().contains("neither a continuous state nor an input"));
+    }
+}

@@ -886,6 +886,39 @@ impl Instance {
         Status::Ok
     }
 
+    /// GetDirectionalDerivative of a Model Exchange instance.
+    pub fn me_directional(
+        &mut self,
+        function: &str,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Status {
+        if let Err(s) = self.check_me(function, allowed_me::EVALUATE) {
+            return s;
+        }
+        if seed.len() != knowns.len() || out.len() != unknowns.len() {
+            return self.fail(
+                function,
+                &format!(
+                    "{} seeds for {} knowns, {} sensitivities for {} unknowns",
+                    seed.len(),
+                    knowns.len(),
+                    out.len(),
+                    unknowns.len()
+                ),
+            );
+        }
+        if let Some(k) = seed.iter().position(|x| !x.is_finite()) {
+            return self.fail(function, &format!("seed {k} = {} is not a finite number", seed[k]));
+        }
+        match self.model.directional(&self.values, self.time, unknowns, knowns, seed, out) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.fail(function, &e),
+        }
+    }
+
     /// GetEventIndicators: the models have none (the documentation says why).
     pub fn me_event_indicators(&mut self, function: &str, n: usize) -> Status {
         if let Err(s) = self.check_me(function, allowed_me::EVALUATE) {

@@ -66,6 +66,21 @@ pub trait Model: Send {
         Err("this model has no Model Exchange interface".into())
     }
 
+    /// Directional derivative of the unknowns (state derivatives, outputs) with respect to the
+    /// knowns (states, inputs) along `seed`, at time `t` (Model Exchange). Slices are checked
+    /// for length by the layer; an unknown or known the model has no derivative for is an error.
+    fn directional(
+        &mut self,
+        _values: &Values,
+        _t: f64,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _seed: &[f64],
+        _out: &mut [f64],
+    ) -> Result<(), String> {
+        Err("no directional derivatives".into())
+    }
+
     /// Nominal magnitudes of the states, for the importer's error control.
     fn nominals(&self, _out: &mut [f64]) {}
 

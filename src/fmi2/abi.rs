@@ -21,7 +21,7 @@ use sys::{
 };
 
 use crate::fmi::c_abi::{self, c_text, text};
-use crate::fmi::instance::{allowed, Api, Instance, LifeCycle, MeRead, States, Status};
+use crate::fmi::instance::{allowed, Api, Instance, Interface, LifeCycle, MeRead, States, Status};
 use crate::fmi::logger::LogSink;
 use crate::fmi::VarType;
 use crate::models;
@@ -493,19 +493,40 @@ fn not_provided(c: fmi2Component, function: &'static str, allowed: States, why: 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _unknown: *const fmi2ValueReference,
-    _n_unknown: usize,
-    _known: *const fmi2ValueReference,
-    _n_known: usize,
-    _dv_known: *const fmi2Real,
-    _dv_unknown: *mut fmi2Real,
+    unknown: *const fmi2ValueReference,
+    n_unknown: usize,
+    known: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
-    not_provided(
-        c,
-        "fmi2GetDirectionalDerivative",
-        allowed::DIRECTIONAL_DERIVATIVE,
-        "not provided (providesDirectionalDerivative=\"false\")",
-    )
+    const F: &str = "fmi2GetDirectionalDerivative";
+    with_instance(c, F, |inst| {
+        if inst.interface() == Interface::CoSimulation {
+            return match inst.check_state(F, allowed::DIRECTIONAL_DERIVATIVE) {
+                Err(s) => s,
+                Ok(()) => inst.fail(F, "not provided for Co-Simulation (providesDirectionalDerivative=\"false\" there; Model Exchange provides it)"),
+            };
+        }
+        let arrays = [
+            ("vUnknown_ref", unknown as *const c_void, n_unknown),
+            ("vKnown_ref", known as *const c_void, n_known),
+            ("dvKnown", dv_known as *const c_void, n_known),
+            ("dvUnknown", dv_unknown as *const c_void, n_unknown),
+        ];
+        for (name, ptr, n) in arrays {
+            if let Err(s) = c_abi::array_ok(inst, F, name, ptr, n) {
+                return s;
+            }
+        }
+        inst.me_directional(
+            F,
+            c_abi::slice(unknown, n_unknown),
+            c_abi::slice(known, n_known),
+            c_abi::slice(dv_known, n_known),
+            c_abi::slice_mut(dv_unknown, n_unknown),
+        )
+    })
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -801,21 +801,42 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
 #[allow(clippy::too_many_arguments)] // the standard's signature
 pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
     instance: fmi3Instance,
-    _unknowns: *const fmi3ValueReference,
-    _n_unknowns: usize,
-    _knowns: *const fmi3ValueReference,
-    _n_knowns: usize,
-    _seed: *const fmi3Float64,
-    _n_seed: usize,
-    _sensitivity: *mut fmi3Float64,
-    _n_sensitivity: usize,
+    unknowns: *const fmi3ValueReference,
+    n_unknowns: usize,
+    knowns: *const fmi3ValueReference,
+    n_knowns: usize,
+    seed: *const fmi3Float64,
+    n_seed: usize,
+    sensitivity: *mut fmi3Float64,
+    n_sensitivity: usize,
 ) -> fmi3Status {
-    not_provided(
-        instance,
-        "fmi3GetDirectionalDerivative",
-        allowed3::DIRECTIONAL_DERIVATIVE,
-        "not provided (providesDirectionalDerivative=\"false\")",
-    )
+    const F: &str = "fmi3GetDirectionalDerivative";
+    with_instance(instance, F, |inst| {
+        if inst.interface() == Interface::CoSimulation {
+            return match inst.check_state(F, allowed3::DIRECTIONAL_DERIVATIVE) {
+                Err(s) => s,
+                Ok(()) => inst.fail(F, "not provided for Co-Simulation (providesDirectionalDerivative=\"false\" there; Model Exchange provides it)"),
+            };
+        }
+        let arrays = [
+            ("unknowns", unknowns as *const c_void, n_unknowns),
+            ("knowns", knowns as *const c_void, n_knowns),
+            ("seed", seed as *const c_void, n_seed),
+            ("sensitivity", sensitivity as *const c_void, n_sensitivity),
+        ];
+        for (name, ptr, n) in arrays {
+            if let Err(s) = array_ok(inst, F, name, ptr, n) {
+                return s;
+            }
+        }
+        inst.me_directional(
+            F,
+            slice(unknowns, n_unknowns),
+            slice(knowns, n_knowns),
+            slice(seed, n_seed),
+            c_abi::slice_mut(sensitivity, n_sensitivity),
+        )
+    })
 }
 
 /// # Safety

@@ -174,6 +174,22 @@ impl DelayLine {
         }
     }
 
+    /// d value_at(s, now) / d now: the weight of the current reference in the delayed one.
+    pub fn weight_of_now(&self, s: f64) -> f64 {
+        let tau = s - self.delay;
+        match self.records.back() {
+            Some(&(last_t, _)) if tau > last_t + eps(tau) => {
+                if s - last_t <= eps(s) {
+                    1.0
+                } else {
+                    (tau - last_t) / (s - last_t)
+                }
+            }
+            Some(_) => 0.0,
+            None => 1.0,
+        }
+    }
+
     /// The first delayed jump after time `s`: the importer's next time event.
     pub fn next_jump_after(&self, s: f64) -> Option<f64> {
         self.records

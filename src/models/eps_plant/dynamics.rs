@@ -50,6 +50,12 @@ fn end_stop(p: &Params, x: f64, v: f64) -> Option<(f64, f64)> {
     Some((s, push.max(0.0)))
 }
 
+/// Whether the rack is beyond a stop: `(side, pushing)`, side the sign of x; `pushing` false
+/// where the damper would pull and the force is clipped to zero.
+pub fn end_stop_contact(p: &Params, x: f64, v: f64) -> Option<(f64, bool)> {
+    end_stop(p, x, v).map(|(s, push)| (s, push > 0.0))
+}
+
 /// The end stop's force on the rack with the sign convention of F_r (positive pushes the rack
 /// toward negative x_r), N; zero off the stop.
 pub fn end_stop_force(p: &Params, x: f64, v: f64) -> f64 {

@@ -231,6 +231,63 @@ impl Model for EpsPlant {
         Ok(())
     }
 
+    fn directional(
+        &mut self,
+        values: &Values,
+        t: f64,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        let u = self.inputs_at(values, t).ok_or("not initialised")?;
+        let (p, solver, _) = self.configured.as_ref().ok_or("not initialised")?;
+        let me = self.me.as_ref().ok_or("not a Model Exchange instance")?;
+        let limited = values.get(V::T_em_ref).abs() > p.t_em_max;
+        let dref = if limited { 0.0 } else { me.history.weight_of_now(t) };
+        let jac = with_chain!(solver, c => c.body_jacobian(p, &u, &me.x, dref));
+        let name = |vr: u32| VARIABLES.get(vr as usize).map_or("an unknown value reference", |v| v.name);
+        let state_index = |vr: u32| variables::STATES.iter().position(|(state, _)| *state == vr);
+        let column = |vr: u32| -> Result<usize, String> {
+            match state_index(vr) {
+                Some(k) => Ok(k),
+                None if vr == V::T_ha as u32 => Ok(BODY_STATES),
+                None if vr == V::T_em_ref as u32 => Ok(BODY_STATES + 1),
+                None if vr == V::F_r as u32 => Ok(BODY_STATES + 2),
+                None => Err(format!("known {vr} ({}) is neither a continuous state nor an input", name(vr))),
+            }
+        };
+        // The row of an unknown: a state's is the unit vector of its column; a derivative's, or
+        // T_sen's, E_stored's, F_stop's, the Jacobian's.
+        let row = |vr: u32| -> Result<Result<usize, usize>, String> {
+            if let Some(k) = state_index(vr) {
+                return Ok(Err(k));
+            }
+            if let Some(k) = variables::STATES.iter().position(|(_, d)| *d == vr) {
+                return Ok(Ok(k));
+            }
+            match vr {
+                _ if vr == V::T_sen as u32 => Ok(Ok(BODY_STATES)),
+                _ if vr == V::E_stored as u32 => Ok(Ok(BODY_STATES + 1)),
+                _ if vr == V::F_stop as u32 => Ok(Ok(BODY_STATES + 2)),
+                _ => Err(format!("unknown {vr} ({}) is neither a state derivative nor a Real output", name(vr))),
+            }
+        };
+        for (i, &unknown) in unknowns.iter().enumerate() {
+            let r = row(unknown)?;
+            let mut sum = 0.0;
+            for (&known, &w) in knowns.iter().zip(seed) {
+                let c = column(known)?;
+                sum += w * match r {
+                    Ok(jac_row) => jac[jac_row][c],
+                    Err(unit) => (unit == c) as u8 as f64,
+                };
+            }
+            out[i] = sum;
+        }
+        Ok(())
+    }
+
     fn accept(&mut self, values: &Values, t: f64, completed_step: bool) -> Result<(), String> {
         let (p, solver, _) = self.configured.as_ref().ok_or("not initialised")?;
         let (_, _, t_em_ref) = inputs(values, p);

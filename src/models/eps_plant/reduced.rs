@@ -21,7 +21,8 @@ use std::cell::Cell;
 use nalgebra::{SMatrix, SVector, Vector4};
 
 use super::dynamics::{
-    body_forces, end_stop_force, powers, powers_with_friction, stored_energy, Inputs, Motion, RigidCouplings,
+    body_forces, end_stop_contact, end_stop_force, powers, powers_with_friction, stored_energy, Inputs, Motion,
+    RigidCouplings,
 };
 use super::params::{Params, TORSION_BAR};
 use crate::numerics::lu::Lu;
@@ -259,6 +260,11 @@ impl<const N: usize, const S: usize> StiffOde<S> for ChainOde<'_, N> {
 pub const BODY_STATES: usize = 11;
 /// [positions (4), speeds (4), T_em, W_in, W_diss].
 pub type BodyState = [f64; BODY_STATES];
+/// Columns of [`Chain::body_jacobian`]: the body states, then T_ha, T_em_ref, F_r.
+pub const JAC_COLS: usize = BODY_STATES + 3;
+/// Rows of [`Chain::body_jacobian`]: the state derivatives, then T_sen, E_stored, F_stop.
+pub const JAC_ROWS: usize = BODY_STATES + 3;
+pub type BodyJacobian = [[f64; JAC_COLS]; JAC_ROWS];
 
 /// What the plant reports at a communication point.
 #[derive(Clone, Copy, Debug, Default)]
@@ -414,6 +420,127 @@ impl<const N: usize, const S: usize> Chain<N, S> {
         o.vel.copy_from_slice(&x[4..8]);
         o.t_em = x[8];
         (dx, o)
+    }
+
+    /// The analytic Jacobian of Model Exchange at the body state `x`: rows are the 11 state
+    /// derivatives, then T_sen, E_stored and F_stop; columns the 11 states, then T_ha, T_em_ref
+    /// and F_r (see [`JAC_COLS`]). `dref_dnow` is d(delayed reference)/d(current T_em_ref) (1 with
+    /// no dead time, 0 with one longer than the importer's step; the torque limit is the
+    /// caller's). Built from the blocks the Co-Simulation integrator uses (eq. 2a-2d), eq. 2e, and
+    /// the power, energy and end-stop formulas of `dynamics`.
+    pub fn body_jacobian(&self, p: &Params, u: &Inputs, x: &BodyState, dref_dnow: f64) -> BodyJacobian {
+        let l = &self.lump;
+        let y = self.chain_state(x);
+        let ode = ChainOde { p, lump: l, u: *u, t_em_start: x[8], quadrature: Cell::default() };
+        let mut blocks = Blocks::zeros();
+        ode.eval::<S>(0.0, &y, Some(&mut blocks));
+        let m = l.motion(&y);
+        let (mass, dm) = l.masses(p, m.pos[1]);
+        let lead: [usize; N] =
+            std::array::from_fn(|k| l.group.iter().position(|g| *g == k).expect("a body per coordinate"));
+        // Body b's position and speed follow the state of its group's first body: (column, factor).
+        let via = |b: usize| (lead[l.group[b]], l.ratio[b] / l.ratio[lead[l.group[b]]]);
+        let mut jac = [[0.0; JAC_COLS]; JAC_ROWS];
+        let (t_ha, t_em_ref, f_r) = (BODY_STATES, BODY_STATES + 1, BODY_STATES + 2);
+        for b in 0..4 {
+            jac[b][4 + b] = 1.0; // positions' derivatives are the speed states
+            let g = l.group[b];
+            for (k, &c) in lead.iter().enumerate() {
+                jac[4 + b][c] += l.ratio[b] * blocks.a21[(g, k)] / l.ratio[c];
+                jac[4 + b][4 + c] += l.ratio[b] * blocks.a22[(g, k)] / l.ratio[c];
+            }
+            jac[4 + b][8] = l.ratio[b] * blocks.a[g];
+            if l.group[0] == g {
+                jac[4 + b][t_ha] = l.ratio[b] * l.ratio[0] / mass[g];
+            }
+            if l.group[1] == g {
+                jac[4 + b][f_r] = -l.ratio[b] * l.ratio[1] / mass[g];
+            }
+        }
+        jac[8][8] = -1.0 / p.tau_em; // eq. 2e
+        jac[8][t_em_ref] = dref_dnow / p.tau_em;
+        // Gradients with respect to the bodies' positions and speeds, then mapped to the states.
+        let add = |jac: &mut BodyJacobian, row: usize, d_pos: [f64; 4], d_vel: [f64; 4]| {
+            for b in 0..4 {
+                let (c, factor) = via(b);
+                jac[row][c] += d_pos[b] * factor;
+                jac[row][4 + c] += d_vel[b] * factor;
+            }
+        };
+        let (pos, vel) = (m.pos, m.vel);
+        // P_in = T_ha w_1 - F_r v_2 + T_em w_4.
+        add(&mut jac, 9, [0.0; 4], [u.t_ha, -u.f_r, 0.0, m.t_em]);
+        jac[9][8] += vel[3];
+        jac[9][t_ha] += vel[0];
+        jac[9][f_r] -= vel[1];
+        // P_diss: friction, dampers, end stop.
+        let mut d_vel = [0.0; 4];
+        let mut d_pos = [0.0; 4];
+        let mut slope0 = 0.0;
+        for b in 0..4 {
+            let (force, slope) = p.friction[b].eval(vel[b]);
+            d_vel[b] += force + slope * vel[b];
+            if b == 0 {
+                slope0 = slope;
+            }
+        }
+        for (cp, rigid) in p.couplings.iter().zip(&l.rigid) {
+            if !*rigid {
+                let stretch = cp.stretch(&vel);
+                d_vel[cp.a] += 2.0 * cp.d * stretch * cp.alpha_a;
+                d_vel[cp.b] += 2.0 * cp.d * stretch * cp.alpha_b;
+            }
+        }
+        let contact = end_stop_contact(p, pos[1], vel[1]);
+        match contact {
+            Some((_, true)) => d_vel[1] += 2.0 * p.b_stop * vel[1],
+            Some((side, false)) => {
+                let depth = pos[1].abs() - p.x_r_max;
+                d_vel[1] += -p.c_stop * depth * side;
+                d_pos[1] += -p.c_stop * vel[1];
+            }
+            None => {}
+        }
+        add(&mut jac, 10, d_pos, d_vel);
+        // T_sen (eq. 6), or in the 1-mass model T_ha - T_f,1 - J_1 phi_1''.
+        if l.rigid[TORSION_BAR] {
+            jac[11] = jac[4].map(|d| -p.inertia[0] * d);
+            jac[11][t_ha] += 1.0;
+            add(&mut jac, 11, [0.0; 4], [-slope0, 0.0, 0.0, 0.0]);
+        } else {
+            let cp = &p.couplings[TORSION_BAR];
+            let mut d = [0.0; 4];
+            d[cp.a] += cp.c * cp.alpha_a;
+            d[cp.b] += cp.c * cp.alpha_b;
+            add(&mut jac, 11, d, [0.0; 4]);
+        }
+        // E_stored: kinetic (with the rack mass m_2(x_2)), springs, end stop.
+        let masses = [p.inertia[0], p.rack_mass(pos[1]).0, p.inertia[2], p.inertia[3]];
+        let mut d_vel = [0.0; 4];
+        let mut d_pos = [0.0; 4];
+        for b in 0..4 {
+            d_vel[b] = masses[b] * vel[b];
+        }
+        d_pos[1] += 0.5 * dm * vel[1] * vel[1];
+        for (cp, rigid) in p.couplings.iter().zip(&l.rigid) {
+            if !*rigid {
+                let stretch = cp.stretch(&pos);
+                d_pos[cp.a] += cp.c * stretch * cp.alpha_a;
+                d_pos[cp.b] += cp.c * stretch * cp.alpha_b;
+            }
+        }
+        if contact.is_some() {
+            d_pos[1] += p.c_stop * (pos[1].abs() - p.x_r_max) * pos[1].signum();
+        }
+        add(&mut jac, 12, d_pos, d_vel);
+        // F_stop = side * push while the stop pushes.
+        if let Some((_, true)) = contact {
+            let (mut d_pos, mut d_vel) = ([0.0; 4], [0.0; 4]);
+            d_pos[1] = p.c_stop;
+            d_vel[1] = p.b_stop;
+            add(&mut jac, 13, d_pos, d_vel);
+        }
+        jac
     }
 
     pub fn save(&self, out: &mut Vec<f64>) {
