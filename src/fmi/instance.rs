@@ -200,6 +200,8 @@ pub mod allowed_me {
     pub const SET_TIME: States = States::of(&[L::EventMode, L::ContinuousTimeMode]);
     /// GetDerivatives, GetContinuousStates, GetNominals, GetEventIndicators.
     pub const EVALUATE: States = States::of(&[L::EventMode, L::ContinuousTimeMode, L::Terminated, L::Error]);
+    /// GetDirectionalDerivative (it needs the configured model, which the error state may lack).
+    pub const DIRECTIONAL: States = States::of(&[L::EventMode, L::ContinuousTimeMode, L::Terminated]);
 }
 
 /// The state sets the instance's own methods check, per standard.
@@ -895,7 +897,7 @@ impl Instance {
         seed: &[f64],
         out: &mut [f64],
     ) -> Status {
-        if let Err(s) = self.check_me(function, allowed_me::EVALUATE) {
+        if let Err(s) = self.check_me(function, allowed_me::DIRECTIONAL) {
             return s;
         }
         if seed.len() != knowns.len() || out.len() != unknowns.len() {

@@ -205,8 +205,9 @@ impl Model for EpsPlant {
     }
 
     fn nominals(&self, out: &mut [f64]) {
-        if let Some((p, _, _)) = &self.configured {
-            out.copy_from_slice(&nominals(p));
+        match &self.configured {
+            Some((p, _, _)) => out.copy_from_slice(&nominals(p)),
+            None => out.fill(1.0), // refused parameters: the standard's default nominal
         }
     }
 
