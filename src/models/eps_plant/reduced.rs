@@ -637,6 +637,71 @@ mod tests {
         }
     }
 
+    /// Model Exchange: the body Jacobian (state derivatives, T_sen, E_stored, F_stop against the
+    /// states and inputs) against central differences of `body_rates`, in the end stop, every
+    /// body moving, T_t = 0 (so that T_em_ref acts at once: `dref_dnow` = 1).
+    fn check_body_jacobian<const N: usize, const S: usize>() {
+        let p = params();
+        let chain = Chain::<N, S>::new(&p);
+        let mut x: BodyState = [0.0; BODY_STATES];
+        let to_rack = p.rigid_ratios();
+        for b in 0..4 {
+            // Consistent with the rigid links: p_b = to_rack_b x_2 (plus a stretch where elastic).
+            let stretch = if chain.lump.rigid.iter().all(|r| *r) { 0.0 } else { 1e-4 * b as f64 };
+            x[b] = 0.0123 * to_rack[b] * (1.0 + stretch);
+            x[4 + b] = 0.0371 * to_rack[b] * (1.0 - stretch);
+        }
+        x[8] = 0.4;
+        x[9] = 2.0;
+        x[10] = 1.0;
+        let u = [0.7, 1.1, -300.0]; // T_ha, T_em_ref, F_r
+        let inputs = |u: &[f64; 3]| Inputs { t_ha: u[0], f_r: u[2], t_em_ref_delayed: u[1] };
+        let jac = chain.body_jacobian(&p, &inputs(&u), &x, 1.0);
+        let outputs = |x: &BodyState, u: &[f64; 3]| -> [f64; JAC_ROWS] {
+            let (dx, o) = chain.body_rates(&p, &inputs(u), x);
+            let mut y = [0.0; JAC_ROWS];
+            y[..BODY_STATES].copy_from_slice(&dx);
+            y[BODY_STATES] = o.t_sen;
+            y[BODY_STATES + 1] = o.energy;
+            y[BODY_STATES + 2] = o.f_stop;
+            y
+        };
+        let lead: Vec<usize> = (0..N).map(|k| chain.lump.group.iter().position(|g| *g == k).unwrap()).collect();
+        for c in 0..JAC_COLS {
+            // Only a group's first body moves its coordinate: the other bodies' columns are zero.
+            let mut up = (x, u);
+            let mut down = (x, u);
+            let step =
+                if c < BODY_STATES { 1e-7 * x[c].abs().max(1e-6) } else { 1e-7 * u[c - BODY_STATES].abs().max(1e-3) };
+            if c < BODY_STATES {
+                up.0[c] += step;
+                down.0[c] -= step;
+            } else {
+                up.1[c - BODY_STATES] += step;
+                down.1[c - BODY_STATES] -= step;
+            }
+            let (yu, yd) = (outputs(&up.0, &up.1), outputs(&down.0, &down.1));
+            for r in 0..JAC_ROWS {
+                let fd = (yu[r] - yd[r]) / (2.0 * step);
+                let scale = fd.abs().max(jac[r][c].abs()).max(1e-6);
+                assert!(
+                    (fd - jac[r][c]).abs() <= 1e-5 * scale,
+                    "order {N}: d row {r} / d column {c}: fd {fd} analytic {} (lead bodies {lead:?})",
+                    jac[r][c]
+                );
+            }
+        }
+        assert!(jac[BODY_STATES + 2].iter().any(|d| *d != 0.0), "order {N}: in the stop, F_stop has a gradient");
+    }
+
+    #[test]
+    fn body_jacobian_matches_finite_differences() {
+        check_body_jacobian::<4, 9>();
+        check_body_jacobian::<3, 7>();
+        check_body_jacobian::<2, 5>();
+        check_body_jacobian::<1, 3>();
+    }
+
     #[test]
     fn jacobian_blocks_match_finite_differences() {
         check::<4, 9>();
