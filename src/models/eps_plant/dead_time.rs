@@ -291,7 +291,24 @@ mod tests {
         assert!(d.records.len() < 200, "{} records kept", d.records.len());
         // A rolled-back importer: later records are dropped.
         d.record(0.5, 7.0).unwrap();
-        assert!(d.records.back().unwrap().0 <= 0.5);
+        assert!(d.records.iter().all(|r| r.0 <= 0.5), "{:?}", d.records);
+        assert_eq!(d.records.back(), Some(&(0.5, 7.0)));
+    }
+
+    #[test]
+    fn a_held_input_keeps_three_records_and_a_repeated_record_adds_none() {
+        let mut d = DelayLine::new(10.0); // nothing is old enough to be pruned
+        d.record(0.0, 1.5).unwrap();
+        for k in 1..10_000 {
+            d.record(k as f64 * 1e-4, 1.5).unwrap();
+        }
+        // 0 before the start, the jump to 1.5, and the latest time the value still held.
+        assert_eq!(d.records.len(), 3, "{:?}", d.records);
+        assert_eq!(d.records[2], (9999.0 * 1e-4, 1.5));
+        d.record(9999.0 * 1e-4, 1.5).unwrap();
+        assert_eq!(d.records.len(), 3, "a repeated record adds nothing");
+        d.record(9999.0 * 1e-4, -2.0).unwrap();
+        assert_eq!(d.records.len(), 4, "a change at the same time is a jump");
     }
 
     #[test]
