@@ -110,10 +110,8 @@ impl DelayLine {
         while self.records.back().is_some_and(|r| r.0 > t + eps(t)) {
             self.records.pop_back();
         }
-        match self.records.back() {
-            None => self.records.push_back((t, 0.0)),
-            Some(&(last_t, last_v)) if value == last_v && (t - last_t).abs() <= eps(t) => return Ok(()),
-            _ => {}
+        if self.records.is_empty() {
+            self.records.push_back((t, 0.0));
         }
         self.prune(t);
         if self.records.len() >= LINE_CAPACITY {
