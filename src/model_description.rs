@@ -107,6 +107,15 @@ fn output_dependencies(info: &ModelInfo, to_text: impl Fn(u32) -> String) -> Str
     states.into_iter().map(to_text).collect::<Vec<_>>().join(" ")
 }
 
+/// What the initial unknowns depend on: every parameter and input, as `to_text` writes a value
+/// reference (FMI 2.0 by index, FMI 3.0 by value reference).
+fn initial_knowns(info: &ModelInfo, to_text: impl Fn(u32) -> String) -> Vec<String> {
+    (0..info.variables.len() as u32)
+        .filter(|&vr| matches!(info.variables[vr as usize].causality, Causality::Parameter | Causality::Input))
+        .map(to_text)
+        .collect()
+}
+
 fn type_element(v: &Variable, derivative: Option<u32>) -> String {
     let mut attrs = String::new();
     if !v.is_calculated() {
@@ -246,13 +255,7 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
         }
         writeln!(x, "    </Derivatives>").unwrap();
     }
-    let knowns: Vec<String> = info
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| matches!(v.causality, Causality::Parameter | Causality::Input))
-        .map(|(vr, _)| (vr + 1).to_string())
-        .collect();
+    let knowns = initial_knowns(info, |vr| (vr + 1).to_string());
     writeln!(x, "    <InitialUnknowns>").unwrap();
     for (vr, v) in info.variables.iter().enumerate() {
         if initial_unknown(info, vr as u32, v) {
@@ -362,13 +365,7 @@ pub fn model_description_xml3(info: &ModelInfo) -> String {
     for (_, derivative) in info.model_exchange.unwrap_or(&[]) {
         writeln!(x, "    <ContinuousStateDerivative valueReference=\"{derivative}\"/>").unwrap();
     }
-    let knowns: Vec<String> = info
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| matches!(v.causality, Causality::Parameter | Causality::Input))
-        .map(|(vr, _)| vr.to_string())
-        .collect();
+    let knowns = initial_knowns(info, |vr| vr.to_string());
     for (vr, v) in info.variables.iter().enumerate() {
         if initial_unknown(info, vr as u32, v) {
             writeln!(x, "    <InitialUnknown valueReference=\"{vr}\" dependencies=\"{}\"/>", knowns.join(" ")).unwrap();

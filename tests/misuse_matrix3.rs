@@ -23,50 +23,11 @@ const CS_STATES: [&str; 6] = ["instantiated", "initializationMode", "eventMode",
 const ME_STATES: [&str; 6] =
     ["instantiated", "initializationMode", "eventMode", "continuousTimeMode", "terminated", "error"];
 
-type InstantiateMe = unsafe extern "C" fn(
-    *const std::ffi::c_char,
-    *const std::ffi::c_char,
-    *const std::ffi::c_char,
-    bool,
-    bool,
-    *mut c_void,
-    Option<unsafe extern "C" fn(*mut c_void, Status, *const std::ffi::c_char, *const std::ffi::c_char)>,
-) -> *mut c_void;
-
-unsafe extern "C" fn record(
-    env: *mut c_void,
-    status: Status,
-    category: *const std::ffi::c_char,
-    message: *const std::ffi::c_char,
-) {
-    let log = &*(env as *const Log);
-    let text = |p: *const std::ffi::c_char| {
-        if p.is_null() {
-            String::new()
-        } else {
-            std::ffi::CStr::from_ptr(p).to_string_lossy().into_owned()
-        }
-    };
-    log.lock().unwrap().push((status, text(category), text(message)));
-}
-
-/// A Model Exchange instance in the same wrapper as a Co-Simulation one.
-fn instantiate_me(fmu: &Fmu3) -> Instance3<'_> {
-    let f: libloading::Symbol<InstantiateMe> = fmu.symbol("fmi3InstantiateModelExchange").unwrap();
-    let log: Box<Log> = Box::new(std::sync::Mutex::new(Vec::new()));
-    let name = std::ffi::CString::new("me").unwrap();
-    let token = std::ffi::CString::new(EPS_PLANT_GUID).unwrap();
-    let env = &*log as *const Log as *mut c_void;
-    let c = unsafe { f(name.as_ptr(), token.as_ptr(), std::ptr::null(), false, false, env, Some(record)) };
-    assert!(!c.is_null(), "{:?}", log.lock().unwrap());
-    Instance3 { fmu, c, log }
-}
-
 /// A fresh instance brought into `state`.
 fn in_state<'a>(fmu: &'a Fmu3, kind: Kind, state: &str) -> Instance3<'a> {
     let i = match kind {
         Kind::CoSimulation => fmu.instantiate(EPS_PLANT_GUID, true),
-        Kind::ModelExchange => instantiate_me(fmu),
+        Kind::ModelExchange => fmu.instantiate_model_exchange(EPS_PLANT_GUID),
     };
     let initialise = |i: &Instance3| i.initialize();
     match state {

@@ -410,15 +410,24 @@ pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
 // ---------------------------------------------------------------------------------------------
 // Getting and setting values.
 
-/// Every variable is a scalar: nValues must equal nValueReferences.
-fn scalars(inst: &Instance, function: &str, nvr: usize, n_values: usize) -> Result<(), Status> {
-    if n_values == nvr {
+/// Every variable is a scalar: nValues must equal nValueReferences (checked before the values).
+fn scalars(instance: fmi3Instance, function: &str, nvr: usize, n_values: usize) -> Result<(), fmi3Status> {
+    let status = with_instance(instance, function, |inst| {
+        if n_values == nvr {
+            Status::Ok
+        } else {
+            inst.fail(
+                function,
+                &format!(
+                    "nValues {n_values} differs from nValueReferences {nvr} (every variable of this FMU is a scalar)"
+                ),
+            )
+        }
+    });
+    if status == sys::fmi3Status_fmi3OK {
         Ok(())
     } else {
-        Err(inst.fail(
-            function,
-            &format!("nValues {n_values} differs from nValueReferences {nvr} (every variable of this FMU is a scalar)"),
-        ))
+        Err(status)
     }
 }
 
@@ -433,14 +442,10 @@ unsafe fn get_values<T>(
     value: *mut T,
     convert: fn(f64) -> T,
 ) -> fmi3Status {
-    let sizes = with_instance(instance, function, |inst| match scalars(inst, function, nvr, n_values) {
-        Ok(()) => Status::Ok,
+    match scalars(instance, function, nvr, n_values) {
+        Ok(()) => code(c_abi::get_values(instance, function, ty, vr, nvr, value, convert)),
         Err(s) => s,
-    });
-    if sizes != sys::fmi3Status_fmi3OK {
-        return sizes;
     }
-    code(c_abi::get_values(instance, function, ty, vr, nvr, value, convert))
 }
 
 unsafe fn set_values<T: Copy>(
@@ -452,14 +457,10 @@ unsafe fn set_values<T: Copy>(
     value: *const T,
     convert: fn(T) -> f64,
 ) -> fmi3Status {
-    let sizes = with_instance(instance, function, |inst| match scalars(inst, function, nvr, n_values) {
-        Ok(()) => Status::Ok,
+    match scalars(instance, function, nvr, n_values) {
+        Ok(()) => code(c_abi::set_values(instance, function, ty, vr, nvr, value, convert)),
         Err(s) => s,
-    });
-    if sizes != sys::fmi3Status_fmi3OK {
-        return sizes;
     }
-    code(c_abi::set_values(instance, function, ty, vr, nvr, value, convert))
 }
 
 /// The getters and setters of the types no variable has (Float32, the other integer types,

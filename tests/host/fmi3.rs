@@ -34,21 +34,7 @@ pub const PLATFORM3: (&str, &str) = if cfg!(windows) {
 
 /// Extracts this platform's library from the FMI 3.0 FMU at `fmu` into `dir`.
 pub fn extract_library3(fmu: &Path, id: &str, dir: &Path) -> PathBuf {
-    let _guard = super::EXTRACTING.lock().unwrap_or_else(|e| e.into_inner());
-    let (folder, ext) = PLATFORM3;
-    let file = std::fs::File::open(fmu).unwrap_or_else(|e| panic!("{}: {e}; run `make fmus` first", fmu.display()));
-    let mut zip = zip::ZipArchive::new(file).expect("FMU is a zip");
-    let name = format!("binaries/{folder}/{id}.{ext}");
-    let mut entry = zip.by_name(&name).unwrap_or_else(|e| panic!("{name} in {}: {e}", fmu.display()));
-    std::fs::create_dir_all(dir).unwrap();
-    let path = dir.join(format!("{id}.{ext}"));
-    if !path.exists() {
-        let partial = dir.join(format!("{id}.{ext}.partial"));
-        let mut out = std::fs::File::create(&partial).unwrap();
-        std::io::copy(&mut entry, &mut out).unwrap();
-        std::fs::rename(&partial, &path).unwrap();
-    }
-    path
+    super::extract_binary(fmu, PLATFORM3, id, dir)
 }
 
 /// Extracts this platform's library from `target/fmu/fmi3/<id>.fmu`.
@@ -119,6 +105,18 @@ impl Fmu3 {
         } else {
             (Some(Instance3 { fmu: self, c, log }), Box::new(Mutex::new(Vec::new())))
         }
+    }
+
+    /// fmi3InstantiateModelExchange, asserting it is accepted.
+    pub fn instantiate_model_exchange(&self, token: &str) -> Instance3<'_> {
+        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
+        let name_c = CString::new("me").unwrap();
+        let token_c = CString::new(token).unwrap();
+        let env = &*log as *const Log as *mut c_void;
+        let c = call3!(self, "fmi3InstantiateModelExchange": fn(*const c_char, *const c_char, *const c_char, bool, bool, *mut c_void, Option<LogMessage>) -> Instance3Ptr,
+            name_c.as_ptr(), token_c.as_ptr(), std::ptr::null(), false, false, env, Some(record));
+        assert!(!c.is_null(), "{:?}", log.lock().unwrap());
+        Instance3 { fmu: self, c, log }
     }
 
     pub fn instantiate(&self, token: &str, event_mode_used: bool) -> Instance3<'_> {

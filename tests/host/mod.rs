@@ -49,7 +49,7 @@ unsafe extern "C" fn record(
     log.lock().unwrap().push((status, text(category), text(message)));
 }
 
-pub static EXTRACTING: Mutex<()> = Mutex::new(());
+static EXTRACTING: Mutex<()> = Mutex::new(());
 
 pub mod fmi3;
 
@@ -62,12 +62,15 @@ pub const PLATFORM: (&str, &str) = if cfg!(windows) {
     ("linux64", "so")
 };
 
-/// Extracts this platform's `binaries/<platform>/<id>.<ext>` from the FMU at `fmu` into `dir`
-/// (once per process and id; tests run in parallel threads, so extraction is serialised and the
-/// file appears whole).
+/// Extracts this platform's `binaries/<platform>/<id>.<ext>` from the FMU at `fmu` into `dir`.
 pub fn extract_library(fmu: &Path, id: &str, dir: &Path) -> PathBuf {
+    extract_binary(fmu, PLATFORM, id, dir)
+}
+
+/// Extracts `binaries/<folder>/<id>.<ext>` from the FMU at `fmu` into `dir` (once per process
+/// and id; tests run in parallel threads, so extraction is serialised and the file appears whole).
+pub fn extract_binary(fmu: &Path, (folder, ext): (&str, &str), id: &str, dir: &Path) -> PathBuf {
     let _guard = EXTRACTING.lock().unwrap_or_else(|e| e.into_inner());
-    let (folder, ext) = PLATFORM;
     let file = std::fs::File::open(fmu).unwrap_or_else(|e| panic!("{}: {e}; run `make fmus` first", fmu.display()));
     let mut zip = zip::ZipArchive::new(file).expect("FMU is a zip");
     let name = format!("binaries/{folder}/{id}.{ext}");
