@@ -347,3 +347,32 @@ fn directional_derivatives_equal_finite_differences_of_the_derivatives_and_outpu
         assert!(me.i.last_message().contains("neither a continuous state nor an input"));
     }
 }
+
+#[test]
+fn co_simulation_reads_the_locals_at_its_current_state() {
+    // The derivative locals are computed when read in Co-Simulation: P_in by its formula, a_r
+    // against a central difference of v_r over short steps.
+    let fmu = Fmu::load("EpsPlant");
+    let cs = fmu.instantiate(EPS_PLANT_GUID);
+    cs.initialize();
+    let inputs = [P::T_ha as u32, P::T_em_ref as u32, P::F_r as u32];
+    let u = [1.2, 1.5, 600.0];
+    assert_eq!(cs.set_real(&inputs, &u), OK);
+    let h = 1e-5;
+    let mut t = 0.0;
+    for _ in 0..2000 {
+        assert_eq!(cs.do_step(t, h), OK);
+        t += h;
+    }
+    let v_before = cs.real(P::v_r as u32);
+    assert_eq!(cs.do_step(t, h), OK);
+    t += h;
+    let (a_r, p_in) = (cs.real(P::a_r as u32), cs.real(P::P_in as u32));
+    let expected = u[0] * cs.real(P::omega_sw as u32) - u[2] * cs.real(P::v_r as u32)
+        + cs.real(P::T_em as u32) * cs.real(P::omega_ro as u32);
+    assert!((p_in - expected).abs() <= 1e-9 * expected.abs().max(1e-9), "P_in {p_in}, formula {expected}");
+    assert_eq!(cs.do_step(t, h), OK);
+    let fd = (cs.real(P::v_r as u32) - v_before) / (2.0 * h);
+    assert!((a_r - fd).abs() <= 1e-2 * a_r.abs().max(1e-3), "a_r {a_r}, central difference {fd}");
+    assert!(a_r.abs() > 1e-3, "the rack accelerates: {a_r}");
+}
