@@ -82,10 +82,11 @@ fn multi_sine_run(solver: f64, rel_tol: f64, dead_time: f64, seconds: f64) -> (f
     let h = 1e-3;
     let n = (seconds / h) as usize;
     let mut out = Vec::with_capacity(n);
+    // The inputs are the importer's work: made before the clock starts.
+    let inputs: Vec<[f64; 3]> = (0..n).map(|k| multi_sine(k as f64 * h)).collect();
     let clock = Instant::now();
-    for k in 0..n {
+    for (k, u) in inputs.iter().enumerate() {
         let t = k as f64 * h;
-        let u = multi_sine(t);
         set(&mut i, VarType::Real, V::T_ha, u[0]);
         set(&mut i, VarType::Real, V::T_em_ref, u[1]);
         set(&mut i, VarType::Real, V::F_r, u[2]);
@@ -114,18 +115,25 @@ fn worst_error(run: &[[f64; 10]], reference: &[[f64; 10]]) -> (f64, &'static str
 
 fn accuracy_table(dead_time: f64, tolerances: &[f64]) {
     const SECONDS: f64 = 3.0;
+    const RUNS: usize = 5;
     println!(
         "EpsPlant accuracy per cost: 4-mass, multi-sine of T_ha, T_em_ref and F_r, dead time {} ms, 1 ms steps, {SECONDS} s;",
         dead_time * 1e3
     );
-    println!("error = largest deviation of any output from a RODAS4 run at rel_tol 1e-11, over that output's range:");
+    println!("error = largest deviation of any output from a RODAS4 run at rel_tol 1e-11, over that output's range;");
+    println!("cost = the fastest of {RUNS} runs, inputs made before the clock starts:");
     println!("| solver | rel_tol | internal steps per s | real-time factor | worst error / range (output) |");
     println!("|---|---|---|---|---|");
     let (_, _, reference) = multi_sine_run(3.0, 1e-11, dead_time, SECONDS);
     for (solver, name) in [(1.0, "ROS2"), (2.0, "RODAS3"), (3.0, "RODAS4")] {
         for &rel_tol in tolerances {
             multi_sine_run(solver, rel_tol, dead_time, 0.3); // warm-up
-            let (cost, steps, out) = multi_sine_run(solver, rel_tol, dead_time, SECONDS);
+                                                             // The fastest of five identical runs (the same outputs each time): a 3 s run takes a
+                                                             // few ms, where a preemption or a slow phase of this VM would show as cost.
+            let (mut cost, steps, out) = multi_sine_run(solver, rel_tol, dead_time, SECONDS);
+            for _ in 1..RUNS {
+                cost = cost.min(multi_sine_run(solver, rel_tol, dead_time, SECONDS).0);
+            }
             let (e, which) = worst_error(&out, &reference);
             println!("| {name} | {rel_tol:e} | {steps:.0} | {:.0} | {e:.1e} ({which}) |", 1.0 / cost);
         }
@@ -155,7 +163,7 @@ fn observer_step_ns(model: f64, steps: usize) -> f64 {
 fn main() {
     let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
     println!("eps-fmu speed figures ({cores} cores available, one used)");
-    println!("EpsPlant, bench torque sweep 0-3 Hz over 30 s, 1 ms communication step:");
+    println!("EpsPlant, bench torque sweep 0-3 Hz over 30 s, 1 ms communication step, the fastest of 5 runs:");
     println!(
         "| model_order | solver | rel_tol | cost per simulated s (ms) | real-time factor | internal steps per s |"
     );
@@ -164,7 +172,11 @@ fn main() {
     for (solver, name, rel_tol) in [(2.0, "RODAS3", 1e-4), (1.0, "ROS2", 1e-5)] {
         for order in [4.0, 3.0, 2.0, 1.0] {
             plant(order, solver, rel_tol, 2.0); // warm-up
-            let (cost, steps) = plant(order, solver, rel_tol, 30.0);
+            // The fastest of five identical runs (see `accuracy_table`).
+            let (mut cost, steps) = plant(order, solver, rel_tol, 30.0);
+            for _ in 1..5 {
+                cost = cost.min(plant(order, solver, rel_tol, 30.0).0);
+            }
             println!("| {order} | {name} | {rel_tol:e} | {:.3} | {:.0} | {:.0} |", cost * 1e3, 1.0 / cost, steps);
         }
     }

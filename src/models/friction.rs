@@ -52,11 +52,30 @@ impl Friction {
     /// Friction torque or force at speed `w` and its derivative d/dw (eq. 4, 5).
     #[inline]
     pub fn eval(&self, w: f64) -> (f64, f64) {
-        let stribeck = (self.stiction - self.coulomb) * (-w.abs() / self.stribeck_speed).exp();
+        self.law::<true>(w)
+    }
+
+    /// Friction torque or force at speed `w` alone (eq. 4, 5): what the integrator's stages
+    /// need, which do not use the slope.
+    #[inline]
+    pub fn force(&self, w: f64) -> f64 {
+        self.law::<false>(w).0
+    }
+
+    /// The law, with its slope when `SLOPE` (else 0). One body of code for both, so the force
+    /// with and without the slope is the same number.
+    #[inline(always)]
+    fn law<const SLOPE: bool>(&self, w: f64) -> (f64, f64) {
+        let x = w.abs() / self.stribeck_speed;
+        // Beyond 40 Stribeck speeds exp(-x) < 4.3e-18: below the last bit of the level.
+        let stribeck = if x < 40.0 { (self.stiction - self.coulomb) * (-x).exp() } else { 0.0 };
         let level = self.coulomb + stribeck;
         let k = 2.0 / self.speed_96;
         let th = tanh(k * w);
         let force = level * th + self.viscous * w;
+        if !SLOPE {
+            return (force, 0.0);
+        }
         let d_level = -stribeck * w.signum() / self.stribeck_speed;
         let slope = level * k * (1.0 - th * th) + d_level * th + self.viscous;
         (force, slope)
@@ -100,6 +119,24 @@ mod tests {
         }
         assert_eq!(tanh(0.0), 0.0);
         assert!(tanh(f64::NAN).is_nan());
+    }
+
+    #[test]
+    fn the_force_alone_is_the_force_with_the_slope_and_the_stribeck_cutoff_is_below_a_bit() {
+        let f = column();
+        let mut w = 1e-9;
+        while w < 1e3 {
+            for v in [w, -w] {
+                assert_eq!(f.force(v), f.eval(v).0, "w {v}");
+            }
+            w *= 1.13;
+        }
+        // At 40 Stribeck speeds the skipped term is far below the level's last bit.
+        let at = 40.0 * f.stribeck_speed;
+        let full = f.coulomb + (f.stiction - f.coulomb) * (-40.0f64).exp();
+        assert_eq!(full, f.coulomb);
+        assert_eq!(f.force(at), f.coulomb * tanh(2.0 * at / f.speed_96) + f.viscous * at);
+        assert!(f.force(f64::NAN).is_nan());
     }
 
     #[test]

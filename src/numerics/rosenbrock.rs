@@ -233,8 +233,36 @@ fn attempt<const S: usize, O: StiffOde<S>>(
     Some((y_new, err))
 }
 
+/// err^(-1/order), the controller's step ratio before its safety factor and clamps, for an
+/// error norm `err` > 0. The callers clamp the result to [0.1, 5.6], which `err` outside
+/// [1e-3, 1e3] cannot reach, so `err` is clamped to that range first. Orders 2 and 4 take square
+/// roots; order 3 (RODAS3, one root per step, where the step is cheap enough for libm's `cbrt`
+/// and `powf` to show in the profile) an inverse cube root by Newton's iteration from an
+/// exponent-thirding guess (7 % off at worst); four iterations leave rounding (a test holds it).
+pub fn step_factor(err: f64, order: f64) -> f64 {
+    let e = err.clamp(1e-3, 1e3);
+    if order == 2.0 {
+        1.0 / e.sqrt()
+    } else if order == 4.0 {
+        1.0 / e.sqrt().sqrt()
+    } else if order == 3.0 {
+        // The bit pattern of a positive double is nearly affine in its logarithm.
+        const ONE_AND_A_THIRD: u64 = 0x5540_0000_0000_0000; // 4/3 of the bits of 1.0
+        let mut y = f64::from_bits(ONE_AND_A_THIRD - e.to_bits() / 3);
+        let e_third = e * (1.0 / 3.0);
+        for _ in 0..4 {
+            // y (4 - e y^3) / 3, arranged for a short dependency chain.
+            let y2 = y * y;
+            y = y * (4.0 / 3.0) - e_third * y * y2 * y;
+        }
+        y
+    } else {
+        e.powf(-1.0 / order)
+    }
+}
+
 /// Integrates `y` over `span` seconds with `tol.method`. `h` is the step to try first and, on
-/// return, the step the controller proposes next. `on_step(y_old, y_new, dt)` runs after each
+/// return, the step the controller proposes next. `on_step(t_end, y_old, y_new, dt)` runs after each
 /// accepted step and may replace components of `y_new` that the caller knows exactly.
 pub fn integrate<const S: usize, O: StiffOde<S>>(
     ode: &O,
@@ -242,12 +270,12 @@ pub fn integrate<const S: usize, O: StiffOde<S>>(
     span: f64,
     h: &mut f64,
     tol: &Tolerances<S>,
-    mut on_step: impl FnMut(&SVector<f64, S>, &mut SVector<f64, S>, f64),
+    mut on_step: impl FnMut(f64, &SVector<f64, S>, &mut SVector<f64, S>, f64),
 ) -> Result<Stats, String> {
     let mut stats = Stats::default();
     let mut done = 0.0;
     let h_min = 1e-14 * span.max(1e-9);
-    let exponent = 1.0 / tol.method.error_order;
+    let factor = |err: f64| step_factor(err, tol.method.error_order);
     *h = h.clamp(h_min, tol.h_max);
     while done < span {
         if stats.accepted + stats.rejected >= tol.max_steps {
@@ -274,11 +302,12 @@ pub fn integrate<const S: usize, O: StiffOde<S>>(
         };
         if err.is_finite() && err <= 1.0 {
             let mut y_new = y_new;
-            on_step(y, &mut y_new, dt);
+            // t_end as the stage times are formed (t + alpha h with alpha = 1).
+            on_step(done + dt, y, &mut y_new, dt);
             *y = y_new;
             done = if last { span } else { done + dt };
             stats.accepted += 1;
-            let grow: f64 = if err > 0.0 { (0.9 * err.powf(-exponent)).clamp(0.2, 5.0) } else { 5.0 };
+            let grow: f64 = if err > 0.0 { (0.9 * factor(err)).clamp(0.2, 5.0) } else { 5.0 };
             // Keep the proposal of the last full step: truncating to hit `span` says nothing
             // about what the dynamics allow.
             if !last || dt >= *h {
@@ -286,7 +315,7 @@ pub fn integrate<const S: usize, O: StiffOde<S>>(
             }
         } else {
             stats.rejected += 1;
-            let shrink: f64 = if err.is_finite() { (0.9 * err.powf(-exponent)).clamp(0.1, 0.9) } else { 0.1 };
+            let shrink: f64 = if err.is_finite() { (0.9 * factor(err)).clamp(0.1, 0.9) } else { 0.1 };
             *h = dt * shrink;
             if *h < h_min {
                 return Err(format!("step size fell below {h_min:e} s (error estimate {err:e})"));
@@ -326,8 +355,24 @@ mod tests {
         let mut y = Vector2::new(1.0, 0.0);
         let mut h = 1e-3;
         let tol = Tolerances { rtol, atol: Vector2::new(rtol, rtol), h_max: 0.1, max_steps: 1_000_000, method: &ROS2 };
-        integrate(&ode, &mut y, 1.0, &mut h, &tol, |_, _, _| {}).unwrap();
+        integrate(&ode, &mut y, 1.0, &mut h, &tol, |_, _, _, _| {}).unwrap();
         (y[0] - 1.0).abs() + y[1].abs()
+    }
+
+    #[test]
+    fn the_step_factor_is_the_root_of_the_error_where_the_clamps_let_it_act() {
+        let mut err: f64 = 1e-3;
+        while err <= 1e3 {
+            for order in [2.0, 3.0, 4.0, 5.0] {
+                let want = err.powf(-1.0 / order);
+                let got = step_factor(err, order);
+                assert!((got / want - 1.0).abs() < 1e-12, "order {order}, err {err}: {got} vs {want}");
+            }
+            err *= 1.01;
+        }
+        // Outside [1e-3, 1e3] the clamped factor is what the callers' clamps give anyway.
+        assert_eq!(step_factor(1e-9, 3.0), step_factor(1e-3, 3.0));
+        assert!(0.9 * step_factor(1e-9, 3.0) >= 5.0 && 0.9 * step_factor(1e9, 3.0) <= 0.1);
     }
 
     #[test]
@@ -362,7 +407,7 @@ mod tests {
         let mut y = Vector2::new(1.0, -2.0);
         let mut h = 1e-3;
         let tol = Tolerances { rtol: 1e12, atol: Vector2::new(1e12, 1e12), h_max: 1e-3, max_steps: 1, method: &ROS2 };
-        let stats = integrate(&ode, &mut y, 1e-3, &mut h, &tol, |_, _, _| {}).unwrap();
+        let stats = integrate(&ode, &mut y, 1e-3, &mut h, &tol, |_, _, _, _| {}).unwrap();
         assert_eq!(stats, Stats { accepted: 1, rejected: 0 });
         let g = ROS2.gamma;
         let z = -1e6;
@@ -402,7 +447,7 @@ mod tests {
             for k in 0..n {
                 let mut h = dt;
                 let ode = Pendulum { t0: k as f64 * dt };
-                let stats = integrate(&ode, &mut y, dt, &mut h, &tol, |_, _, _| {}).unwrap();
+                let stats = integrate(&ode, &mut y, dt, &mut h, &tol, |_, _, _, _| {}).unwrap();
                 assert_eq!(stats.accepted, 1);
             }
             y
@@ -449,14 +494,14 @@ mod tests {
                 max_steps: 1_000_000,
                 method: &RODAS4,
             };
-            integrate(&Pendulum { t0: 0.0 }, &mut y, 1.0, &mut 1e-3, &tol, |_, _, _| {}).unwrap();
+            integrate(&Pendulum { t0: 0.0 }, &mut y, 1.0, &mut 1e-3, &tol, |_, _, _, _| {}).unwrap();
             y
         };
         for method in METHODS {
             let run = |rtol: f64| {
                 let mut y = Vector3::new(1.0, 0.0, 1.0);
                 let tol = Tolerances { rtol, atol: Vector3::repeat(rtol), h_max: 0.1, max_steps: 1_000_000, method };
-                let stats = integrate(&Pendulum { t0: 0.0 }, &mut y, 1.0, &mut 1e-3, &tol, |_, _, _| {}).unwrap();
+                let stats = integrate(&Pendulum { t0: 0.0 }, &mut y, 1.0, &mut 1e-3, &tol, |_, _, _, _| {}).unwrap();
                 ((y - reference).norm(), stats.accepted as f64)
             };
             let ((e1, n1), (e2, n2)) = (run(1e-4), run(1e-7));
@@ -478,16 +523,16 @@ mod tests {
             let tol = Tolerances { rtol: 1e-6, atol: Vector2::repeat(1e-6), h_max: 1e-3, max_steps: 10_000, method };
             let mut y = Vector2::zeros();
             let mut h = 1e-3;
-            let stats = integrate(&Clock, &mut y, 0.3705, &mut h, &tol, |_, _, _| {}).unwrap();
+            let stats = integrate(&Clock, &mut y, 0.3705, &mut h, &tol, |_, _, _, _| {}).unwrap();
             assert!((y[0] - 0.3705).abs() < 1e-14, "{}: covered {}", method.name, y[0]);
             assert_eq!(stats, Stats { accepted: 371, rejected: 0 }, "{}", method.name);
             assert_eq!(h, 1e-3, "{}: the proposal after a cut last step", method.name);
             // Too few steps allowed: an error that says so, not a hang.
             let short = Tolerances { max_steps: 10, ..tol };
-            let e = integrate(&Clock, &mut Vector2::zeros(), 0.3705, &mut 1e-3, &short, |_, _, _| {}).unwrap_err();
+            let e = integrate(&Clock, &mut Vector2::zeros(), 0.3705, &mut 1e-3, &short, |_, _, _, _| {}).unwrap_err();
             assert!(e.contains("10 internal steps covered only"), "{e}");
             // A state that turns non-finite is refused.
-            let e = integrate(&Decay(f64::NAN), &mut Vector2::new(1.0, 1.0), 1e-3, &mut 1e-4, &tol, |_, _, _| {});
+            let e = integrate(&Decay(f64::NAN), &mut Vector2::new(1.0, 1.0), 1e-3, &mut 1e-4, &tol, |_, _, _, _| {});
             assert!(e.is_err(), "{}: NaN accepted", method.name);
         }
     }
@@ -505,7 +550,7 @@ mod tests {
             method: &RODAS3,
         };
         let mut h = 1e-3;
-        let e = integrate(&ode, &mut Vector2::new(1.0, 0.0), 1e-3, &mut h, &tol, |_, _, _| {}).unwrap_err();
+        let e = integrate(&ode, &mut Vector2::new(1.0, 0.0), 1e-3, &mut h, &tol, |_, _, _, _| {}).unwrap_err();
         assert!(e.contains("step size fell below"), "{e}");
     }
 
@@ -534,7 +579,7 @@ mod tests {
             let mut y = Vector2::new(1.0, -2.0);
             let mut h = 1e-3;
             let tol = Tolerances { rtol: 1e12, atol: Vector2::new(1e12, 1e12), h_max: 1e-3, max_steps: 1, method };
-            integrate(&ode, &mut y, 1e-3, &mut h, &tol, |_, _, _| {}).unwrap();
+            integrate(&ode, &mut y, 1e-3, &mut h, &tol, |_, _, _, _| {}).unwrap();
             // |R(z)| = O(1/z) for these: below 1e-4 at z = -1e6 (an A-stable method that is not
             // L-stable keeps |R(-inf)| of order 0.01 to 1).
             assert!(y.norm() < 1e-4, "{}: |R(-1e6)| = {}", method.name, y[0].abs());
@@ -560,7 +605,7 @@ mod tests {
         let mut h = 1e-6;
         let tol =
             Tolerances { rtol: 1e-6, atol: Vector2::new(1e-8, 1e-8), h_max: 0.1, max_steps: 1_000_000, method: &ROS2 };
-        let stats = integrate(&ode, &mut y, 1.0, &mut h, &tol, |_, _, _| {}).unwrap();
+        let stats = integrate(&ode, &mut y, 1.0, &mut h, &tol, |_, _, _, _| {}).unwrap();
         // Slow mode: x' = -x / 1e7 (time constant 1e7 s) barely moves.
         assert!((y[0] - 1.0).abs() < 1e-5, "x = {}", y[0]);
         assert!(stats.accepted < 100, "{stats:?}");

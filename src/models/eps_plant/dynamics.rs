@@ -36,6 +36,8 @@ pub struct BodyForces {
     pub d: Matrix4<f64>,
     /// The friction force or torque of each body (eq. 4, 5), for the power balance.
     pub friction: Vector4<f64>,
+    /// The rack's mass m_2(x_2) and its first two derivatives (eq. 1e), at this position.
+    pub rack_mass: (f64, f64, f64),
 }
 
 /// End-stop contact force along the rack (N, pushing back toward the centre, never pulling)
@@ -63,8 +65,11 @@ pub fn end_stop_force(p: &Params, x: f64, v: f64) -> f64 {
 }
 
 /// f = sum of the forces of eq. 2a-2d on each body, including the Lagrange term
-/// -1/2 m_2'(x_2) v_2^2 of the position-dependent rack mass (eq. 1e).
-pub fn body_forces(p: &Params, rigid: &RigidCouplings, m: &Motion, u: &Inputs, with_jacobian: bool) -> BodyForces {
+/// -1/2 m_2'(x_2) v_2^2 of the position-dependent rack mass (eq. 1e); K and D only with `JAC`
+/// (zero otherwise). Compiled once with and once without the derivatives, so the integrator's
+/// stages, which need no Jacobian, skip that work and the copying of the matrices entirely.
+#[inline(always)]
+pub fn body_forces<const JAC: bool>(p: &Params, rigid: &RigidCouplings, m: &Motion, u: &Inputs) -> BodyForces {
     let (pos, vel) = (&m.pos, &m.vel);
     let mut f = Vector4::new(u.t_ha, -u.f_r, 0.0, m.t_em);
     let mut k = Matrix4::zeros();
@@ -77,7 +82,7 @@ pub fn body_forces(p: &Params, rigid: &RigidCouplings, m: &Motion, u: &Inputs, w
         let force = cp.c * cp.stretch(pos) + cp.d * cp.stretch(vel);
         f[cp.a] -= cp.alpha_a * force;
         f[cp.b] -= cp.alpha_b * force;
-        if with_jacobian {
+        if JAC {
             let alpha = [(cp.a, cp.alpha_a), (cp.b, cp.alpha_b)];
             for (i, ai) in alpha {
                 for (j, aj) in alpha {
@@ -90,26 +95,34 @@ pub fn body_forces(p: &Params, rigid: &RigidCouplings, m: &Motion, u: &Inputs, w
     // Friction on every body (eq. 4, 5).
     let mut friction = Vector4::zeros();
     for (b, fr) in p.friction.iter().enumerate() {
-        let (force, slope) = fr.eval(vel[b]);
+        let force = if JAC {
+            let (force, slope) = fr.eval(vel[b]);
+            d[(b, b)] -= slope;
+            force
+        } else {
+            fr.force(vel[b])
+        };
         friction[b] = force;
         f[b] -= force;
-        d[(b, b)] -= slope;
     }
     // End stop.
     let (x, v) = (pos[1], vel[1]);
     if let Some((s, push)) = end_stop(p, x, v) {
         f[1] -= s * push;
-        if push > 0.0 {
+        if JAC && push > 0.0 {
             k[(1, 1)] -= p.c_stop;
             d[(1, 1)] -= p.b_stop;
         }
     }
     // Lagrange term of m_2(x_2): m_2 v' + 1/2 m_2' v^2 = sum of forces.
-    let (_, dm, ddm) = p.rack_mass(x);
+    let rack_mass = p.rack_mass(x);
+    let (_, dm, ddm) = rack_mass;
     f[1] -= 0.5 * dm * v * v;
-    k[(1, 1)] -= 0.5 * ddm * v * v;
-    d[(1, 1)] -= dm * v;
-    BodyForces { f, k, d, friction }
+    if JAC {
+        k[(1, 1)] -= 0.5 * ddm * v * v;
+        d[(1, 1)] -= dm * v;
+    }
+    BodyForces { f, k, d, friction, rack_mass }
 }
 
 /// Stored energy (J): kinetic energy of the bodies plus the potential energy of the
@@ -126,7 +139,7 @@ pub fn stored_energy(p: &Params, rigid: &RigidCouplings, m: &Motion) -> f64 {
 
 /// Power fed in by the inputs and power dissipated (W), at one state.
 pub fn powers(p: &Params, rigid: &RigidCouplings, m: &Motion, u: &Inputs) -> (f64, f64) {
-    let friction = Vector4::from_fn(|b, _| p.friction[b].eval(m.vel[b]).0);
+    let friction = Vector4::from_fn(|b, _| p.friction[b].force(m.vel[b]));
     powers_with_friction(p, rigid, m, u, &friction)
 }
 

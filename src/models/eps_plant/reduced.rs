@@ -25,7 +25,7 @@ use super::dynamics::{
     RigidCouplings,
 };
 use super::params::{Params, TORSION_BAR};
-use crate::numerics::lu::Lu;
+use crate::numerics::lu::{inverse4, Lu};
 use crate::numerics::rosenbrock::{self, LinearSolve, StiffOde, Tolerances};
 
 /// Absolute tolerances are rel_tol times these rack-equivalent scales of position (m) and
@@ -47,6 +47,10 @@ pub struct Lumping<const N: usize> {
     pub group: [usize; 4],
     pub ratio: [f64; 4],
     pub rigid: RigidCouplings,
+    /// M_k of each coordinate without the rack's share rho_2^2 m_2(x_2), which is added per
+    /// evaluation, and 1 / M_k for the coordinates that do not carry the rack (constant).
+    fixed_mass: [f64; N],
+    fixed_inverse: [f64; N],
 }
 
 impl<const N: usize> Lumping<N> {
@@ -60,7 +64,12 @@ impl<const N: usize> Lumping<N> {
             _ => unreachable!("model order {N}"),
         };
         let rigid = p.couplings.map(|cp| group[cp.a] == group[cp.b]);
-        Lumping { group, ratio, rigid }
+        let mut fixed_mass = [0.0; N];
+        for b in [0, 2, 3] {
+            fixed_mass[group[b]] += ratio[b] * ratio[b] * p.inertia[b];
+        }
+        let fixed_inverse = fixed_mass.map(|m| 1.0 / m);
+        Lumping { group, ratio, rigid, fixed_mass, fixed_inverse }
     }
 
     /// Index of the rack's coordinate.
@@ -69,6 +78,10 @@ impl<const N: usize> Lumping<N> {
     }
 
     pub fn bodies(&self, q: &SVector<f64, N>) -> Vector4<f64> {
+        if N == 4 {
+            // The 4-mass model's coordinates are the bodies' (group b = b, ratio 1).
+            return Vector4::from_fn(|b, _| q[b]);
+        }
         Vector4::from_fn(|b, _| self.ratio[b] * q[self.group[b]])
     }
 
@@ -81,13 +94,22 @@ impl<const N: usize> Lumping<N> {
 
     /// M_k(x_2) = sum rho_b^2 m_b and dM_rack/dx_2.
     pub fn masses(&self, p: &Params, x: f64) -> (SVector<f64, N>, f64) {
-        let (m2, dm2, _) = p.rack_mass(x);
-        let m = [p.inertia[0], m2, p.inertia[2], p.inertia[3]];
-        let mut out = SVector::<f64, N>::zeros();
-        for b in 0..4 {
-            out[self.group[b]] += self.ratio[b] * self.ratio[b] * m[b];
-        }
+        self.masses_with(p.rack_mass(x))
+    }
+
+    /// [`Self::masses`] with the rack's mass (m_2, dm_2/dx_2, ..) already evaluated.
+    pub fn masses_with(&self, (m2, dm2, _): (f64, f64, f64)) -> (SVector<f64, N>, f64) {
+        let mut out = SVector::<f64, N>::from(self.fixed_mass);
+        out[self.group[1]] += self.ratio[1] * self.ratio[1] * m2;
         (out, dm2)
+    }
+
+    /// 1 / M_k for the masses of [`Self::masses_with`]: one division, for the rack's coordinate.
+    pub fn inverse_masses(&self, mass: &SVector<f64, N>) -> SVector<f64, N> {
+        let mut inv = SVector::<f64, N>::from(self.fixed_inverse);
+        let r = self.group[1];
+        inv[r] = 1.0 / mass[r];
+        inv
     }
 }
 
@@ -104,6 +126,9 @@ struct ChainOde<'a, const N: usize> {
     t_em_start: f64,
     /// Sampled by every linearisation (see [`PowerQuadrature`]).
     quadrature: Cell<PowerQuadrature>,
+    /// The last (t, T_em(t)): a step's end time is its last stages' time, the accepted state's
+    /// T_em and the next step's start, so one exponential per step serves all four.
+    t_em_cache: Cell<(f64, f64)>,
 }
 
 /// Trapezoidal quadrature of the input and the dissipated power over the internal steps
@@ -157,46 +182,89 @@ fn motor_torque(start: f64, reference: f64, tau: f64, t: f64) -> f64 {
     reference + (start - reference) * (-t / tau).exp()
 }
 
-impl<const N: usize> ChainOde<'_, N> {
+impl<'a, const N: usize> ChainOde<'a, N> {
+    fn new(p: &'a Params, lump: &'a Lumping<N>, u: Inputs, t_em_start: f64) -> Self {
+        let t_em_cache = Cell::new((f64::NAN, f64::NAN));
+        ChainOde { p, lump, u, t_em_start, quadrature: Cell::default(), t_em_cache }
+    }
+
     /// T_em at time t of the segment (eq. 2e, exact) and its rate.
     fn t_em_at(&self, t: f64) -> (f64, f64) {
         let r = self.u.t_em_ref_delayed;
-        let t_em = motor_torque(self.t_em_start, r, self.p.tau_em, t);
+        let (cached_t, cached) = self.t_em_cache.get();
+        let t_em = if t == cached_t {
+            cached
+        } else {
+            let t_em = motor_torque(self.t_em_start, r, self.p.tau_em, t);
+            self.t_em_cache.set((t, t_em));
+            t_em
+        };
         (t_em, (r - t_em) / self.p.tau_em)
     }
 
+    /// f(t, y), and the Jacobian's blocks into `jac` when given.
     fn eval<const S: usize>(&self, t: f64, y: &SVector<f64, S>, jac: Option<&mut Blocks<N>>) -> SVector<f64, S> {
+        match jac {
+            Some(j) => self.eval_with::<S, true>(t, y, Some(j)),
+            None => self.eval_with::<S, false>(t, y, None),
+        }
+    }
+
+    /// [`Self::eval`] compiled once with (`JAC`) and once without the Jacobian: the stages
+    /// that need no Jacobian skip building the force derivatives altogether.
+    #[inline(always)]
+    fn eval_with<const S: usize, const JAC: bool>(
+        &self,
+        t: f64,
+        y: &SVector<f64, S>,
+        jac: Option<&mut Blocks<N>>,
+    ) -> SVector<f64, S> {
         let l = self.lump;
         let (t_em, t_em_rate) = self.t_em_at(t);
         let m = Motion { t_em, ..l.motion(y) };
-        let bf = body_forces(self.p, &l.rigid, &m, &self.u, jac.is_some());
+        let bf = body_forces::<JAC>(self.p, &l.rigid, &m, &self.u);
         let mut gen_force = SVector::<f64, N>::zeros();
-        for b in 0..4 {
-            gen_force[l.group[b]] += l.ratio[b] * bf.f[b];
+        if N == 4 {
+            gen_force.copy_from_slice(bf.f.as_slice());
+        } else {
+            for b in 0..4 {
+                gen_force[l.group[b]] += l.ratio[b] * bf.f[b];
+            }
         }
-        let (mass, dm_rack) = l.masses(self.p, m.pos[1]);
+        let (mass, dm_rack) = l.masses_with(bf.rack_mass);
+        let inv_mass = l.inverse_masses(&mass);
         let mut dy = SVector::<f64, S>::zeros();
         for k in 0..N {
             dy[k] = y[N + k];
-            dy[N + k] = gen_force[k] / mass[k];
+            dy[N + k] = gen_force[k] * inv_mass[k];
         }
         dy[2 * N] = t_em_rate;
         if let Some(j) = jac {
-            j.a21.fill(0.0);
-            j.a22.fill(0.0);
-            for a in 0..4 {
-                for b in 0..4 {
-                    let (ga, gb) = (l.group[a], l.group[b]);
-                    let w = l.ratio[a] * l.ratio[b] / mass[ga];
-                    j.a21[(ga, gb)] += w * bf.k[(a, b)];
-                    j.a22[(ga, gb)] += w * bf.d[(a, b)];
+            if N == 4 {
+                // Identity lumping: row a of K and D over the body's mass.
+                for a in 0..4 {
+                    for b in 0..4 {
+                        j.a21[(a, b)] = inv_mass[a] * bf.k[(a, b)];
+                        j.a22[(a, b)] = inv_mass[a] * bf.d[(a, b)];
+                    }
+                }
+            } else {
+                j.a21.fill(0.0);
+                j.a22.fill(0.0);
+                for a in 0..4 {
+                    for b in 0..4 {
+                        let (ga, gb) = (l.group[a], l.group[b]);
+                        let w = l.ratio[a] * l.ratio[b] * inv_mass[ga];
+                        j.a21[(ga, gb)] += w * bf.k[(a, b)];
+                        j.a22[(ga, gb)] += w * bf.d[(a, b)];
+                    }
                 }
             }
             let r = l.rack();
-            j.a21[(r, r)] -= gen_force[r] * dm_rack / (mass[r] * mass[r]);
+            j.a21[(r, r)] -= gen_force[r] * dm_rack * inv_mass[r] * inv_mass[r];
             j.a.fill(0.0);
             let g4 = l.group[3];
-            j.a[g4] = l.ratio[3] / mass[g4];
+            j.a[g4] = l.ratio[3] * inv_mass[g4];
             j.power = powers_with_friction(self.p, &l.rigid, &m, &self.u, &bf.friction);
         }
         dy
@@ -205,9 +273,13 @@ impl<const N: usize> ChainOde<'_, N> {
 
 /// (I - g h J) x = b by block elimination: with x = [x1, x2, x3], x3 = b3,
 /// x2 from (I - gh A22 - (gh)^2 A21) x2 = b2 + gh A21 b1, x1 = b1 + gh x2. One N x N
-/// factorisation instead of (2N+1) x (2N+1).
+/// factorisation instead of (2N+1) x (2N+1), inverted once per step: the stages' solves are
+/// then products with no substitution chain (the chain of four solves was a fifth of a step's
+/// time). The Schur matrix is I plus terms of order gh and (gh)^2 and well conditioned at the
+/// steps the controller takes, so the inverse's products agree with the substitutions to
+/// rounding (a unit test compares the two).
 pub struct ChainLinear<const N: usize> {
-    lu: Lu<N>,
+    inverse: SMatrix<f64, N, N>,
     a21: SMatrix<f64, N, N>,
     gh: f64,
 }
@@ -217,7 +289,7 @@ impl<const N: usize, const S: usize> LinearSolve<S> for ChainLinear<N> {
         let b1 = b.fixed_rows::<N>(0).into_owned();
         let b2 = b.fixed_rows::<N>(N).into_owned();
         let x3 = b[2 * N];
-        let x2 = self.lu.solve(&(b2 + self.a21 * b1 * self.gh));
+        let x2 = self.inverse * (b2 + self.a21 * b1 * self.gh);
         let x1 = b1 + x2 * self.gh;
         let mut x = SVector::<f64, S>::zeros();
         x.fixed_rows_mut::<N>(0).copy_from(&x1);
@@ -251,7 +323,14 @@ impl<const N: usize, const S: usize> StiffOde<S> for ChainOde<'_, N> {
         }
         ft[2 * N] = -t_em_rate / self.p.tau_em;
         let schur = SMatrix::<f64, N, N>::identity() - j.a22 * gh - j.a21 * (gh * gh);
-        let linear = Lu::new(&schur).map(|lu| ChainLinear { lu, a21: j.a21, gh });
+        let inverse = if N == 4 {
+            // The 4-mass default: the adjugate inverse, no pivot search (see `inverse4`).
+            let m4 = nalgebra::Matrix4::from_fn(|i, k| schur[(i, k)]);
+            inverse4(&m4).map(|inv| SMatrix::<f64, N, N>::from_fn(|i, k| inv[(i, k)]))
+        } else {
+            Lu::new(&schur).map(|lu| lu.inverse())
+        };
+        let linear = inverse.map(|inverse| ChainLinear { inverse, a21: j.a21, gh });
         (f, ft, linear)
     }
 }
@@ -333,9 +412,9 @@ impl<const N: usize, const S: usize> Chain<N, S> {
     /// Integrates one segment of constant inputs.
     pub fn advance(&mut self, p: &Params, u: Inputs, span: f64) -> Result<(), String> {
         let start = PowerQuadrature { w_in: self.w_in, w_diss: self.w_diss, ..Default::default() };
-        let ode = ChainOde { p, lump: &self.lump, u, t_em_start: self.y[2 * N], quadrature: Cell::new(start) };
-        let stats = rosenbrock::integrate(&ode, &mut self.y, span, &mut self.h_next, &self.tol, |y0, y1, dt| {
-            y1[2 * N] = motor_torque(y0[2 * N], u.t_em_ref_delayed, p.tau_em, dt);
+        let ode = ChainOde { quadrature: Cell::new(start), ..ChainOde::new(p, &self.lump, u, self.y[2 * N]) };
+        let stats = rosenbrock::integrate(&ode, &mut self.y, span, &mut self.h_next, &self.tol, |t_end, _, y1, dt| {
+            y1[2 * N] = ode.t_em_at(t_end).0;
             ode.quadrature.update(|q| PowerQuadrature { pending: Some(dt), ..q });
         })?;
         let mut quadrature = ode.quadrature.get();
@@ -357,7 +436,7 @@ impl<const N: usize, const S: usize> Chain<N, S> {
         let m = self.lump.motion(y);
         let t_sen = if self.lump.rigid[TORSION_BAR] {
             // 1-mass model: what the rigid column passes on, T_ha - T_f,1 - J_1 phi_1''.
-            let ode = ChainOde { p, lump: &self.lump, u: *u, t_em_start: y[2 * N], quadrature: Cell::default() };
+            let ode = ChainOde::new(p, &self.lump, *u, y[2 * N]);
             let dy = ode.eval::<S>(0.0, y, None);
             let phi1_acc = self.lump.ratio[0] * dy[N];
             u.t_ha - p.friction[0].eval(m.vel[0]).0 - p.inertia[0] * phi1_acc
@@ -405,7 +484,7 @@ impl<const N: usize, const S: usize> Chain<N, S> {
     /// proportional derivatives, so their states stay proportional.
     pub fn body_rates(&self, p: &Params, u: &Inputs, x: &BodyState) -> (BodyState, BodyOutputs) {
         let y = self.chain_state(x);
-        let ode = ChainOde { p, lump: &self.lump, u: *u, t_em_start: x[8], quadrature: Cell::default() };
+        let ode = ChainOde::new(p, &self.lump, *u, x[8]);
         let dy = ode.eval::<S>(0.0, &y, None);
         let mut dx = [0.0; BODY_STATES];
         for b in 0..4 {
@@ -431,7 +510,7 @@ impl<const N: usize, const S: usize> Chain<N, S> {
     pub fn body_jacobian(&self, p: &Params, u: &Inputs, x: &BodyState, dref_dnow: f64) -> BodyJacobian {
         let l = &self.lump;
         let y = self.chain_state(x);
-        let ode = ChainOde { p, lump: l, u: *u, t_em_start: x[8], quadrature: Cell::default() };
+        let ode = ChainOde::new(p, l, *u, x[8]);
         let mut blocks = Blocks::zeros();
         ode.eval::<S>(0.0, &y, Some(&mut blocks));
         let m = l.motion(&y);
@@ -584,7 +663,7 @@ mod tests {
         let p = params();
         let lump = Lumping::<N>::new(&p);
         let u = Inputs { t_ha: 0.7, f_r: -300.0, t_em_ref_delayed: 1.1 };
-        let ode = ChainOde { p: &p, lump: &lump, u, t_em_start: 0.4, quadrature: Cell::default() };
+        let ode = ChainOde::new(&p, &lump, u, 0.4);
         let mut y = SVector::<f64, S>::zeros();
         let to_rack = p.rigid_ratios();
         for (b, rack_ratio) in to_rack.iter().enumerate() {
@@ -714,7 +793,7 @@ mod tests {
     fn block_solve_equals_the_dense_solve() {
         let p = params();
         let lump = Lumping::<4>::new(&p);
-        let ode = ChainOde { p: &p, lump: &lump, u: Inputs::default(), t_em_start: 0.09, quadrature: Cell::default() };
+        let ode = ChainOde::new(&p, &lump, Inputs::default(), 0.09);
         let y = SVector::<f64, 9>::from_fn(|i, _| 0.01 * (i as f64 + 1.0));
         let gh = 3e-4;
         let (_, _, linear) = ode.linearize(0.0, &y, gh);
