@@ -172,7 +172,7 @@ fn main() {
     for (solver, name, rel_tol) in [(2.0, "RODAS3", 1e-4), (1.0, "ROS2", 1e-5)] {
         for order in [4.0, 3.0, 2.0, 1.0] {
             plant(order, solver, rel_tol, 2.0); // warm-up
-            // The fastest of five identical runs (see `accuracy_table`).
+                                                // The fastest of five identical runs (see `accuracy_table`).
             let (mut cost, steps) = plant(order, solver, rel_tol, 30.0);
             for _ in 1..5 {
                 cost = cost.min(plant(order, solver, rel_tol, 30.0).0);

@@ -64,25 +64,23 @@ pub fn end_stop_force(p: &Params, x: f64, v: f64) -> f64 {
     end_stop(p, x, v).map_or(0.0, |(s, push)| s * push)
 }
 
-/// f = sum of the forces of eq. 2a-2d on each body, including the Lagrange term
-/// -1/2 m_2'(x_2) v_2^2 of the position-dependent rack mass (eq. 1e); K and D only with `JAC`
-/// (zero otherwise). Compiled once with and once without the derivatives, so the integrator's
-/// stages, which need no Jacobian, skip that work and the copying of the matrices entirely.
-#[inline(always)]
-pub fn body_forces<const JAC: bool>(p: &Params, rigid: &RigidCouplings, m: &Motion, u: &Inputs) -> BodyForces {
-    let (pos, vel) = (&m.pos, &m.vel);
-    let mut f = Vector4::new(u.t_ha, -u.f_r, 0.0, m.t_em);
-    let mut k = Matrix4::zeros();
-    let mut d = Matrix4::zeros();
-    // Torsion bar, ball screw, belt (eq. 2a-2d).
-    for (cp, rigid) in p.couplings.iter().zip(rigid) {
-        if *rigid {
-            continue;
-        }
-        let force = cp.c * cp.stretch(pos) + cp.d * cp.stretch(vel);
-        f[cp.a] -= cp.alpha_a * force;
-        f[cp.b] -= cp.alpha_b * force;
-        if JAC {
+/// The constant part of K and D: the elastic couplings (torsion bar, ball screw, belt,
+/// eq. 2a-2d) that are not rigid in the selected model. Built once per model; the Jacobian
+/// evaluations add the state-dependent terms (friction, end stop, rack mass) to it.
+#[derive(Clone, Copy, Debug)]
+pub struct CouplingMatrices {
+    pub k: Matrix4<f64>,
+    pub d: Matrix4<f64>,
+}
+
+impl CouplingMatrices {
+    pub fn new(p: &Params, rigid: &RigidCouplings) -> Self {
+        let mut k = Matrix4::zeros();
+        let mut d = Matrix4::zeros();
+        for (cp, rigid) in p.couplings.iter().zip(rigid) {
+            if *rigid {
+                continue;
+            }
             let alpha = [(cp.a, cp.alpha_a), (cp.b, cp.alpha_b)];
             for (i, ai) in alpha {
                 for (j, aj) in alpha {
@@ -91,6 +89,34 @@ pub fn body_forces<const JAC: bool>(p: &Params, rigid: &RigidCouplings, m: &Moti
                 }
             }
         }
+        CouplingMatrices { k, d }
+    }
+}
+
+/// f = sum of the forces of eq. 2a-2d on each body, including the Lagrange term
+/// -1/2 m_2'(x_2) v_2^2 of the position-dependent rack mass (eq. 1e); K and D only with `JAC`
+/// (zero otherwise). Compiled once with and once without the derivatives, so the integrator's
+/// stages, which need no Jacobian, skip that work and the copying of the matrices entirely.
+/// `couplings` are the model's [`CouplingMatrices`] (for `rigid`).
+#[inline(always)]
+pub fn body_forces<const JAC: bool>(
+    p: &Params,
+    rigid: &RigidCouplings,
+    couplings: &CouplingMatrices,
+    m: &Motion,
+    u: &Inputs,
+) -> BodyForces {
+    let (pos, vel) = (&m.pos, &m.vel);
+    let mut f = Vector4::new(u.t_ha, -u.f_r, 0.0, m.t_em);
+    let (mut k, mut d) = if JAC { (couplings.k, couplings.d) } else { (Matrix4::zeros(), Matrix4::zeros()) };
+    // Torsion bar, ball screw, belt (eq. 2a-2d).
+    for (cp, rigid) in p.couplings.iter().zip(rigid) {
+        if *rigid {
+            continue;
+        }
+        let force = cp.c * cp.stretch(pos) + cp.d * cp.stretch(vel);
+        f[cp.a] -= cp.alpha_a * force;
+        f[cp.b] -= cp.alpha_b * force;
     }
     // Friction on every body (eq. 4, 5).
     let mut friction = Vector4::zeros();

@@ -185,6 +185,7 @@ impl Model for EpsPlant {
             with_chain!(solver, c => c.advance(p, u, seg_end - s))?;
             s = seg_end;
         }
+        with_chain!(solver, c => c.close_power_quadrature(p, &u));
         dead_time.prune(end);
         self.report(values, &u);
         Ok(())

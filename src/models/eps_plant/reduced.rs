@@ -21,8 +21,8 @@ use std::cell::Cell;
 use nalgebra::{SMatrix, SVector, Vector4};
 
 use super::dynamics::{
-    body_forces, end_stop_contact, end_stop_force, powers, powers_with_friction, stored_energy, Inputs, Motion,
-    RigidCouplings,
+    body_forces, end_stop_contact, end_stop_force, powers, powers_with_friction, stored_energy, CouplingMatrices,
+    Inputs, Motion, RigidCouplings,
 };
 use super::params::{Params, TORSION_BAR};
 use crate::numerics::lu::{inverse4, Lu};
@@ -51,6 +51,8 @@ pub struct Lumping<const N: usize> {
     /// evaluation, and 1 / M_k for the coordinates that do not carry the rack (constant).
     fixed_mass: [f64; N],
     fixed_inverse: [f64; N],
+    /// The constant part of K and D for this model's rigid links.
+    pub couplings: CouplingMatrices,
 }
 
 impl<const N: usize> Lumping<N> {
@@ -69,7 +71,8 @@ impl<const N: usize> Lumping<N> {
             fixed_mass[group[b]] += ratio[b] * ratio[b] * p.inertia[b];
         }
         let fixed_inverse = fixed_mass.map(|m| 1.0 / m);
-        Lumping { group, ratio, rigid, fixed_mass, fixed_inverse }
+        let couplings = CouplingMatrices::new(p, &rigid);
+        Lumping { group, ratio, rigid, fixed_mass, fixed_inverse, couplings }
     }
 
     /// Index of the rack's coordinate.
@@ -222,7 +225,7 @@ impl<'a, const N: usize> ChainOde<'a, N> {
         let l = self.lump;
         let (t_em, t_em_rate) = self.t_em_at(t);
         let m = Motion { t_em, ..l.motion(y) };
-        let bf = body_forces::<JAC>(self.p, &l.rigid, &m, &self.u);
+        let bf = body_forces::<JAC>(self.p, &l.rigid, &l.couplings, &m, &self.u);
         let mut gen_force = SVector::<f64, N>::zeros();
         if N == 4 {
             gen_force.copy_from_slice(bf.f.as_slice());
@@ -364,9 +367,15 @@ pub struct Chain<const N: usize, const S: usize> {
     y: SVector<f64, S>,
     tol: Tolerances<S>,
     h_next: f64,
-    /// Integrals of input and dissipated power (J), trapezoidal over internal steps.
+    /// Integrals of input and dissipated power (J), trapezoidal over internal steps; closed at
+    /// communication points (see [`Self::close_power_quadrature`]).
     pub w_in: f64,
     pub w_diss: f64,
+    /// The quadrature between two segments of one communication step, its last step still
+    /// open: inside a communication step T_ha and F_r are held and T_em is continuous, so the
+    /// next segment's first linearisation samples the powers that close it (at a communication
+    /// point the inputs change and the outputs need W_in and W_diss, so it is closed there).
+    open: Option<PowerQuadrature>,
     pub steps: u64,
 }
 
@@ -405,26 +414,36 @@ impl<const N: usize, const S: usize> Chain<N, S> {
             h_next: 1e-4,
             w_in: 0.0,
             w_diss: 0.0,
+            open: None,
             steps: 0,
         }
     }
 
-    /// Integrates one segment of constant inputs.
+    /// Integrates one segment of constant inputs. Segments of one communication step follow one
+    /// another; [`Self::close_power_quadrature`] ends the step.
     pub fn advance(&mut self, p: &Params, u: Inputs, span: f64) -> Result<(), String> {
-        let start = PowerQuadrature { w_in: self.w_in, w_diss: self.w_diss, ..Default::default() };
+        let start =
+            self.open.take().unwrap_or(PowerQuadrature { w_in: self.w_in, w_diss: self.w_diss, ..Default::default() });
         let ode = ChainOde { quadrature: Cell::new(start), ..ChainOde::new(p, &self.lump, u, self.y[2 * N]) };
         let stats = rosenbrock::integrate(&ode, &mut self.y, span, &mut self.h_next, &self.tol, |t_end, _, y1, dt| {
             y1[2 * N] = ode.t_em_at(t_end).0;
             ode.quadrature.update(|q| PowerQuadrature { pending: Some(dt), ..q });
         })?;
-        let mut quadrature = ode.quadrature.get();
-        if quadrature.pending.is_some() {
-            quadrature = quadrature.sampled(powers(p, &self.lump.rigid, &self.lump.motion(&self.y), &u));
-        }
-        self.w_in = quadrature.w_in;
-        self.w_diss = quadrature.w_diss;
+        self.open = Some(ode.quadrature.get());
         self.steps += stats.accepted as u64;
         Ok(())
+    }
+
+    /// Closes the power quadrature at the current state with the inputs `u` of the last
+    /// segment: W_in and W_diss are then those of the communication point.
+    pub fn close_power_quadrature(&mut self, p: &Params, u: &Inputs) {
+        if let Some(mut quadrature) = self.open.take() {
+            if quadrature.pending.is_some() {
+                quadrature = quadrature.sampled(powers(p, &self.lump.rigid, &self.lump.motion(&self.y), u));
+            }
+            self.w_in = quadrature.w_in;
+            self.w_diss = quadrature.w_diss;
+        }
     }
 
     pub fn outputs(&self, p: &Params, u: &Inputs) -> BodyOutputs {
