@@ -25,6 +25,25 @@ class Sweep:
 
 
 @dataclass
+class LogSweep:
+    """Exponential sine sweep: amplitude, start and end frequency (Hz), duration (s). Equal time
+    per octave, so a frequency response over decades has as many cycles at its low end as at its
+    high end (a linear sweep from 0.2 to 30 Hz over 60 s passes 0.2-0.7 Hz in its first second)."""
+    amplitude: float
+    f0: float
+    f1: float
+    duration: float
+
+    def frequency(self, t: float) -> float:
+        return self.f0 * (self.f1 / self.f0) ** (min(t, self.duration) / self.duration)
+
+    def __call__(self, t: float) -> float:
+        t = min(t, self.duration)
+        growth = math.log(self.f1 / self.f0) / self.duration
+        return self.amplitude * math.sin(2 * math.pi * self.f0 * math.expm1(growth * t) / growth)
+
+
+@dataclass
 class BenchSpring:
     """Test-bench linear motor emulating a spring-damper on the rack: F_r = k x_r + d v_r."""
     k: float = 9.0e4

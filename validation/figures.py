@@ -159,20 +159,24 @@ def end_stop(rec, skip=SKIP):
             "rms_rel_off_stop": rel(err, m & ~stop)}
 
 
-def estimate_response(rec, skip=1.0, lo=0.2, hi=30.0, bands=60):
+def estimate_response(rec, skip=1.0, lo=0.2, hi=30.0, bands=60, min_bins=5):
     """Frequency response F_r_est / F_r of a rack-force sweep: per band (log-spaced), the ratio of
-    the cross-spectrum to F_r's auto-spectrum; gain (dB) and phase (deg)."""
+    the cross-spectrum to F_r's auto-spectrum (an H1 estimate); gain (dB) and phase (deg). A band
+    with fewer than `min_bins` FFT bins is merged with the next: a ratio of single bins is noise,
+    not an average (at the low end the log bands are narrower than the resolution 1/T)."""
     m = rec["time"] >= skip
     h = rec["time"][1] - rec["time"][0]
     u, y = np.fft.rfft(rec["F_r"][m]), np.fft.rfft(rec["F_r_est"][m])
     f = np.fft.rfftfreq(int(m.sum()), h)
     edges = np.geomspace(lo, hi, bands + 1)
     centre, ratio = [], []
-    for a, b in zip(edges[:-1], edges[1:]):
-        sel = (f >= a) & (f < b)
-        if sel.any():
-            centre.append(math.sqrt(a * b))
+    start = edges[0]
+    for b in edges[1:]:
+        sel = (f >= start) & (f < b)
+        if sel.sum() >= min_bins or (b == edges[-1] and sel.any()):
+            centre.append(math.sqrt(start * b))
             ratio.append(np.sum(y[sel] * np.conj(u[sel])) / np.sum(np.abs(u[sel]) ** 2))
+            start = b
     return np.array(centre), np.array(ratio)
 
 

@@ -203,7 +203,7 @@ def plot_estimate_response(path: Path, responses: dict):
     ax[0].set_ylabel("|F_r_est / F_r| / dB")
     ax[1].set_ylabel("phase / deg")
     ax[1].set_xlabel("frequency / Hz")
-    ax[0].set_title("Estimate's frequency response, bench rack-force sweep 0.2-30 Hz, 750 N")
+    ax[0].set_title("Estimate's frequency response, bench rack-force sweep 0.2-30 Hz (exponential), 750 N")
     for a in ax:
         a.grid(alpha=0.3, which="both")
         a.legend()

@@ -11,7 +11,7 @@ from typing import Callable
 import numpy as np
 
 import cosim
-from blocks import (BenchSpring, EcuAssist, MotorLoad, PreviewDriver, RackPulse, SingleTrackVehicle,
+from blocks import (BenchSpring, EcuAssist, LogSweep, MotorLoad, PreviewDriver, RackPulse, SingleTrackVehicle,
                     SteeringRobot, Sweep)
 
 PLANT_OUTPUTS = ["phi_sw", "omega_sw", "T_sen", "x_r", "v_r", "phi_ro", "omega_ro", "T_em", "F_stop"]
@@ -239,8 +239,9 @@ SCENARIOS = {s.name: s for s in [
 # response on the bench (rack-force sweep 0.2-30 Hz) and its noise at standstill.
 ESTIMATE_RUNS = {
     "bench_force_sweep_30": Scenario(
-        "bench_force_sweep_30", "Bench, rack force sweep 0.2-30 Hz, 750 N (estimate's frequency response)", 60.0, 20.0,
-        lambda d: BenchForceRig(Sweep(750.0, 0.2, 30.0, d))),
+        "bench_force_sweep_30",
+        "Bench, rack force sweep 0.2-30 Hz, exponential, 750 N (estimate's frequency response)", 60.0, 20.0,
+        lambda d: BenchForceRig(LogSweep(750.0, 0.2, 30.0, d))),
     "standstill": Scenario(
         "standstill", "Standstill, steering wheel held at the centre (estimate's noise)", 3.0, 2.0,
         lambda d: CarRig(0.0, hold_straight)),

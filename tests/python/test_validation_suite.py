@@ -209,3 +209,26 @@ def test_bode_of_the_force_sweep_finds_the_linear_model_resonances():
         peak = fr[np.nanargmax(mag)]
         assert abs(peak - mode) < 0.05 + 0.03 * mode, (name, peak, mode)
     assert abs(modes[2] - 97) < 1 and abs(modes[3] - 766) < 2  # as parameter-sources.md states
+
+
+def test_the_estimates_frequency_response_recovers_a_known_delay_and_gain():
+    """The measurement behind the frequency-response table (figures.estimate_response on the
+    exponential 0.2-30 Hz sweep of `bench_force_sweep_30`), on a signal with a known answer: an
+    'estimate' that is F_r scaled by 1.12 (+0.98 dB) and delayed by 4 ms (-1.44 deg per Hz), with
+    30 N of white noise. The merged bands hold to 0.1 dB and 0.5 deg (the worst at the sweep's
+    ends); a flipped cross-spectrum, or the estimate's auto-spectrum in the denominator, fails."""
+    from blocks import LogSweep
+    h, duration, delay = 1e-3, 60.0, 4
+    sweep = LogSweep(750.0, 0.2, 30.0, duration)
+    t = np.arange(int(duration / h) + 1) * h
+    f_r = np.array([sweep(x) for x in t])
+    noise = 30.0 * np.random.default_rng(3).standard_normal(len(t))
+    est = 1.12 * np.concatenate([np.zeros(delay), f_r[:-delay]]) + noise
+    freqs, ratio = F.estimate_response({"time": t, "F_r": f_r, "F_r_est": est})
+    gain = 20 * np.log10(np.abs(ratio))
+    phase = np.degrees(np.unwrap(np.angle(ratio)))
+    assert freqs[0] < 0.3 and freqs[-1] > 25.0
+    assert np.max(np.abs(gain - 20 * np.log10(1.12))) < 0.1, gain
+    assert np.max(np.abs(phase + 360.0 * freqs * delay * h)) < 0.5, phase
+    figs = F.response_figures(freqs, ratio)
+    assert abs(figs["phase_10"] + 14.4) < 0.5 and figs["bandwidth_3db"] == freqs[-1]
