@@ -23,7 +23,7 @@ def run(plant, h, n, inputs):
 
 def test_energy_is_conserved_without_friction_damping_inputs_and_stops():
     # A smooth torque pulse sets the chain moving, then every input is zero. The rack drifts
-    # 20 mm, so m_2(x_r) changes and only the Lagrange term keeps the energy constant.
+    # about 54 mm, so m_2(x_r) changes and only the Lagrange term keeps the energy constant.
     # Tolerance 1e-6 (the issue's). Measured at rel_tol 1e-8: 1.6e-7 with the default RODAS3,
     # whose larger steps damp the undamped 97 Hz and 766 Hz modes a little (L-stability), and
     # 7.5e-9 with ROS2; the 1-mass model, which has no such modes, 8e-14.
@@ -38,6 +38,7 @@ def test_energy_is_conserved_without_friction_damping_inputs_and_stops():
             energy.append(p.get("E_stored")[0])
         x1 = p.get("x_r")[0]
         drift = np.max(np.abs(np.array(energy) - e0)) / e0
+        print(f"order {order}: energy drift {drift:.1e} over 1 s, rack moved {1e3 * (x1 - x0):.1f} mm")
         assert x1 - x0 > 0.01, f"order {order}: the rack should drift (moved {x1 - x0} m)"
         assert drift < 1e-6, f"order {order}: energy drift {drift:.2e} over 1 s"
         assert p.get("W_diss")[0] == 0.0
@@ -181,6 +182,7 @@ def test_the_default_tolerance_keeps_every_output_within_1e_3_of_its_range():
     reference = multi_sine_run({"rel_tol": 1e-10})
     dev = np.max(np.abs(default - reference), axis=0) / np.ptp(reference, axis=0)
     worst = ACCURACY_OUTPUTS[int(np.argmax(dev))]
+    print(f"default tolerance: worst {dev.max():.1e} of the range ({worst})")
     assert np.all(dev < 1e-3), f"worst {worst}: {dev.max():.2e}; {dict(zip(ACCURACY_OUTPUTS, dev))}"
 
 
@@ -207,6 +209,7 @@ def test_the_fmu_matches_an_independent_implementation_of_eq_1_to_6():
         fmu.append(p.get("phi_sw", "T_sen", "x_r", "v_r", "omega_ro"))
     p.free()
     dev = np.max(np.abs(np.array(fmu) - ref), axis=0) / np.ptp(ref, axis=0)
+    print(f"FMU vs independent implementation: {dev.max():.1e} of the range at most")
     assert np.all(dev < 1e-7), dict(zip(["phi_sw", "T_sen", "x_r", "v_r", "omega_ro"], dev))
 
 
@@ -218,6 +221,7 @@ def test_every_solver_converges_to_the_same_trajectory(solver):
     run = multi_sine_run({"solver": solver, "rel_tol": 1e-8 if solver == 1 else 1e-9}, duration=1.0)
     reference = multi_sine_run({"solver": 3, "rel_tol": 1e-10}, duration=1.0)
     dev = np.max(np.abs(run - reference) / np.ptp(reference, axis=0))
+    print(f"solver {solver}: {dev:.1e} of the range from RODAS4 at 1e-10")
     assert dev < 2e-5, f"solver {solver}: {dev:.2e}"
 
 
@@ -232,6 +236,7 @@ def test_communication_steps_from_10us_to_10ms_agree(rel_tol, bound):
     scale = np.ptp(runs[1e-5], axis=0)
     for h in (10e-3, 1e-3):
         dev = np.max(np.abs(runs[h] - runs[1e-5]), axis=0) / scale
+        print(f"rel_tol {rel_tol:g}, h = {h:g} s: {dev.max():.1e} of the range from 10 us steps")
         assert np.all(dev < bound), f"h = {h}: {dev}"
 
 

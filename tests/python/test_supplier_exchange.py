@@ -207,4 +207,5 @@ def test_the_plants_cross_check_reference_agrees_with_an_independent_implementat
     names = ["phi_sw", "T_sen", "x_r", "v_r", "omega_ro"]
     ref = np.column_stack([rows_ref[name][1:n + 1] for name in names])
     dev = np.max(np.abs(ref - independent), axis=0) / np.ptp(independent, axis=0)
+    print(f"cross-check reference vs independent implementation: {dev.max():.1e} ({names[int(np.argmax(dev))]})")
     assert np.all(dev < 1e-3), dict(zip(names, dev))
