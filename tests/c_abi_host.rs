@@ -16,6 +16,9 @@ fn only_fmi2_symbols_are_exported() {
     // 34 common and Co-Simulation functions and the 10 of Model Exchange (EpsPlant has both
     // interface types; the observer's library carries the same FMI layer and refuses Model
     // Exchange at fmi2Instantiate).
+    if host::packaging_only("only fmi2 symbols exported") {
+        return;
+    }
     for id in ["EpsPlant", "RackForceObserver"] {
         let path = packaged_library(id);
         let out = std::process::Command::new("nm").args(["-D", "--defined-only"]).arg(&path).output().expect("nm");
@@ -54,6 +57,9 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
     }
     // Each FMU's library carries its own model only: the plant's refuses the observer's GUID,
     // and the other way round.
+    if host::packaging_only("one model per library") {
+        return;
+    }
     let (inst, log) = fmu.instantiate_with("host", 1, OBSERVER_GUID, None);
     assert!(inst.is_none());
     assert!(log.lock().unwrap().iter().any(|(_, _, m)| m.contains("this library implements EpsPlant")), "{log:?}");
@@ -73,6 +79,9 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
 fn each_packaged_binary_holds_its_own_model_only_and_is_stripped() {
     // No code or variable name of the other model, no debug info (a supplier hands over the
     // observer alone without the plant inside it).
+    if host::packaging_only("one model per library, stripped") {
+        return;
+    }
     let plant_only = ["x_r_start", "solver_steps", "E_stored", "EpsPlant has"];
     let observer_only = ["F_r_est", "sigma_w_Fr", "observer_model", "RackForceObserver has"];
     for (id, foreign) in [("EpsPlant", observer_only), ("RackForceObserver", plant_only)] {
@@ -276,6 +285,9 @@ fn observer_exposes_its_gain_and_estimates() {
 fn a_panic_inside_a_model_becomes_fatal_and_spares_other_instances() {
     // The test-only build with the panic probe model (`make test` builds it first).
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/panic-probe/debug/libeps_fmu.so");
+    if !path.exists() && host::packaging_only("needs the panic-probe build (`make panic-probe`)") {
+        return;
+    }
     assert!(
         path.exists(),
         "{} missing: cargo build --lib --features panic-probe --target-dir target/panic-probe",

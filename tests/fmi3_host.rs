@@ -18,6 +18,9 @@ const FMI3_FUNCTIONS: usize = 75;
 
 #[test]
 fn only_fmi3_symbols_are_exported_and_all_of_them() {
+    if host::packaging_only("only fmi3 symbols exported") {
+        return;
+    }
     for (id, _, _) in MODELS {
         let path = packaged_library3(id);
         let out = std::process::Command::new("nm").args(["-D", "--defined-only"]).arg(&path).output().expect("nm");
@@ -342,6 +345,9 @@ fn fmu_state_restores_and_serialises_bit_identically_across_instances() {
 fn a_panic_inside_the_model_is_fatal_for_its_instance_only() {
     // The test-only library (`make panic-probe`) carries both ABIs and a model that panics.
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/panic-probe/debug/libeps_fmu.so");
+    if !path.exists() && host::packaging_only("needs the panic-probe build (`make panic-probe`)") {
+        return;
+    }
     assert!(
         path.exists(),
         "{} missing: cargo build --lib --features panic-probe --target-dir target/panic-probe",

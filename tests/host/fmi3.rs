@@ -39,6 +39,9 @@ pub fn extract_library3(fmu: &Path, id: &str, dir: &Path) -> PathBuf {
 
 /// Extracts this platform's library from `target/fmu/fmi3/<id>.fmu`.
 pub fn packaged_library3(id: &str) -> PathBuf {
+    if let Some(lib) = super::cargo_library() {
+        return lib;
+    }
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let fmu = root.join("target/fmu/fmi3").join(format!("{id}.fmu"));
     let dir = std::env::temp_dir().join(format!("eps-fmu-host3-{}-{id}", std::process::id()));

@@ -86,8 +86,34 @@ pub fn extract_binary(fmu: &Path, (folder, ext): (&str, &str), id: &str, dir: &P
     path
 }
 
-/// Extracts this platform's library from `target/fmu/<id>.fmu`.
+/// The library cargo itself built beside this test (`target/<profile>/deps/libeps_fmu.so`, all
+/// models and both ABIs), when `EPS_FMU_CARGO_LIBRARY` is set: what `make mutants` uses, since
+/// cargo-mutants rebuilds that library for every mutant but not the packaged FMUs. Tests of what
+/// only packaging gives (one model and one ABI per library, stripped) skip themselves then.
+pub fn cargo_library() -> Option<PathBuf> {
+    std::env::var_os("EPS_FMU_CARGO_LIBRARY")?;
+    let exe = std::env::current_exe().expect("test executable");
+    let lib = exe.parent().expect("deps folder").join(format!("libeps_fmu.{}", PLATFORM.1));
+    assert!(lib.exists(), "EPS_FMU_CARGO_LIBRARY is set but {} is missing", lib.display());
+    Some(lib)
+}
+
+/// True (with a note on stderr) when a test of what only packaging gives must skip itself: the
+/// cargo-built library of [`cargo_library`] has both models and both ABIs by design.
+pub fn packaging_only(what: &str) -> bool {
+    let skip = std::env::var_os("EPS_FMU_CARGO_LIBRARY").is_some();
+    if skip {
+        eprintln!("skipped with EPS_FMU_CARGO_LIBRARY (the packaged library's property): {what}");
+    }
+    skip
+}
+
+/// Extracts this platform's library from `target/fmu/<id>.fmu` (or the cargo-built library, see
+/// [`cargo_library`]).
 pub fn packaged_library(id: &str) -> PathBuf {
+    if let Some(lib) = cargo_library() {
+        return lib;
+    }
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let fmu = root.join("target/fmu").join(format!("{id}.fmu"));
     let dir = std::env::temp_dir().join(format!("eps-fmu-host-{}-{id}", std::process::id()));
