@@ -508,3 +508,73 @@ fn extended_observer_refuses_bad_parameters_with_their_names() {
     assert_eq!(i.exit_init(), ERROR);
     assert!(i.last_message().contains("observer_model = 3 must be 1"), "{}", i.last_message());
 }
+
+#[test]
+fn a_dead_time_off_the_step_grid_acts_at_its_instant_inside_a_step() {
+    // T_t = 1.5 ms with 1 ms steps and a new reference at every step (1, 2, 3, ... N m): each
+    // reaches the motor 1.5 ms later, in the middle of a step, and eq. 2e then gives T_em
+    // exactly, relaxing with tau_em towards the reference in force. A step that is not split at
+    // that instant, split at the wrong one, or run past its end to the next change, is off by a
+    // large part of it; the integrator's T_em is exact, so the bound is rounding.
+    let fmu = Fmu::load("EpsPlant");
+    let i = fmu.instantiate(EPS_PLANT_GUID);
+    assert_eq!(i.set_real(&[vr(P::T_t)], &[1.5e-3]), OK);
+    i.initialize();
+    let (tau, h, delay) = (i.real(vr(P::tau_em)), 1e-3, 1.5e-3);
+    let reference = |k: usize| (k + 1) as f64;
+    // The reference in force at time t: the one set at the last step start before t - T_t.
+    let delayed = |t: f64| if t < delay { 0.0 } else { reference(((t - delay) / h + 1e-9).floor() as usize) };
+    let mut want = 0.0;
+    for k in 0..6 {
+        assert_eq!(i.set_real(&[vr(P::T_em_ref)], &[reference(k)]), OK);
+        assert_eq!(i.do_step(k as f64 * h, h), OK);
+        // Exact over the step: relax towards the delayed reference, piece by piece.
+        let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
+        let mut cuts = vec![t0];
+        let b = t0 + (delay - h * (delay / h).floor());
+        if b > t0 && b < t1 {
+            cuts.push(b);
+        }
+        cuts.push(t1);
+        for w in cuts.windows(2) {
+            let r = delayed(0.5 * (w[0] + w[1]));
+            want = r + (want - r) * (-(w[1] - w[0]) / tau).exp();
+        }
+        let got = i.real(vr(P::T_em));
+        assert!((got - want).abs() < 1e-12 * want.abs().max(1.0), "T_em({t1}) = {got}, eq. 2e gives {want}");
+    }
+}
+
+#[test]
+fn each_model_order_ties_exactly_the_bodies_it_should() {
+    // The reduced models of sec. 2.2 make links rigid: 3-mass the ball screw (phi_ba = i_sc x_r),
+    // 2-mass also the belt (phi_ro = i_be i_sc x_r), 1-mass also the column (phi_sw = i_pi x_r).
+    // After 20 ms of driver and motor torque each rigid relation holds to rounding and each
+    // compliant one is visibly off, so every order is the model it names.
+    let fmu = Fmu::load("EpsPlant");
+    for order in [4, 3, 2, 1] {
+        let i = fmu.instantiate(EPS_PLANT_GUID);
+        assert_eq!(i.set_integer(&[vr(P::model_order)], &[order]), OK);
+        i.initialize();
+        assert_eq!(i.set_real(&[vr(P::T_ha), vr(P::T_em_ref)], &[3.0, 2.0]), OK);
+        for k in 0..20 {
+            assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), OK);
+        }
+        let x = i.real(vr(P::x_r));
+        let (i_pi, i_sc, i_be) = (i.real(vr(P::i_pi)), i.real(vr(P::i_sc)), i.real(vr(P::i_be)));
+        let links = [
+            ("ball screw", i.real(vr(P::phi_ba)), i_sc * x, order <= 3),
+            ("belt", i.real(vr(P::phi_ro)), i_be * i_sc * x, order <= 2),
+            ("column", i.real(vr(P::phi_sw)), i_pi * x, order <= 1),
+        ];
+        assert!(x.abs() > 1e-5, "order {order}: the rack should move (x_r = {x})");
+        for (name, body, rigid_image, rigid) in links {
+            let off = (body - rigid_image).abs() / rigid_image.abs();
+            if rigid {
+                assert!(off < 1e-12, "order {order}: the {name} should be rigid, off by {off:e}");
+            } else {
+                assert!(off > 1e-6, "order {order}: the {name} should be compliant, off by only {off:e}");
+            }
+        }
+    }
+}

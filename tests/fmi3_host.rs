@@ -72,6 +72,9 @@ fn outputs(info: &ModelInfo) -> Vec<u32> {
 fn fmi3_results_equal_the_fmi2_results_bit_for_bit_on_the_cross_check_inputs() {
     let root =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/cross-check/fmus/3.0/cs/x86_64-linux/eps-fmu");
+    if !root.exists() && host::packaging_only("needs the cross-check inputs of `make fmus`") {
+        return;
+    }
     let version = env!("CARGO_PKG_VERSION");
     for (id, info, token) in MODELS {
         let (names, rows) = read_csv(&root.join(version).join(id).join(format!("{id}_in.csv")));

@@ -298,7 +298,13 @@ fn directional_derivatives_equal_finite_differences_of_the_derivatives_and_outpu
         assert_eq!(me.call0("fmi2EnterContinuousTimeMode"), OK);
         let u0 = [1.5, 2.0, 700.0];
         assert_eq!(me.i.set_real(&inputs, &u0), OK);
-        me.euler(0.0, 1e-6, 2000);
+        let t = me.euler(0.0, 1e-6, 2000);
+        // Inside the importer's next step: the reference set now is the one in force (T_t = 0),
+        // so T_em' depends on it (at the completed step's own instant the record there holds).
+        assert_eq!(me.set_time(t + 1e-5), OK);
+        let (s, column) = me.directional(&[P::T_em_rate as u32], &[P::T_em_ref as u32], &[1.0]);
+        assert_eq!(s, OK);
+        assert!((column[0] - 1.0 / 1e-3).abs() < 1e-9, "{label}: dT_em'/dT_em_ref = {} (1 / tau_em)", column[0]);
         let (_, nominal) = me.read("fmi2GetNominalsOfContinuousStates", NX);
         let mut x0 = me.states();
         if at_stop {
