@@ -382,3 +382,20 @@ fn co_simulation_reads_the_locals_at_its_current_state() {
     assert!((a_r - fd).abs() <= 1e-2 * a_r.abs().max(1e-3), "a_r {a_r}, central difference {fd}");
     assert!(a_r.abs() > 1e-3, "the rack accelerates: {a_r}");
 }
+
+#[test]
+fn state_nominals_are_the_rack_scales_referred_to_each_body() {
+    // 10 mm and 0.5 m/s at the rack, referred to each body by its ratio to the rack (column
+    // i_pi, nut i_sc, rotor i_be i_sc), and 1 for T_em, W_in and W_diss.
+    let fmu = Fmu::load("EpsPlant");
+    let me = Me::new(&fmu, &[]);
+    let (s, nominal) = me.read("fmi2GetNominalsOfContinuousStates", NX);
+    assert_eq!(s, OK);
+    let (i_pi, i_sc, i_be) = (me.i.real(P::i_pi as u32), me.i.real(P::i_sc as u32), me.i.real(P::i_be as u32));
+    let ratio = [i_pi, 1.0, i_sc, i_be * i_sc];
+    for b in 0..4 {
+        assert!((nominal[b] - 0.01 * ratio[b]).abs() <= 1e-12 * nominal[b], "position {b}: {}", nominal[b]);
+        assert!((nominal[4 + b] - 0.5 * ratio[b]).abs() <= 1e-12 * nominal[4 + b], "speed {b}: {}", nominal[4 + b]);
+    }
+    assert_eq!(&nominal[8..], &[1.0, 1.0, 1.0]);
+}
