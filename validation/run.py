@@ -168,6 +168,12 @@ def cases(sc: S.Scenario, realism: bool):
         out.append((f"plant {name}", {"plant_start": parameter_set(name, plant_names)}))
     out.append(("plant worn_gear, adaptation on", {"plant_start": parameter_set("worn_gear", plant_names),
                                                    "observer_start": ADAPT}))
+    # The observer's floor on the worn gear: given the set's own parameters (friction and
+    # stiffness), what no adaptation of them can beat.
+    observer_names = cosim.variable_names("RackForceObserver")
+    out.append(("plant worn_gear, observer on worn_gear", {
+        "plant_start": parameter_set("worn_gear", plant_names),
+        "observer_start": parameter_set("worn_gear", observer_names, "RackForceObserver")}))
     if sc.name == "parking":
         out.append(("bare boost curve (first release)", {"ecu": EcuAssist.boost_only()}))
     return out
@@ -318,7 +324,8 @@ def summary(rows, margins, h, estimates=None):
             "speed (beyond 1 mm/s on both sides). Lag: the shift of the largest cross-correlation of F_r_est "
             "with F_r. 'sensors + mismatch': rotor angle quantised to 0.01 deg and differentiated for the "
             "speed, torque sensor noise 0.02 N m (seed 7), observer inertias and friction off by 10 %. "
-            "'plant <set>': the plant on a packaged parameter set, the observer on nominal parameters.")
+            "'plant <set>': the plant on a packaged parameter set, the observer on nominal parameters; "
+            "'observer on worn_gear': the observer given that set's parameters too (its floor there).")
     return "\n\n".join([
         "### Estimate and steering feel\n\n" + accuracy_table(rows),
         note,
