@@ -399,3 +399,16 @@ fn state_nominals_are_the_rack_scales_referred_to_each_body() {
     }
     assert_eq!(&nominal[8..], &[1.0, 1.0, 1.0]);
 }
+
+#[test]
+fn solver_steps_counts_the_importers_completed_steps() {
+    // In Model Exchange the plant takes no internal steps; solver_steps reports the importer's
+    // completed integrator steps (fmi2CompletedIntegratorStep), which an importer can log.
+    let fmu = Fmu::load("EpsPlant");
+    let me = Me::new(&fmu, &[]);
+    assert_eq!(me.event_update().0, OK);
+    assert_eq!(me.call0("fmi2EnterContinuousTimeMode"), OK);
+    me.euler(0.0, 1e-5, 37);
+    let _ = me.derivatives();
+    assert_eq!(me.i.integer(P::solver_steps as u32), 37);
+}

@@ -256,6 +256,13 @@ impl Instance<'_> {
         v[0]
     }
 
+    pub fn integer(&self, vr: u32) -> i32 {
+        let mut out = [0i32];
+        let s = call!(self.fmu, "fmi2GetInteger": fn(Component, *const u32, usize, *mut i32) -> Status, self.c, [vr].as_ptr(), 1, out.as_mut_ptr());
+        assert_eq!(s, OK, "{:?}", self.messages());
+        out[0]
+    }
+
     pub fn set_integer(&self, vr: &[u32], v: &[i32]) -> Status {
         call!(self.fmu, "fmi2SetInteger": fn(Component, *const u32, usize, *const i32) -> Status, self.c, vr.as_ptr(), vr.len(), v.as_ptr())
     }
