@@ -357,3 +357,52 @@ impl Model for EpsPlant {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn configured() -> (EpsPlant, Values) {
+        let values = Values::from_table(variables::VARIABLES);
+        let mut plant = EpsPlant::default();
+        plant.configure(&values).unwrap();
+        (plant, values)
+    }
+
+    #[test]
+    fn a_state_round_trips_and_a_bad_model_exchange_part_is_refused_not_misread() {
+        // The words after the chain and the dead time: 0 for Co-Simulation, or 1, the body state,
+        // the completed steps and the delay line for Model Exchange. The state bytes carry a
+        // checksum, so only this layer sees such words; it must refuse them, never panic.
+        let (cs, values) = configured();
+        let mut cs_state = Vec::new();
+        cs.save_state(&mut cs_state);
+        let (mut me, _) = configured();
+        me.accept(&values, 0.0, true).unwrap();
+        me.accept(&values, 1e-4, true).unwrap();
+        let mut me_state = Vec::new();
+        me.save_state(&mut me_state);
+        let flag = cs_state.len() - 1;
+        assert_eq!((cs_state[flag], me_state[flag]), (0.0, 1.0));
+        let (mut other, _) = configured();
+        for state in [&cs_state, &me_state] {
+            other.load_state(state).unwrap();
+            let mut again = Vec::new();
+            other.save_state(&mut again);
+            assert_eq!(&again, state, "a loaded state saves as the same words");
+        }
+        for bad_flag in [2.0, -1.0, f64::NAN] {
+            for state in [&cs_state, &me_state] {
+                let mut bad = state.clone();
+                bad[flag] = bad_flag;
+                assert!(other.load_state(&bad).is_err(), "flag {bad_flag} accepted");
+            }
+        }
+        for len in flag..me_state.len() {
+            assert!(other.load_state(&me_state[..len]).is_err(), "truncated to {len} words accepted");
+        }
+        let mut longer = me_state.clone();
+        longer.push(0.0);
+        assert!(other.load_state(&longer).is_err());
+    }
+}
