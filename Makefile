@@ -84,7 +84,7 @@ MUTANTS_TESTS = --lib --test c_abi_host --test fmi3_host --test model_exchange_h
 mutants: setup
 	command -v cargo-mutants >/dev/null 2>&1 || $(CARGO) install --locked cargo-mutants
 	-EPS_FMU_CARGO_LIBRARY=1 timeout $$(( $(MUTANTS_MINUTES) * 60 )) $(CARGO) mutants \
-		-f 'src/models/**/*.rs' -f 'src/numerics/*.rs' --timeout 120 -- $(MUTANTS_TESTS)
+		--shuffle -f 'src/models/**/*.rs' -f 'src/numerics/*.rs' --timeout 120 -- $(MUTANTS_TESTS)
 	$(PY) tools/mutants-score.py mutants.out
 
 # Rewrites modelDescription/*.xml from the variable tables (packaging checks they agree).
