@@ -74,13 +74,13 @@ error-budget: fmus
 
 # Mutation testing: cargo-mutants (crates.io) over src/models and src/numerics against the Rust
 # unit tests and the FMU-level Rust tests (the C-ABI hosts of FMI 2.0, FMI 3.0 and Model Exchange,
-# the no-allocation test), which load the library cargo rebuilds for every mutant
+# the no-allocation test, plant and observer coupled in process), which run the code cargo rebuilds for every mutant
 # (EPS_FMU_CARGO_LIBRARY=1; the packaging-only checks skip themselves). The Python tests load the
 # packaged FMUs, which cargo-mutants does not rebuild. Time-boxed: MUTANTS_MINUTES (default 30) on
 # this 2-core machine, in cargo-mutants' shuffled order so that a time-boxed run is a random sample;
 # prints the score and the missed mutants.
 MUTANTS_MINUTES ?= 30
-MUTANTS_TESTS = --lib --test c_abi_host --test fmi3_host --test model_exchange_host --test no_alloc
+MUTANTS_TESTS = --lib --test c_abi_host --test fmi3_host --test model_exchange_host --test no_alloc --test coupled_in_process
 mutants: setup
 	command -v cargo-mutants >/dev/null 2>&1 || $(CARGO) install --locked cargo-mutants
 	-EPS_FMU_CARGO_LIBRARY=1 timeout $$(( $(MUTANTS_MINUTES) * 60 )) $(CARGO) mutants \
