@@ -34,7 +34,7 @@ fn initialised(info: &'static eps_fmu::fmi::ModelInfo, parameters: &[(usize, Var
 /// RMS of F_r_est - F_r over RMS of F_r after 0.2 s of a 0-3 Hz, 0.4 N m motor-torque sweep over
 /// `seconds`, 1 ms steps, in the order of the validation master (plant outputs, rig, observer,
 /// plant step).
-fn bench_torque_sweep_error(observer_model: f64, seconds: f64) -> f64 {
+fn bench_torque_sweep_error(observer_model: f64, seconds: f64) -> (f64, Instance) {
     let mut plant = initialised(&eps_plant::INFO, &[]);
     let mut observer =
         initialised(&rack_force_observer::INFO, &[(O::observer_model as usize, VarType::Integer, observer_model)]);
@@ -61,7 +61,7 @@ fn bench_torque_sweep_error(observer_model: f64, seconds: f64) -> f64 {
         }
         assert_eq!(plant.do_step(t, h), Status::Ok);
     }
-    (err2 / force2).sqrt()
+    ((err2 / force2).sqrt(), observer)
 }
 
 #[test]
@@ -71,8 +71,18 @@ fn both_observers_track_the_rack_force_on_the_bench() {
     // A flipped sign or a wrong factor in an observer's model, gain or friction law moves the
     // estimate by far more.
     for (model, bound) in [(2.0, 0.0322), (1.0, 0.0942)] {
-        let e = bench_torque_sweep_error(model, 5.0);
+        let (e, observer) = bench_torque_sweep_error(model, 5.0);
         println!("observer_model {model}: RMS error {:.2} % of RMS F_r", 100.0 * e);
         assert!(e < bound, "observer_model {model}: {e}");
+        if model == 1.0 {
+            // The paper's observer estimates at the rotor: its rack-side outputs are those over
+            // i_APA, its rack friction the rotor-side torque times i_APA.
+            let o = |vr: O| observer.values().get(vr);
+            let i_apa = o(O::i_APA);
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1e-12);
+            assert!(close(o(O::x_r_est) * i_apa, o(O::phi_ro_est)), "x_r_est");
+            assert!(close(o(O::v_r_est) * i_apa, o(O::omega_ro_est)), "v_r_est");
+            assert!(close(o(O::F_f_est), o(O::T_f_est) * i_apa), "F_f_est");
+        }
     }
 }
