@@ -47,12 +47,7 @@ fn cycles(fmu: &Fmu, guid: &str, n: usize) {
         for s in 0..5 {
             assert_eq!(i.do_step(s as f64 * 1e-3, 1e-3), OK);
         }
-        let (_, state) = i.get_state();
-        let bytes = i.serialize(state);
-        let (_, copy) = i.deserialize(&bytes);
-        assert_eq!(i.set_state(copy), OK);
-        assert_eq!(i.free_state(copy), OK);
-        assert_eq!(i.free_state(state), OK);
+        i.state_round_trip();
         if k % 100 == 0 {
             assert_eq!(i.set_real(&[9999], &[1.0]), ERROR); // an error path too
         }
@@ -72,12 +67,7 @@ fn cycles3(fmu: &fmi3::Fmu3, token: &str, n: usize) {
         for s in 0..5 {
             assert_eq!(i.do_step(s as f64 * 1e-3, 1e-3).0, OK);
         }
-        let (_, state) = i.get_state();
-        let bytes = i.serialize(state);
-        let (_, copy) = i.deserialize(&bytes);
-        assert_eq!(i.set_state(copy), OK);
-        assert_eq!(i.free_state(copy), OK);
-        assert_eq!(i.free_state(state), OK);
+        i.state_round_trip();
         if k % 100 == 0 {
             assert_eq!(i.set_float64(&[9999], &[1.0]), ERROR);
             assert!(fmu.instantiate_with("bad", "{no}", false, &[], true).0.is_none());
@@ -128,12 +118,7 @@ fn cycles_me(fmu: &Fmu, n: usize) {
             assert_eq!(unsafe { update(i.c, &mut info) }, OK);
             assert_eq!(call0(&i, "fmi2EnterContinuousTimeMode"), OK);
         }
-        let (_, state) = i.get_state();
-        let bytes = i.serialize(state);
-        let (_, copy) = i.deserialize(&bytes);
-        assert_eq!(i.set_state(copy), OK);
-        assert_eq!(i.free_state(copy), OK);
-        assert_eq!(i.free_state(state), OK);
+        i.state_round_trip();
         if k % 100 == 0 {
             assert_eq!(unsafe { sym("fmi2GetDerivatives")(i.c, dx.as_mut_ptr(), 3) }, ERROR);
         }

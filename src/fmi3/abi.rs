@@ -205,6 +205,34 @@ fn refuse(
     std::ptr::null_mut()
 }
 
+/// What both instantiation functions check first: a non-empty instance name and a known
+/// instantiation token. The model, or the refusal logged through the host's callback (null).
+///
+/// # Safety
+/// `instance_name` and `instantiation_token` are null or NUL-terminated strings.
+unsafe fn named_model(
+    f: &str,
+    instance_name: fmi3String,
+    instantiation_token: fmi3String,
+    log: fmi3LogMessageCallback,
+    environment: fmi3InstanceEnvironment,
+) -> Result<&'static crate::fmi::ModelInfo, fmi3Instance> {
+    let name = text(instance_name).unwrap_or("");
+    let refused = |message: &str| Err(refuse(log, environment, name, &format!("{f}: {message}")));
+    if name.trim().is_empty() {
+        return refused("instanceName is null or empty");
+    }
+    let Some(token) = text(instantiation_token) else {
+        return refused("instantiationToken is a null pointer");
+    };
+    models::find(token, "instantiationToken").or_else(|e| refused(&e))
+}
+
+/// How the instantiation's log line names the resource path, which neither model reads.
+fn resource_note(resource_path: Option<&str>) -> String {
+    resource_path.map_or("null".to_string(), |r| format!("\"{r}\""))
+}
+
 /// # Safety
 /// Called by an FMI host with the arguments the standard describes.
 #[no_mangle]
@@ -225,18 +253,12 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
 ) -> fmi3Instance {
     const F: &str = "fmi3InstantiateCoSimulation";
     let result = catch_unwind(|| {
+        let info = match named_model(F, instance_name, instantiation_token, log_message, instance_environment) {
+            Ok(info) => info,
+            Err(null) => return null,
+        };
         let name = text(instance_name).unwrap_or("");
         let refuse = |message: String| refuse(log_message, instance_environment, name, &format!("{F}: {message}"));
-        if name.trim().is_empty() {
-            return refuse("instanceName is null or empty".into());
-        }
-        let Some(token) = text(instantiation_token) else {
-            return refuse("instantiationToken is a null pointer".into());
-        };
-        let info = match models::find(token, "instantiationToken") {
-            Ok(info) => info,
-            Err(e) => return refuse(e),
-        };
         if n_required_intermediate_variables > 0 {
             let vrs = if required_intermediate_variables.is_null() {
                 "a null pointer".to_string()
@@ -257,7 +279,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             format!(
                 "{F}: {} instance \"{name}\" (eventModeUsed {event_mode_used}, resourcePath {}, not used)",
                 info.model_identifier,
-                resources.map_or("null".to_string(), |r| format!("\"{r}\""))
+                resource_note(resources)
             )
         });
         c_abi::into_component(inst)
@@ -279,18 +301,12 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
 ) -> fmi3Instance {
     const F: &str = "fmi3InstantiateModelExchange";
     catch_unwind(|| {
+        let info = match named_model(F, instance_name, instantiation_token, log_message, instance_environment) {
+            Ok(info) => info,
+            Err(null) => return null,
+        };
         let name = text(instance_name).unwrap_or("");
         let refuse = |message: String| refuse(log_message, instance_environment, name, &format!("{F}: {message}"));
-        if name.trim().is_empty() {
-            return refuse("instanceName is null or empty".into());
-        }
-        let Some(token) = text(instantiation_token) else {
-            return refuse("instantiationToken is a null pointer".into());
-        };
-        let info = match models::find(token, "instantiationToken") {
-            Ok(info) => info,
-            Err(e) => return refuse(e),
-        };
         if info.model_exchange.is_none() {
             return refuse(format!(
                 "{} is Co-Simulation only (a sampled ECU task; no <ModelExchange>)",
@@ -303,7 +319,7 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
             format!(
                 "{F}: {} instance \"{name}\" (resourcePath {}, not used)",
                 info.model_identifier,
-                text(resource_path).map_or("null".to_string(), |r| format!("\"{r}\""))
+                resource_note(text(resource_path))
             )
         });
         c_abi::into_component(inst)

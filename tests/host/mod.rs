@@ -304,6 +304,18 @@ impl Instance<'_> {
         let st = call!(self.fmu, "fmi2DeSerializeFMUstate": fn(Component, *const u8, usize, *mut *mut c_void) -> Status, self.c, bytes.as_ptr(), bytes.len(), &mut s);
         (st, s)
     }
+    /// Takes the FMU state, serialises it, deserialises it into a new state, sets that and frees
+    /// both, asserting each call succeeds (what the memcheck cycles exercise).
+    pub fn state_round_trip(&self) {
+        let (status, state) = self.get_state();
+        assert_eq!(status, OK);
+        let bytes = self.serialize(state);
+        let (status, copy) = self.deserialize(&bytes);
+        assert_eq!(status, OK);
+        assert_eq!(self.set_state(copy), OK);
+        assert_eq!(self.free_state(copy), OK);
+        assert_eq!(self.free_state(state), OK);
+    }
 }
 
 impl Drop for Instance<'_> {
