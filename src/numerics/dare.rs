@@ -41,7 +41,7 @@ pub fn solve_filter_dare<const N: usize, const M: usize>(
                 return Err(format!("the Riccati solution does not satisfy the equation (residual {residual:e})"));
             }
             if !is_stabilising(a, c, r, &hk) {
-                return Err("the Riccati solution is not stabilising: the pair (A, C) is not detectable (a state that grows is not seen by the measurements)".into());
+                return Err("the Riccati solution is not stabilising: a mode that does not decay is either not seen by the measurements (the pair (A, C) is not detectable) or driven by no process noise (a weight near zero on a state that integrates)".into());
             }
             return Ok(hk);
         }

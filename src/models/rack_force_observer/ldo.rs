@@ -4,6 +4,7 @@
 use nalgebra::{Matrix1x3, Matrix2x3, Matrix3, Matrix3x2, SMatrix, Vector3};
 
 use crate::numerics::dare::{filter_gain, solve_filter_dare};
+use crate::numerics::poles;
 
 /// Continuous model of eq. 13 with the state x = [phi_4, omega_4, F_r]:
 /// phi' = omega, J omega' = u - b omega - F_r / i_APA, F_r' = 0 (eq. 12).
@@ -96,17 +97,7 @@ impl Ldo {
     /// frequencies |ln z| / (2 pi T_s) in Hz, ascending.
     pub fn pole_frequencies(&self, ts: f64) -> [f64; 3] {
         let m = self.ad - self.ad * self.gain * self.c();
-        let mut f: Vec<f64> = m
-            .complex_eigenvalues()
-            .iter()
-            // A deadbeat pole (z = 0) is reported as |ln(f64::MIN_POSITIVE)|, finite.
-            .map(|z| {
-                (z.norm().max(f64::MIN_POSITIVE).ln().powi(2) + z.arg().powi(2)).sqrt()
-                    / (2.0 * std::f64::consts::PI * ts)
-            })
-            .collect();
-        f.sort_by(|a, b| a.total_cmp(b));
-        [f[0], f[1], f[2]]
+        poles::frequencies(poles::balance(&m).complex_eigenvalues().as_slice(), ts)
     }
 
     /// One sample: measurement update with y, then time update with u (eq. 15 in discrete form).
