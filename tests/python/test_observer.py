@@ -47,6 +47,49 @@ def test_gain_matches_scipy_riccati(weights, angle_only):
     obs.free()
 
 
+MODEL2 = ["m_r", "J_wh", "i_li0", "J_ba", "i_sc", "J_ro", "i_be", "c_sc", "b_sc", "c_be", "b_be", "T_s",
+          "sigma_w_xm", "sigma_w_vm", "sigma_w_xr", "sigma_w_vr", "sigma_w_Fr", "sigma_w_dFr", "sigma_v_phi_2",
+          "sigma_v_omega_2", "beta_Fr", "beta_dFr"]
+L2_ROWS = ["xm", "vm", "xr", "vr", "F", "dF"]
+
+
+@pytest.mark.parametrize("start", [
+    {},
+    {"sigma_v_phi_2": 2e-4, "sigma_w_Fr": 30.0, "beta_dFr": 4.0},
+    {"beta_Fr": 2.0, "sigma_v_phi": 1e-3, "c_sc": 3e7, "T_s": 5e-4},
+])
+def test_extended_observers_sliding_gain_matches_scipy_riccati(start):
+    # The 2-mass model of two_mass.rs written out here from its equations (rack coordinates,
+    # ball screw and belt in series, the disturbance model's decay rates), discretised by scipy's
+    # expm and solved by scipy's DARE: the FMU's sliding gains L2_* and poles pole2_*.
+    obs = cosim.observer(start)
+    o = dict(zip(MODEL2, obs.get(*MODEL2)))
+    i_apa = o["i_be"] * o["i_sc"]
+    mm = (o["J_ro"] + o["J_ba"] / o["i_be"] ** 2) * i_apa ** 2
+    m2 = o["m_r"] + o["i_li0"] ** 2 * o["J_wh"]
+    c_belt = o["c_be"] * o["i_sc"] ** 2
+    c = 1.0 / (1.0 / o["c_sc"] + 1.0 / c_belt)
+    b = o["b_sc"] * (c / o["c_sc"]) ** 2 + o["b_be"] * o["i_sc"] ** 2 * (c / c_belt) ** 2
+    a = np.zeros((6, 6))
+    a[0, 1] = a[2, 3] = a[4, 5] = 1.0
+    a[1, :4] = [-c / mm, -b / mm, c / mm, b / mm]
+    a[3, :5] = [c / m2, b / m2, -c / m2, -b / m2, -1.0 / m2]
+    a[4, 4], a[5, 5] = -o["beta_Fr"], -o["beta_dFr"]
+    ad = sl.expm(a * o["T_s"])
+    cm = np.zeros((2, 6))
+    cm[0, 0] = cm[1, 1] = i_apa
+    q = np.diag([o[w] ** 2 for w in MODEL2[12:18]])
+    r = np.diag([o["sigma_v_phi_2"] ** 2, o["sigma_v_omega_2"] ** 2])
+    p = sl.solve_discrete_are(ad.T, cm.T, q, r)
+    gain = p @ cm.T @ np.linalg.inv(cm @ p @ cm.T + r)
+    got = np.array([obs.get(f"L2_{row}_phi", f"L2_{row}_omega") for row in L2_ROWS])
+    assert np.allclose(got, gain, rtol=1e-7, atol=0), (got, gain)
+    z = np.linalg.eigvals(ad - ad @ gain @ cm)
+    freqs = np.sort(np.abs(np.log(z.astype(complex))) / (2 * np.pi * o["T_s"]))
+    assert np.allclose(obs.get(*[f"pole2_{k}" for k in range(1, 7)]), freqs, rtol=1e-6)
+    obs.free()
+
+
 def test_rack_force_step_on_its_own_model_has_no_steady_state_error():
     # The 1-mass model of the observer (friction and motor lag off), simulated exactly here:
     # F_r steps from 0 to 800 N at 0.1 s while 0.2 N m of motor torque acts.

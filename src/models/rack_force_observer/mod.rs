@@ -202,7 +202,8 @@ fn extended_design(v: &Values, i_apa: f64, ts: f64) -> Result<TwoMass, String> {
         V::sigma_w_Fr,
         V::sigma_w_dFr,
         V::sigma_v_omega_2,
-        V::adapt_high_pass,
+        V::sigma_v_phi_2,
+        V::adapt_window,
     ];
     for vr in positive {
         if !(v.get(vr) > 0.0) {
@@ -221,7 +222,9 @@ fn extended_design(v: &Values, i_apa: f64, ts: f64) -> Result<TwoMass, String> {
         V::T_c_ro,
         V::T_s_ro,
         V::b_ro,
-        V::adapt_rate,
+        V::adapt_gain,
+        V::beta_Fr,
+        V::beta_dFr,
     ];
     for vr in non_negative {
         if !(v.get(vr) >= 0.0) {
@@ -271,14 +274,21 @@ fn extended_design(v: &Values, i_apa: f64, ts: f64) -> Result<TwoMass, String> {
             v.get(V::sigma_w_Fr),
             v.get(V::sigma_w_dFr),
         ],
-        measurement: [v.get(V::sigma_v_phi), v.get(V::sigma_v_omega_2)],
+        measurement: [v.get(V::sigma_v_phi_2), v.get(V::sigma_v_omega_2)],
+        decay: [v.get(V::beta_Fr), v.get(V::beta_dFr)],
     };
+    let samples = |t: f64| (t / ts).round().max(1.0) as usize;
     let adapt = (v.get(V::adapt_friction) != 0.0).then(|| two_mass::Adaptation {
-        rate: v.get(V::adapt_rate),
-        high_pass: v.get(V::adapt_high_pass),
-        ts,
+        gain: v.get(V::adapt_gain),
+        window: samples(v.get(V::adapt_window)),
+        settle: samples(0.02),
+        max_gap: samples(0.1),
         min: 0.2,
         max: 5.0,
+        // Measured on the bench and car sweeps (issue 11): 1.5 % of the friction's jump keeps
+        // the fast force sweep's reversals out and the torque sweep's in.
+        max_residual: 0.015,
+        max_step: 0.5,
     });
     TwoMass::design(phys, ts, &weights, adapt).map_err(|e| format!("extended observer (observer_model 2): {e}"))
 }

@@ -14,6 +14,10 @@
 //! F_r''     = w                                               (rate state)
 //! ```
 //!
+//! The disturbance model can decay (`beta_Fr`, `beta_dFr`, 1/s; both 0 by default):
+//! (F_r)' = -beta_Fr F_r + F_r' and (F_r')' = -beta_dFr F_r' + w, a first-order Gauss-Markov
+//! rate, or with a small rate weight a first-order Gauss-Markov force.
+//!
 //! State [x_m, v_m, x, v, F_r, F_r']; measurements phi_ro = i_APA x_m, omega_ro = i_APA v_m.
 //! T_f,m is the rotor's and the nut's friction (eq. 4) at the estimated rotor speed, F_f,r the
 //! rack's (eq. 5) at the estimated rack speed. The rack's friction is stiff near zero speed (its
@@ -26,18 +30,20 @@
 //! schedule, no allocation and no matrix exponential per sample.
 //!
 //! Friction adaptation (`adapt_friction`): the friction levels are scaled by theta. When the
-//! friction is wrong by (theta_true - theta), the estimate carries (theta_true - theta)
-//! F_f,nom(v), the friction of rack and rotor side at the rack's estimated speed. F_nom flips
-//! sign at every reversal of the rack while F_r is smooth there, so after a high-pass (corner
-//! `adapt_high_pass`) the estimate's part that correlates with F_nom is friction error. A
-//! normalised gradient law drives that correlation to zero:
-//! theta += rate T_s HP(F_nom) HP(F_est) / P, with P the running mean of HP(F_nom)^2 (1 s).
-//! Sliding alone (F_nom constant) leaves theta unchanged: the reversals carry the information.
-
+//! friction is wrong by (theta_true - theta), the estimate carries (theta_true - theta) F_nom,
+//! F_nom the unscaled friction of rack and rotor side at the rack's estimated speed, which flips
+//! sign at every reversal while F_r is continuous there. So each reversal with sliding on both
+//! sides is a measurement: over a window before the rack stops (speed below 2 v_96_r) and one
+//! after it slides the other way again (after a settling time), the least-squares fit
+//! F_est = a + b tau + c tau^2 + d F_nom takes the smooth F_r as the quadratic and gives the
+//! friction error d; theta += gain d. Reversals with a gap longer than MAX_GAP, or whose windows
+//! are cut short, give no measurement, and sliding alone never moves theta.
+//!
 use nalgebra::{SMatrix, SVector};
 
 use crate::models::friction::Friction;
 use crate::numerics::dare::{filter_gain, solve_filter_dare};
+use crate::numerics::poles;
 
 pub const N: usize = 6;
 /// Inputs of the discretised model: motor torque, T_sen, rack friction force, rotor-side
@@ -78,11 +84,15 @@ pub struct Physical {
 }
 
 /// Process-noise standard deviations per sample (x_m, v_m, x, v in m and m/s at the rack, F_r in
-/// N, F_r' in N/s) and measurement noise (rad, rad/s).
+/// N, F_r' in N/s), measurement noise (rad, rad/s), and the disturbance model's decay rates
+/// (1/s) of F_r and of its rate: F_r' = -beta_F F_r + F_r', F_r'' = -beta_r F_r' + w. Both 0
+/// is the rate state of the module doc; beta_r > 0 makes the rate a first-order Gauss-Markov
+/// process, and beta_F > 0 with a small rate weight the force itself.
 #[derive(Clone, Copy, Debug)]
 pub struct Weights {
     pub process: [f64; N],
     pub measurement: [f64; 2],
+    pub decay: [f64; 2],
 }
 
 /// The tabulated design.
@@ -99,34 +109,130 @@ pub struct TwoMass {
 
 #[derive(Clone, Copy, Debug)]
 pub struct Adaptation {
-    /// Adaptation rate (1/s).
-    pub rate: f64,
-    /// High-pass corner (Hz) and the sample period (s).
-    pub high_pass: f64,
-    pub ts: f64,
+    /// Fraction of each reversal's measured friction error applied to theta (1).
+    pub gain: f64,
+    /// Samples in each of the two windows (at most RING), the settling time after the rack
+    /// slides again and the longest gap between the windows, in samples.
+    pub window: usize,
+    pub settle: usize,
+    pub max_gap: usize,
+    /// Bounds of theta.
     pub min: f64,
     pub max: f64,
+    /// The largest residual of a fit, relative to the nominal friction's jump across a
+    /// reversal, that counts as a measurement; the largest friction error one measurement
+    /// applies.
+    pub max_residual: f64,
+    pub max_step: f64,
 }
 
+/// Length of the ring of recent samples that holds the window before a reversal.
+pub const RING: usize = 64;
+
+/// The sums of the least-squares fit over the windows: the lower triangle of sum(phi phi'),
+/// sum(phi F_est) and sum(F_est^2), phi = (1, tau, tau^2, F_nom), tau in windows from the last
+/// sliding sample.
+const SUMS: usize = 15;
+
 /// Observer state between samples.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug)]
 pub struct Estimate {
     /// Prediction for the next sample.
     pub x: State,
-    /// The adaptation's filters: last F_nom and F_est, their high-passed values, and the running
-    /// power of HP(F_nom).
-    pub adapt: [f64; 5],
     /// Friction scale theta.
     pub scale: f64,
     /// The rack friction force and rotor-side friction torque of the last sample.
     pub rack_friction: f64,
     pub rotor_friction: f64,
-    /// 1 once the adaptation's filters have started.
+    /// The adaptation: measurements applied so far, and where it stands (see [`Reversal`]).
     pub reversals: f64,
+    pub watch: Reversal,
+}
+
+impl Default for Estimate {
+    fn default() -> Self {
+        Estimate {
+            x: State::zeros(),
+            scale: 1.0,
+            rack_friction: 0.0,
+            rotor_friction: 0.0,
+            reversals: 0.0,
+            watch: Reversal::default(),
+        }
+    }
+}
+
+/// The adaptation's watch of the rack's reversals: the recent (F_est, F_nom) samples, the phase
+/// (0 waiting for sliding, 1 sliding, 2 in a gap after sliding, 3 settling after a reversal,
+/// 4 in the window after it), the sliding direction, samples counted in the phase, the samples
+/// from the window's origin, and the least-squares sums.
+#[derive(Clone, Copy, Debug)]
+pub struct Reversal {
+    pub ring: [[f64; 2]; RING],
+    pub head: f64,
+    pub phase: f64,
+    pub direction: f64,
+    pub count: f64,
+    pub run: f64,
+    pub tau: f64,
+    pub sums: [f64; SUMS],
+}
+
+impl Default for Reversal {
+    fn default() -> Self {
+        Reversal {
+            ring: [[0.0; 2]; RING],
+            head: 0.0,
+            phase: 0.0,
+            direction: 0.0,
+            count: 0.0,
+            run: 0.0,
+            tau: 0.0,
+            sums: [0.0; SUMS],
+        }
+    }
+}
+
+impl Reversal {
+    const WORDS: usize = 2 * RING + 6 + SUMS;
+
+    fn add(&mut self, tau: f64, f_est: f64, f_nom: f64) {
+        let phi = [1.0, tau, tau * tau, f_nom];
+        let mut k = 0;
+        for i in 0..4 {
+            for j in 0..=i {
+                self.sums[k] += phi[i] * phi[j];
+                k += 1;
+            }
+        }
+        for (i, p) in phi.iter().enumerate() {
+            self.sums[10 + i] += p * f_est;
+        }
+        self.sums[14] += f_est * f_est;
+    }
+
+    /// The friction error d of the fit and the RMS of its residual (N), if the windows
+    /// determine it.
+    fn solve(&self, samples: f64) -> Option<(f64, f64)> {
+        let mut n = nalgebra::Matrix4::<f64>::zeros();
+        let mut k = 0;
+        for i in 0..4 {
+            for j in 0..=i {
+                n[(i, j)] = self.sums[k];
+                n[(j, i)] = self.sums[k];
+                k += 1;
+            }
+        }
+        let r = nalgebra::Vector4::new(self.sums[10], self.sums[11], self.sums[12], self.sums[13]);
+        let beta = n.cholesky()?.solve(&r);
+        // At the least-squares solution the residual's sum of squares is sum(y^2) - beta' r.
+        let residual = ((self.sums[14] - beta.dot(&r)).max(0.0) / samples).sqrt();
+        (beta[3].is_finite() && residual.is_finite()).then_some((beta[3], residual))
+    }
 }
 
 /// The continuous model of the module doc at a rack-friction slope s: (A, B).
-fn continuous(p: &Physical, slope: f64) -> (Ad, Bd) {
+fn continuous(p: &Physical, slope: f64, decay: [f64; 2]) -> (Ad, Bd) {
     let (mm, m2, c, b) = (p.rotor_mass, p.rack_mass, p.stiffness, p.damping);
     let mut a = Ad::zeros();
     a[(0, 1)] = 1.0;
@@ -140,7 +246,9 @@ fn continuous(p: &Physical, slope: f64) -> (Ad, Bd) {
     a[(3, 2)] = -c / m2;
     a[(3, 3)] = -(b + slope) / m2;
     a[(3, 4)] = -1.0 / m2;
+    a[(4, 4)] = -decay[0];
     a[(4, 5)] = 1.0;
+    a[(5, 5)] = -decay[1];
     let mut bm = Bd::zeros();
     bm[(1, 0)] = p.i_apa / mm;
     bm[(1, 3)] = -p.i_apa / mm;
@@ -170,7 +278,7 @@ impl TwoMass {
         let mut bd = Box::new([Bd::zeros(); SLOPES]);
         let mut gain = Box::new([Gain::zeros(); SLOPES]);
         for (k, s) in grid.iter().enumerate() {
-            let (a, b) = continuous(&p, *s);
+            let (a, b) = continuous(&p, *s, w.decay);
             let (a_d, b_d) = discretise(&a, &b, ts);
             let pr = solve_filter_dare(&a_d, &c, &q, &r)
                 .map_err(|e| format!("at a rack friction slope of {s:.3e} N s/m: {e}"))?;
@@ -195,13 +303,7 @@ impl TwoMass {
 
     pub fn sliding_poles(&self, ts: f64) -> [f64; N] {
         let m = self.ad[0] - self.ad[0] * self.gain[0] * self.c;
-        let mut f = [0.0; N];
-        for (k, z) in m.complex_eigenvalues().iter().enumerate() {
-            f[k] = (z.norm().max(f64::MIN_POSITIVE).ln().powi(2) + z.arg().powi(2)).sqrt()
-                / (2.0 * std::f64::consts::PI * ts);
-        }
-        f.sort_by(|a, b| a.total_cmp(b));
-        f
+        poles::frequencies(poles::balance(&m).complex_eigenvalues().as_slice(), ts)
     }
 
     /// Index and weight of a slope in the table (linear in log(1 + s)).
@@ -231,10 +333,13 @@ impl TwoMass {
         Self::scaled(&p.rotor, scale).eval(omega).0 + Self::scaled(&p.nut, scale).eval(omega / p.i_be).0 / p.i_be
     }
 
-    /// The unscaled friction of rack and rotor side at a rack speed, as a force at the rack (N):
-    /// the regressor of the adaptation.
+    /// The unscaled dry friction (the part theta scales) of rack and rotor side at a rack speed,
+    /// as a force at the rack (N): the regressor of the adaptation.
     fn nominal_friction(&self, v: f64) -> f64 {
-        self.phys.rack.eval(v).0 + self.rotor_side_friction(1.0, v * self.phys.i_apa) * self.phys.i_apa
+        let p = &self.phys;
+        let dry = |f: &Friction, speed: f64| Friction { viscous: 0.0, ..*f }.eval(speed).0;
+        let omega = v * p.i_apa;
+        dry(&p.rack, v) + (dry(&p.rotor, omega) + dry(&p.nut, omega / p.i_be) / p.i_be) * p.i_apa
     }
 
     pub fn initial(&self, phi: f64, omega: f64) -> Estimate {
@@ -274,45 +379,326 @@ impl TwoMass {
         xf
     }
 
+    /// The adaptation's step at a filtered state (module doc): follows the rack through a
+    /// reversal and applies the fit's friction error once the window after it is full.
     fn adapt_at_reversal(&self, e: &mut Estimate, a: &Adaptation, xf: &State) {
-        let [f_nom_last, f_est_last, hp_nom, hp_est, power] = e.adapt;
-        let f_nom = self.nominal_friction(xf[3]);
+        let v = xf[3];
+        let f_nom = self.nominal_friction(v);
         let f_est = xf[4];
-        let alpha = 1.0 / (1.0 + 2.0 * std::f64::consts::PI * a.high_pass * a.ts);
-        let (hp_nom, hp_est) = if e.reversals == 0.0 {
-            (0.0, 0.0) // the first sample only starts the filters
-        } else {
-            (alpha * (hp_nom + f_nom - f_nom_last), alpha * (hp_est + f_est - f_est_last))
-        };
-        let power = power + (a.ts / 1.0) * (hp_nom * hp_nom - power);
-        if power > 1.0 {
-            e.scale = (e.scale + a.rate * a.ts * hp_nom * hp_est / power).clamp(a.min, a.max);
+        let w = &mut e.watch;
+        // Sliding from beyond 2 v_96 on, until below v_96: a speed estimate that hovers at the
+        // threshold does not cut the windows.
+        let keeps = matches!(w.phase as u8, 1 | 3 | 4);
+        let sliding = v.abs() > if keeps { 1.0 } else { 2.0 } * self.phys.rack.speed_96;
+        let direction = v.signum();
+        let window = a.window.clamp(2, RING);
+        let head = w.head as usize % RING;
+        w.ring[head] = [f_est, f_nom];
+        w.head = ((head + 1) % RING) as f64;
+        let to_window = 1.0 / window as f64;
+        match w.phase as u8 {
+            1 if sliding && direction == w.direction => w.run += 1.0,
+            1 | 2 if !sliding => {
+                if w.phase == 1.0 {
+                    // The rack leaves sliding: the window before ends at the last sliding sample
+                    // (tau = 0), the sample before this one.
+                    w.sums = [0.0; SUMS];
+                    let n = (w.run as usize).min(window);
+                    for i in 0..n {
+                        let [f, g] = w.ring[(head + RING - 1 - i) % RING];
+                        w.add(-(i as f64) * to_window, f, g);
+                    }
+                    w.tau = 0.0;
+                    w.count = 0.0;
+                    w.phase = if n == window { 2.0 } else { 0.0 };
+                }
+                w.tau += 1.0;
+                w.count += 1.0;
+                if w.count > a.max_gap as f64 {
+                    w.phase = 0.0;
+                }
+            }
+            2 if direction != w.direction => {
+                // Sliding the other way: a reversal.
+                w.tau += 1.0;
+                w.phase = 3.0;
+                w.count = 1.0;
+                w.direction = direction;
+            }
+            3 | 4 if sliding && direction == w.direction => {
+                w.tau += 1.0;
+                if w.phase == 3.0 {
+                    w.count += 1.0;
+                    if w.count > a.settle as f64 {
+                        w.phase = 4.0;
+                        w.count = 0.0;
+                    }
+                }
+                if w.phase == 4.0 {
+                    w.add(w.tau * to_window, f_est, f_nom);
+                    w.count += 1.0;
+                    if w.count >= window as f64 {
+                        // A rack force that is not smooth over the windows (a fast sweep) shows
+                        // in the residual: no measurement then.
+                        let jump = self.nominal_friction(self.phys.rack.speed_96 * 4.0) * 2.0;
+                        match w.solve(2.0 * window as f64) {
+                            Some((d, residual)) if residual < a.max_residual * jump => {
+                                e.scale = (e.scale + a.gain * d.clamp(-a.max_step, a.max_step)).clamp(a.min, a.max);
+                                e.reversals += 1.0;
+                            }
+                            _ => {}
+                        }
+                        w.phase = 1.0;
+                        w.run = window as f64;
+                    }
+                }
+            }
+            _ => {
+                // Waiting, or a gap or window cut short: start over from sliding.
+                w.phase = if sliding { 1.0 } else { 0.0 };
+                w.direction = direction;
+                w.run = 1.0;
+            }
         }
-        e.adapt = [f_nom, f_est, hp_nom, hp_est, power];
-        e.reversals = 1.0;
     }
 }
 
 impl Estimate {
-    pub const WORDS: usize = N + 5 + 4;
+    pub const WORDS: usize = N + 4 + Reversal::WORDS;
 
     pub fn save(&self, out: &mut Vec<f64>) {
         out.extend(self.x.iter());
-        out.extend(self.adapt);
         out.extend([self.scale, self.rack_friction, self.rotor_friction, self.reversals]);
+        let w = &self.watch;
+        out.extend(w.ring.iter().flatten());
+        out.extend([w.head, w.phase, w.direction, w.count, w.run, w.tau]);
+        out.extend(w.sums);
     }
 
     pub fn load(words: &[f64]) -> Result<Estimate, String> {
         if words.len() != Self::WORDS || !words.iter().all(|x| x.is_finite()) {
             return Err(format!("2-mass observer state: {} words, expected {} finite ones", words.len(), Self::WORDS));
         }
+        let (x, rest) = words.split_at(N);
+        let (head, rest) = rest.split_at(4);
+        let (ring, rest) = rest.split_at(2 * RING);
+        let (scalars, sums) = rest.split_at(6);
+        let mut watch = Reversal::default();
+        for (slot, pair) in watch.ring.iter_mut().zip(ring.chunks_exact(2)) {
+            *slot = [pair[0], pair[1]];
+        }
+        let index = scalars[0];
+        if !(0.0..RING as f64).contains(&index) || index.fract() != 0.0 || !(0.0..=4.0).contains(&scalars[1]) {
+            return Err("2-mass observer state: the adaptation's ring index or phase is out of range".into());
+        }
+        [watch.head, watch.phase, watch.direction, watch.count, watch.run, watch.tau] =
+            [scalars[0], scalars[1], scalars[2], scalars[3], scalars[4], scalars[5]];
+        watch.sums.copy_from_slice(sums);
         Ok(Estimate {
-            x: State::from_column_slice(&words[..N]),
-            adapt: [words[N], words[N + 1], words[N + 2], words[N + 3], words[N + 4]],
-            scale: words[N + 5],
-            rack_friction: words[N + 6],
-            rotor_friction: words[N + 7],
-            reversals: words[N + 8],
+            x: State::from_column_slice(x),
+            scale: head[0],
+            rack_friction: head[1],
+            rotor_friction: head[2],
+            reversals: head[3],
+            watch,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn friction(coulomb: f64, stiction: f64, stribeck_speed: f64, speed_96: f64, viscous: f64) -> Friction {
+        Friction { coulomb, stiction, stribeck_speed, speed_96, viscous }
+    }
+
+    /// The nominal 2-mass model (the FMU's defaults) with the adaptation at `gain`.
+    fn observer(gain: f64) -> TwoMass {
+        observer_with(Adaptation {
+            gain,
+            window: 50,
+            settle: 20,
+            max_gap: 100,
+            min: 0.2,
+            max: 5.0,
+            max_residual: 0.015,
+            max_step: 100.0,
+        })
+    }
+
+    fn observer_with(adapt: Adaptation) -> TwoMass {
+        let i_apa = 2.75 * 897.6;
+        let phys = Physical {
+            i_apa,
+            i_pi: 125.66,
+            i_be: 2.75,
+            rotor_mass: (1.5e-4 + 7e-4 / (2.75 * 2.75)) * i_apa * i_apa,
+            rack_mass: 5.0 + 8.6 * 8.6 * 2.0,
+            stiffness: 3.3e7,
+            damping: 5e3,
+            rack: friction(200.0, 300.0, 5e-3, 5e-4, 300.0),
+            nut: friction(0.05, 0.07, 4.5, 0.45, 1e-4),
+            rotor: friction(0.02, 0.03, 12.0, 1.2, 5e-5),
+        };
+        let weights =
+            Weights { process: [1e-9, 1e-5, 1e-9, 1e-5, 3.0, 1e3], measurement: [5e-5, 0.5], decay: [0.0, 0.0] };
+        TwoMass::design(phys, 1e-3, &weights, Some(adapt)).unwrap()
+    }
+
+    /// Feeds the adaptation a rack-speed profile (m/s per sample) with the estimate
+    /// F_est = quadratic(t) + d F_nom(v); returns the estimate afterwards.
+    fn watch(t: &TwoMass, speeds: &[f64], d: f64) -> Estimate {
+        watch_cubic(t, speeds, d, 0.0)
+    }
+
+    /// As [`watch`] with a cubic term (N/s^3) in the rack force.
+    fn watch_cubic(t: &TwoMass, speeds: &[f64], d: f64, cubic: f64) -> Estimate {
+        let mut e = t.initial(0.0, 0.0);
+        for (k, v) in speeds.iter().enumerate() {
+            step(t, &mut e, *v, force(k) + cubic * (k as f64 * 1e-3 - 0.15).powi(3) + d * t.nominal_friction(*v));
+        }
+        e
+    }
+
+    /// The quadratic rack force of the tests at sample k (N).
+    fn force(k: usize) -> f64 {
+        let tk = k as f64 * 1e-3;
+        400.0 + 900.0 * tk - 1500.0 * tk * tk
+    }
+
+    /// One sample of the adaptation at a filtered rack speed and force estimate.
+    fn step(t: &TwoMass, e: &mut Estimate, v: f64, f_est: f64) {
+        let mut xf = State::zeros();
+        xf[3] = v;
+        xf[4] = f_est;
+        t.adapt_at_reversal(e, &t.adapt.unwrap(), &xf);
+    }
+
+    /// Sliding at +5 mm/s, through zero at `ramp` samples per mm/s, sliding at `end` mm/s.
+    fn profile(before: usize, ramp: usize, end: f64, after: usize) -> Vec<f64> {
+        let mut v = vec![5e-3; before];
+        let steps = ((5.0 - end) * ramp as f64) as usize;
+        v.extend((1..=steps).map(|k| 5e-3 - k as f64 * 1e-3 / ramp as f64));
+        v.extend(std::iter::repeat_n(end * 1e-3, after));
+        v
+    }
+
+    #[test]
+    fn a_reversal_measures_the_friction_error_and_applies_its_gain() {
+        let t = observer(0.5);
+        let e = watch(&t, &profile(120, 4, -5.0, 120), 0.3);
+        assert_eq!(e.reversals, 1.0);
+        assert!((e.scale - (1.0 + 0.5 * 0.3)).abs() < 1e-9, "theta {}", e.scale);
+        // A quadratic rack force with the friction right moves nothing.
+        let e = watch(&t, &profile(120, 4, -5.0, 120), 0.0);
+        assert_eq!(e.reversals, 1.0);
+        assert!((e.scale - 1.0).abs() < 1e-9, "theta {}", e.scale);
+    }
+
+    #[test]
+    fn a_rack_force_that_is_not_smooth_over_the_windows_is_no_measurement_and_a_step_is_bounded() {
+        let t = observer(0.5);
+        // The nominal friction jumps by about 2 x 300 N; 1.5 % of that is 9 N of residual. A
+        // cubic of 2e5 N/s^3 over the +-75 ms of the windows leaves less, 2e6 more.
+        let speeds = profile(120, 4, -5.0, 120);
+        let small = watch_cubic(&t, &speeds, 0.3, 2e5);
+        assert_eq!(small.reversals, 1.0);
+        // (the cubic biases that measurement: 0.355 for 0.3)
+        assert!((small.scale - 1.15).abs() < 0.05, "theta {}", small.scale);
+        let large = watch_cubic(&t, &speeds, 0.3, 2e6);
+        assert_eq!((large.reversals, large.scale), (0.0, 1.0));
+        // One measurement applies at most max_step of friction error.
+        let mut a = t.adapt.unwrap();
+        a.gain = 1.0;
+        a.max_step = 0.5;
+        let e = watch(&observer_with(a), &speeds, 3.0);
+        assert_eq!(e.reversals, 1.0);
+        assert!((e.scale - 1.5).abs() < 1e-12, "theta {}", e.scale);
+    }
+
+    #[test]
+    fn no_reversal_no_measurement() {
+        let t = observer(0.5);
+        // Sliding one way only; slowing down to 2 mm/s and on the same way again.
+        for speeds in [vec![5e-3; 400], profile(120, 4, 2.0, 200)] {
+            let e = watch(&t, &speeds, 0.3);
+            assert_eq!((e.reversals, e.scale), (0.0, 1.0));
+        }
+        // Stopping and sliding on the same way again.
+        let mut v = profile(120, 4, 0.0, 30);
+        v.extend(vec![5e-3; 200]);
+        assert_eq!(watch(&t, &v, 0.3).reversals, 0.0);
+    }
+
+    #[test]
+    fn a_long_gap_a_short_window_or_a_short_run_is_no_measurement() {
+        let t = observer(0.5);
+        // Sliding ends below 0.5 mm/s and starts again beyond 1 mm/s the other way: at 70
+        // samples per mm/s a 105-sample gap (max 100); at 64, 96 samples still count.
+        assert_eq!(watch(&t, &profile(120, 70, -5.0, 120), 0.3).reversals, 0.0);
+        assert_eq!(watch(&t, &profile(120, 64, -5.0, 120), 0.3).reversals, 1.0);
+        // Sliding back after less than settling + window (16 samples of the ramp beyond
+        // 1 mm/s and 40 at 5 mm/s, of 20 + 50).
+        let mut v = profile(120, 4, -5.0, 40);
+        v.extend(vec![5e-3; 200]);
+        let e = watch(&t, &v, 0.3);
+        assert_eq!(e.reversals, 0.0, "theta {}", e.scale);
+        // Too short a run before the reversal: 30 + 17 samples beyond 0.5 mm/s of 50; 36 + 17 is enough.
+        assert_eq!(watch(&t, &profile(30, 4, -5.0, 120), 0.3).reversals, 0.0);
+        assert_eq!(watch(&t, &profile(36, 4, -5.0, 120), 0.3).reversals, 1.0);
+    }
+
+    #[test]
+    fn successive_reversals_converge_and_theta_stays_in_its_bounds() {
+        let t = observer(0.5);
+        let mut v = Vec::new();
+        for _ in 0..6 {
+            v.extend(profile(120, 4, -5.0, 120));
+            v.extend(profile(0, 4, -5.0, 120).into_iter().map(|x| -x));
+        }
+        // d is the error against theta = 1; once adapted the estimate carries (1.3 - theta).
+        let mut e = t.initial(0.0, 0.0);
+        for (k, v) in v.iter().enumerate() {
+            let f_est = 400.0 + 0.2 * k as f64 + (1.3 - e.scale) * t.nominal_friction(*v);
+            step(&t, &mut e, *v, f_est);
+        }
+        assert!(e.reversals >= 8.0, "{} reversals", e.reversals);
+        assert!((e.scale - 1.3).abs() < 0.3 * 0.5f64.powf(e.reversals - 1.0), "theta {}", e.scale);
+        let huge = watch(&observer(1.0), &profile(120, 4, -5.0, 120), 50.0);
+        assert_eq!(huge.scale, 5.0);
+        let negative = watch(&observer(1.0), &profile(120, 4, -5.0, 120), -50.0);
+        assert_eq!(negative.scale, 0.2);
+    }
+
+    #[test]
+    fn the_state_round_trips_mid_reversal_and_a_bad_watch_is_refused() {
+        let t = observer(0.5);
+        let speeds = profile(120, 4, -5.0, 120);
+        let mut e = watch(&t, &speeds[..150], 0.3);
+        assert!(e.watch.phase >= 2.0, "phase {}", e.watch.phase);
+        let mut words = Vec::new();
+        e.save(&mut words);
+        assert_eq!(words.len(), Estimate::WORDS);
+        let back = Estimate::load(&words).unwrap();
+        let mut again = Vec::new();
+        back.save(&mut again);
+        assert_eq!(words, again);
+        // Continuing from the restored state ends where the uninterrupted run does.
+        let mut restored = back;
+        for (k, v) in speeds.iter().enumerate().skip(150) {
+            let f_est = force(k) + 0.3 * t.nominal_friction(*v);
+            step(&t, &mut e, *v, f_est);
+            step(&t, &mut restored, *v, f_est);
+        }
+        assert_eq!(e.scale.to_bits(), restored.scale.to_bits());
+        assert_eq!(e.reversals, 1.0);
+        let head = N + 4 + 2 * RING;
+        for (index, value) in [(head, RING as f64), (head, 1.5), (head, -1.0), (head + 1, 5.0)] {
+            let mut bad = words.clone();
+            bad[index] = value;
+            assert!(Estimate::load(&bad).is_err(), "word {index} = {value} accepted");
+        }
+        assert!(Estimate::load(&words[1..]).is_err());
     }
 }

@@ -82,9 +82,9 @@ model_variables! {
     sigma_w_Fr: Real Parameter Fixed = 3.0, "N", "Model 2 LQE weight: process noise per sample of the rack force", min = 0.0;
     sigma_w_dFr: Real Parameter Fixed = 1000.0, "N/s", "Model 2 LQE weight: process noise per sample of the rack force's rate", min = 0.0;
     sigma_v_omega_2: Real Parameter Fixed = 0.5, "rad/s", "Model 2 LQE weight: measurement noise of the speed sensor", min = 0.0;
-    adapt_friction: Boolean Parameter Fixed = 0.0, "", "Model 2: adapt the friction levels online from the estimate's jumps at rack reversals";
-    adapt_rate: Real Parameter Fixed = 2.0, "1/s", "Model 2: rate of the friction adaptation (normalised gradient law)", min = 0.0;
-    adapt_high_pass: Real Parameter Fixed = 2.0, "Hz", "Model 2: high-pass corner that separates the friction's flips at reversals from the smooth rack force", min = 0.0;
+    adapt_friction: Boolean Parameter Fixed = 0.0, "", "Model 2: adapt the friction levels online from the estimate's jump across each rack reversal";
+    adapt_gain: Real Parameter Fixed = 0.1, "1", "Model 2: fraction of each reversal's measured friction error applied to the friction scale", min = 0.0;
+    adapt_window: Real Parameter Fixed = 0.02, "s", "Model 2: length of the windows before and after a reversal in which the rack force is fitted by a quadratic (at most 64 samples)", min = 0.0;
     v_r_est: Real Output Continuous = 0.0, "m/s", "Estimated rack speed (model 1: rotor speed / i_APA)";
     x_r_est: Real Output Continuous = 0.0, "m", "Estimated rack position (model 1: rotor angle / i_APA)";
     F_f_est: Real Output Continuous = 0.0, "N", "Model 2: rack friction force at the estimated rack speed (eq. 5, scaled); model 1: T_f_est i_APA";
@@ -107,4 +107,7 @@ model_variables! {
     pole2_4: Real CalculatedParameter Fixed = 0.0, "Hz", "Model 2 error dynamics while sliding: fourth pole";
     pole2_5: Real CalculatedParameter Fixed = 0.0, "Hz", "Model 2 error dynamics while sliding: fifth pole";
     pole2_6: Real CalculatedParameter Fixed = 0.0, "Hz", "Model 2 error dynamics while sliding: fastest pole";
+    sigma_v_phi_2: Real Parameter Fixed = 5e-5, "rad", "Model 2 LQE weight: measurement noise of the angle sensor", min = 0.0;
+    beta_Fr: Real Parameter Fixed = 0.0, "1/s", "Model 2 disturbance model: decay rate of F_r (F_r' = -beta_Fr F_r + F_r', a first-order Gauss-Markov force when the rate's weight is small); 0: none", min = 0.0;
+    beta_dFr: Real Parameter Fixed = 0.0, "1/s", "Model 2 disturbance model: decay rate of the rate state (F_r'' = -beta_dFr F_r' + w, a Gauss-Markov rate); 0: F_r'' = w", min = 0.0;
 }
