@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all setup system-deps fmus platform-hosts spread spread-scaling soak demo test test-rust test-python bench error-budget model-descriptions panic-probe memcheck mutants clean
+.PHONY: all setup system-deps fmus platform-hosts spread spread-scaling soak demo test test-rust test-python bench error-budget tune model-descriptions panic-probe memcheck mutants clean
 
 all: demo
 
@@ -71,6 +71,11 @@ bench: fmus
 # Why the bench torque sweep misses 3 %: the observer's error budget (printed, results/error_budget.md).
 error-budget: fmus
 	$(PY) validation/error_budget.py
+
+# The extended observer's weights by Nelder-Mead search on replays through the FMU (about 6 min;
+# see validation/tuning.py --help for the objectives and the parameters it can search).
+tune: fmus
+	$(PY) validation/tuning.py $(TUNE_ARGS)
 
 # Mutation testing: cargo-mutants (crates.io) over src/models and src/numerics against the Rust
 # unit tests and the FMU-level Rust tests (the C-ABI hosts of FMI 2.0, FMI 3.0 and Model Exchange,

@@ -159,10 +159,15 @@ def cases(sc: S.Scenario, realism: bool):
     """(case label, cosimulate keywords) of a scenario: nominal (the extended observer, the
     default) first, the paper's observer beside it, then sensors + mismatch, the plant parameter
     sets with the observer on nominal parameters."""
-    out = [("nominal", {}), ("paper observer", {"observer_start": PAPER})]
+    observer_names = cosim.variable_names("RackForceObserver")
+    ideal = parameter_set("ideal_sensors", observer_names, "RackForceObserver")
+    out = [("nominal", {}), ("paper observer", {"observer_start": PAPER}),
+           ("nominal, weights for ideal sensors", {"observer_start": ideal}),
+           ("adaptation on", {"observer_start": ADAPT})]
     if realism:
         out.append(("sensors + mismatch", {"realism": S.Realism()}))
         out.append(("paper observer, sensors + mismatch", {"realism": S.Realism(), "observer_start": PAPER}))
+        out.append(("sensors + mismatch, adaptation on", {"realism": S.Realism(), "observer_start": ADAPT}))
     plant_names = cosim.variable_names("EpsPlant")
     for name in PLANT_SETS:
         out.append((f"plant {name}", {"plant_start": parameter_set(name, plant_names)}))
@@ -170,7 +175,6 @@ def cases(sc: S.Scenario, realism: bool):
                                                    "observer_start": ADAPT}))
     # The observer's floor on the worn gear: given the set's own parameters (friction and
     # stiffness), what no adaptation of them can beat.
-    observer_names = cosim.variable_names("RackForceObserver")
     out.append(("plant worn_gear, observer on worn_gear", {
         "plant_start": parameter_set("worn_gear", plant_names),
         "observer_start": parameter_set("worn_gear", observer_names, "RackForceObserver")}))
@@ -182,7 +186,9 @@ def cases(sc: S.Scenario, realism: bool):
 def estimate_tasks(out, h, short):
     """The estimate's frequency response on the bench and its noise at standstill, per observer."""
     tasks = []
-    for label, start in (("extended (observer_model 2)", {}), ("paper (observer_model 1)", PAPER)):
+    ideal = parameter_set("ideal_sensors", cosim.variable_names("RackForceObserver"), "RackForceObserver")
+    for label, start in (("extended (observer_model 2)", {}), ("extended, weights for ideal sensors", ideal),
+                         ("paper (observer_model 1)", PAPER)):
         tasks.append(("bench_force_sweep_30", label, {"observer_start": start}, out, h, short))
         tasks.append(("standstill", label, {"observer_start": start, "realism": S.Realism()}, out, h, short))
     return tasks
@@ -325,7 +331,9 @@ def summary(rows, margins, h, estimates=None):
             "with F_r. 'sensors + mismatch': rotor angle quantised to 0.01 deg and differentiated for the "
             "speed, torque sensor noise 0.02 N m (seed 7), observer inertias and friction off by 10 %. "
             "'plant <set>': the plant on a packaged parameter set, the observer on nominal parameters; "
-            "'observer on worn_gear': the observer given that set's parameters too (its floor there).")
+            "'observer on worn_gear': the observer given that set's parameters too (its floor there). "
+            "'weights for ideal sensors': the observer on the parameter set ideal_sensors (weights for exact "
+            "signals); 'adaptation on': adapt_friction with its default gain and window.")
     return "\n\n".join([
         "### Estimate and steering feel\n\n" + accuracy_table(rows),
         note,

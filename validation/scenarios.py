@@ -290,6 +290,7 @@ def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = N
                 last_angle = phi
                 t_sen = t_sen + realism.rng.normal(0.0, realism.torque_noise)
             t_em_known = max(-T_EM_MAX, min(T_EM_MAX, u[1]))
+            rig.recorded["observer_inputs"] = (t_em_known, t_sen, phi, omega)
             observer.set_reals(OBSERVER_INPUTS, [t_em_known, t_sen, phi, omega])
             observer.step(h)
             f_est, t_f = observer.get("F_r_est", "T_f_est")

@@ -48,6 +48,23 @@ pub const PARAMETER_SETS: &[ParameterSet] = &[
             ("T_c_1m", 400.0 / 2468.4 + 0.1 / 2.75 + 0.04), ("T_s_1m", 600.0 / 2468.4 + 0.14 / 2.75 + 0.06),
         ],
     },
+    ParameterSet {
+        name: "ideal_sensors",
+        description: "The nominal steering, the extended observer's weights for exact angle and speed signals (a simulation, or a rig with a fine encoder), found by validation/tuning.py; with a quantised angle sensor keep the defaults",
+        overrides: IDEAL_SENSOR_WEIGHTS,
+    },
+];
+
+/// The extended observer's weights for ideal sensors: `validation/tuning.py --objective nominal`
+/// with the measurement weights held at the defaults (only the ratio of process to measurement
+/// noise matters), 2026-12-15.
+pub const IDEAL_SENSOR_WEIGHTS: &[(&str, f64)] = &[
+    ("sigma_w_xm", 1.07e-10),
+    ("sigma_w_vm", 3.17e-3),
+    ("sigma_w_xr", 1.08e-11),
+    ("sigma_w_vr", 3.39e-3),
+    ("sigma_w_Fr", 121.0),
+    ("sigma_w_dFr", 3.09e4),
 ];
 
 /// `<ssv:Real value=".." unit=".."/>` with a value (SSV), `<ssc:Real unit=".."/>` without (ssd).

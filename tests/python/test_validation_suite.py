@@ -232,3 +232,18 @@ def test_the_estimates_frequency_response_recovers_a_known_delay_and_gain():
     assert np.max(np.abs(phase + 360.0 * freqs * delay * h)) < 0.5, phase
     figs = F.response_figures(freqs, ratio)
     assert abs(figs["phase_10"] + 14.4) < 0.5 and figs["bandwidth_3db"] == freqs[-1]
+
+
+def test_the_tuning_replay_reproduces_the_coupled_estimate_and_sees_a_parameter():
+    # validation/tuning.py searches weights on replays of recorded observer inputs; its figures
+    # speak for the coupled runs only if a replay with the defaults is the coupled F_r_est bit
+    # for bit, and a replay with another parameter is not.
+    import tuning
+    for realism in (False, True):
+        rec = tuning.record("bench_torque_sweep", realism, 1.0)
+        same = tuning.replay(rec, {})
+        assert np.array_equal(same, rec["F_r_est"])
+        other = tuning.replay(rec, {"sigma_w_Fr": 30.0})
+        assert not np.array_equal(other, same)
+    # A parameter the FMU refuses is an infinite error, not an exception.
+    assert tuning.rms_error(rec, tuning.replay(rec, {"c_sc": -1.0})) == float("inf")
