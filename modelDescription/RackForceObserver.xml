@@ -201,11 +201,11 @@
       <Real start="1" unit="N" min="0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="sigma_v_phi" valueReference="41" causality="parameter" variability="fixed" description="LQE weight: measurement noise (standard deviation) of the angle sensor">
+    <ScalarVariable name="sigma_v_phi" valueReference="41" causality="parameter" variability="fixed" description="LQE weight (model 1; model 2 has sigma_v_phi_2): measurement noise (standard deviation) of the angle sensor">
       <Real start="0.00005" unit="rad" displayUnit="deg" min="0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="sigma_v_omega" valueReference="42" causality="parameter" variability="fixed" description="LQE weight: measurement noise (standard deviation) of the speed sensor">
+    <ScalarVariable name="sigma_v_omega" valueReference="42" causality="parameter" variability="fixed" description="LQE weight (model 1; model 2 has sigma_v_omega_2): measurement noise (standard deviation) of the speed sensor">
       <Real start="0.05" unit="rad/s" displayUnit="deg/s" min="0"/>
     </ScalarVariable>
     <!-- index 44 -->

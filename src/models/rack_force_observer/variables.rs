@@ -52,8 +52,8 @@ model_variables! {
     sigma_w_phi: Real Parameter Fixed = 1e-6, "rad", "LQE weight: process noise (standard deviation per sample) of the rotor angle", min = 0.0;
     sigma_w_omega: Real Parameter Fixed = 1e-3, "rad/s", "LQE weight: process noise (standard deviation per sample) of the rotor speed", min = 0.0;
     sigma_w_F: Real Parameter Fixed = 1.0, "N", "LQE weight: process noise (standard deviation per sample) of the rack force", min = 0.0;
-    sigma_v_phi: Real Parameter Fixed = 5e-5, "rad", "LQE weight: measurement noise (standard deviation) of the angle sensor", min = 0.0;
-    sigma_v_omega: Real Parameter Fixed = 0.05, "rad/s", "LQE weight: measurement noise (standard deviation) of the speed sensor", min = 0.0;
+    sigma_v_phi: Real Parameter Fixed = 5e-5, "rad", "LQE weight (model 1; model 2 has sigma_v_phi_2): measurement noise (standard deviation) of the angle sensor", min = 0.0;
+    sigma_v_omega: Real Parameter Fixed = 0.05, "rad/s", "LQE weight (model 1; model 2 has sigma_v_omega_2): measurement noise (standard deviation) of the speed sensor", min = 0.0;
     // Added after the first release (appended, so earlier value references stay): the extended observer
     observer_model: Integer Parameter Fixed = 2.0, "", "Observer structure: 1 = the paper's (sec. 3: friction compensation, LDO on the 1-mass model); 2 = extended (2-mass model with ball-screw compliance, rate state on F_r, friction at the estimated speeds)", min = 1.0, max = 2.0;
     c_sc: Real Parameter Fixed = 5.0e7, "N/m", "Ball-screw axial stiffness (model 2)", min = 0.0;
