@@ -145,12 +145,13 @@ fn accuracy_table(out: &mut Report, dead_time: f64, tolerances: &[f64]) {
     }
 }
 
-fn observer_step_ns(model: f64, steps: usize) -> f64 {
+fn observer_step_ns(model: f64, adapt: bool, steps: usize) -> f64 {
     use rack_force_observer::variables::V;
     let mut i = Instance::new(&rack_force_observer::INFO, "bench", Box::new(Quiet), false);
     i.setup_experiment(None, 0.0, None);
     i.enter_initialization_mode();
     set(&mut i, VarType::Integer, V::observer_model, model);
+    set(&mut i, VarType::Boolean, V::adapt_friction, if adapt { 1.0 } else { 0.0 });
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
     let h = 1e-3;
     let clock = Instant::now();
@@ -224,9 +225,13 @@ fn main() {
     out.line("");
     accuracy_table(&mut out, 1.0e-3, &[1e-3, 1e-4, 1e-5, 1e-6]);
     out.line("");
-    for (model, name) in [(1.0, "paper's, sec. 3"), (2.0, "extended")] {
-        observer_step_ns(model, 10_000);
-        let ns = observer_step_ns(model, 1_000_000);
+    // The rotor swings at about 1 Hz with 20 mm/s at the rack: the adaptation sees a reversal
+    // every half second.
+    for (model, adapt, name) in
+        [(1.0, false, "paper's, sec. 3"), (2.0, false, "extended"), (2.0, true, "extended, adapt_friction on")]
+    {
+        observer_step_ns(model, adapt, 10_000);
+        let ns = observer_step_ns(model, adapt, 1_000_000);
         out.line(format!(
             "RackForceObserver, observer_model {model} ({name}): {ns:.0} ns per 1 ms step (set 3 inputs + fmi2DoStep, in process); ECU budget 1 ms: {:.0}x.",
             1e6 / ns
