@@ -618,6 +618,49 @@ mod tests {
     }
 
     #[test]
+    fn the_sliding_poles_do_not_depend_on_the_state_units() {
+        // The predictor's eigenvalues are invariant under a change of units (a diagonal
+        // similarity); unbalanced, the 6-state problem gave poles several Hz apart.
+        let t = observer(0.5);
+        let m = t.ad[0] - t.ad[0] * t.gain[0] * t.c;
+        let reported = t.sliding_poles(1e-3);
+        for units in
+            [[1.0, 1.0, 1.0, 1.0, 1.0, 1.0], [1e-6, 1e-3, 1e-6, 1e-3, 1.0, 1e3], [1e4, 1.0, 1e-5, 1e2, 1e-3, 1e6]]
+        {
+            let d = SMatrix::<f64, N, N>::from_diagonal(&SVector::from(units));
+            let scaled = d.try_inverse().unwrap() * m * d;
+            let got: [f64; N] = poles::frequencies(poles::balance(&scaled).complex_eigenvalues().as_slice(), 1e-3);
+            for (g, r) in got.iter().zip(reported) {
+                assert!((g - r).abs() < 1e-6 * r, "units {units:?}: {got:?} against {reported:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_regressor_is_the_dry_friction_of_both_sides_at_the_rack_and_theta_scales_the_levels() {
+        let t = observer(0.5);
+        // Far beyond every Stribeck speed: the Coulomb levels, the rotor side's referred by i_APA
+        // (rotor) and i_APA / i_be (nut), without the viscous parts.
+        let i_apa = 2.75 * 897.6;
+        let coulomb = 200.0 + 0.02 * i_apa + 0.05 / 2.75 * i_apa;
+        for v in [1.0, -1.0] {
+            assert!((t.nominal_friction(v) - v * coulomb).abs() < 1e-9 * coulomb, "{}", t.nominal_friction(v));
+        }
+        assert_eq!(t.nominal_friction(0.0), 0.0);
+        let f = TwoMass::scaled(&t.phys.rack, 1.7);
+        assert_eq!((f.coulomb, f.stiction), (1.7 * 200.0, 1.7 * 300.0));
+        assert_eq!((f.stribeck_speed, f.speed_96, f.viscous), (5e-3, 5e-4, 300.0));
+    }
+
+    #[test]
+    fn the_disturbance_model_decays_at_its_rates() {
+        let (a, _) = continuous(&observer(0.5).phys, 0.0, [2.0, 3.0]);
+        assert_eq!((a[(4, 4)], a[(4, 5)], a[(5, 5)]), (-2.0, 1.0, -3.0));
+        let (a, _) = continuous(&observer(0.5).phys, 0.0, [0.0, 0.0]);
+        assert_eq!((a[(4, 4)], a[(5, 5)]), (0.0, 0.0));
+    }
+
+    #[test]
     fn no_reversal_no_measurement() {
         let t = observer(0.5);
         // Sliding one way only; slowing down to 2 mm/s and on the same way again.
