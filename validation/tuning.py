@@ -78,14 +78,11 @@ def replay(rec: dict, params: dict) -> np.ndarray:
     except Exception:
         return None
     out = np.zeros(len(rec["F_r"]))
-    refs = obs._refs(S.OBSERVER_INPUTS)
-    est = obs._refs(["F_r_est"])
-    fmu, h = obs.fmu, rec["h"]
     try:
         for k, row in enumerate(rec["inputs"]):
-            fmu.setReal(refs, list(row))
-            fmu.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
-            out[k] = fmu.getReal(est)[0]
+            obs.set_reals(S.OBSERVER_INPUTS, row)
+            obs.step(rec["h"])
+            out[k] = obs.get("F_r_est")[0]
     except Exception:
         return None
     finally:

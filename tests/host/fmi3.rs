@@ -7,7 +7,7 @@ use std::sync::Mutex;
 
 use libloading::{Library, Symbol};
 
-use super::{Log, Status, OK};
+use super::{Log, StateCalls, Status, OK};
 
 pub type Instance3Ptr = *mut c_void;
 
@@ -236,17 +236,15 @@ impl Instance3<'_> {
             self.c, bytes.as_ptr(), bytes.len(), &mut s);
         (st, s)
     }
-    /// Takes the FMU state, serialises it, deserialises it into a new state, sets that and frees
-    /// both, asserting each call succeeds (what the memcheck cycles exercise).
+    /// The state cycle of [`round_trip_state`] on this instance.
     pub fn state_round_trip(&self) {
-        let (status, state) = self.get_state();
-        assert_eq!(status, OK);
-        let bytes = self.serialize(state);
-        let (status, copy) = self.deserialize(&bytes);
-        assert_eq!(status, OK);
-        assert_eq!(self.set_state(copy), OK);
-        assert_eq!(self.free_state(copy), OK);
-        assert_eq!(self.free_state(state), OK);
+        super::round_trip_state(StateCalls {
+            get: &|| self.get_state(),
+            serialize: &|s| self.serialize(s),
+            deserialize: &|b| self.deserialize(b),
+            set: &|s| self.set_state(s),
+            free: &|s| self.free_state(s),
+        });
     }
 }
 

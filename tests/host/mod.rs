@@ -304,17 +304,15 @@ impl Instance<'_> {
         let st = call!(self.fmu, "fmi2DeSerializeFMUstate": fn(Component, *const u8, usize, *mut *mut c_void) -> Status, self.c, bytes.as_ptr(), bytes.len(), &mut s);
         (st, s)
     }
-    /// Takes the FMU state, serialises it, deserialises it into a new state, sets that and frees
-    /// both, asserting each call succeeds (what the memcheck cycles exercise).
+    /// The state cycle of [`round_trip_state`] on this instance.
     pub fn state_round_trip(&self) {
-        let (status, state) = self.get_state();
-        assert_eq!(status, OK);
-        let bytes = self.serialize(state);
-        let (status, copy) = self.deserialize(&bytes);
-        assert_eq!(status, OK);
-        assert_eq!(self.set_state(copy), OK);
-        assert_eq!(self.free_state(copy), OK);
-        assert_eq!(self.free_state(state), OK);
+        round_trip_state(StateCalls {
+            get: &|| self.get_state(),
+            serialize: &|s| self.serialize(s),
+            deserialize: &|b| self.deserialize(b),
+            set: &|s| self.set_state(s),
+            free: &|s| self.free_state(s),
+        });
     }
 }
 
@@ -323,4 +321,26 @@ impl Drop for Instance<'_> {
         call!(self.fmu, "fmi2FreeInstance": fn(Component) -> (), self.c);
         let _ = &self.callbacks;
     }
+}
+
+/// The FMU-state calls of one instance (FMI 2.0 or 3.0), for the cycle both hosts share.
+pub struct StateCalls<'a> {
+    pub get: &'a dyn Fn() -> (Status, *mut c_void),
+    pub serialize: &'a dyn Fn(*mut c_void) -> Vec<u8>,
+    pub deserialize: &'a dyn Fn(&[u8]) -> (Status, *mut c_void),
+    pub set: &'a dyn Fn(*mut c_void) -> Status,
+    pub free: &'a dyn Fn(*mut c_void) -> Status,
+}
+
+/// Takes the FMU state, serialises it, deserialises it into a new state, sets that and frees
+/// both, asserting each call succeeds (what the memcheck cycles exercise).
+pub fn round_trip_state(calls: StateCalls) {
+    let (status, state) = (calls.get)();
+    assert_eq!(status, OK);
+    let bytes = (calls.serialize)(state);
+    let (status, copy) = (calls.deserialize)(&bytes);
+    assert_eq!(status, OK);
+    assert_eq!((calls.set)(copy), OK);
+    assert_eq!((calls.free)(copy), OK);
+    assert_eq!((calls.free)(state), OK);
 }
