@@ -5,9 +5,11 @@ packaged FMUs. Used by the validation scenarios (validation/run.py) and by the t
 """
 from __future__ import annotations
 
+import hashlib
 import os
 import shutil
 import tempfile
+import time
 from pathlib import Path
 
 from fmpy import extract, read_model_description
@@ -15,7 +17,9 @@ from fmpy.fmi2 import (FMU2Slave, defaultCallbacks, fmi2CallbackFunctions,
                        fmi2CallbackLoggerTYPE)
 
 ROOT = Path(__file__).resolve().parent.parent
-_EXTRACTED: dict[str, tuple[object, str]] = {}
+_EXTRACTED: dict[tuple, tuple[object, str]] = {}
+# Cache entries unused for this long are removed when a new one is made.
+CACHE_KEEP_S = 2 * 86400.0
 
 
 def package_dir() -> Path:
@@ -30,8 +34,61 @@ class FmuError(RuntimeError):
     """An FMU call failed or the FMU file is unusable."""
 
 
+def cache_root() -> Path:
+    """The folder for extracted FMUs, shared by every process and run of this user
+    (`EPS_FMU_CACHE` overrides it)."""
+    user = os.getuid() if hasattr(os, "getuid") else os.environ.get("USERNAME", "user")
+    return Path(os.environ.get("EPS_FMU_CACHE", Path(tempfile.gettempdir()) / f"eps-fmu-cache-{user}"))
+
+
+def cached_dir(key: str, fill) -> Path:
+    """The cache folder named `key`, made once by `fill(folder)`.
+
+    A folder is filled under a temporary name and renamed into place, so processes that race
+    for it see either nothing or a complete folder. Keys name the content (a hash), so an entry
+    never changes; entries unused for CACHE_KEEP_S are removed when a new one is made. No process
+    leaves a folder of its own behind, which pool workers (ended by a signal, without their
+    exit handlers) used to do with one temporary folder each."""
+    root = cache_root()
+    target = root / key
+    if target.is_dir():
+        os.utime(target)
+        return target
+    root.mkdir(parents=True, exist_ok=True)
+    partial = Path(tempfile.mkdtemp(prefix=".partial-", dir=root))
+    try:
+        fill(partial)
+        os.rename(partial, target)
+    except OSError:
+        shutil.rmtree(partial, ignore_errors=True)
+        if not target.is_dir():  # not a lost race: a real failure
+            raise
+    except BaseException:
+        shutil.rmtree(partial, ignore_errors=True)
+        raise
+    _prune(root, keep=target)
+    return target
+
+
+def _prune(root: Path, keep: Path) -> None:
+    now = time.time()
+    for entry in root.iterdir():
+        try:
+            unused = now - entry.stat().st_mtime
+        except OSError:
+            continue
+        # a partial folder older than an hour belongs to a process that died while filling it
+        limit = 3600.0 if entry.name.startswith(".partial-") else CACHE_KEEP_S
+        if entry != keep and unused > limit:
+            shutil.rmtree(entry, ignore_errors=True)
+
+
 def _extracted(path: Path):
-    key = str(path.resolve())
+    try:
+        st = path.stat()
+    except OSError:
+        raise FmuError(f"FMU not found: {path} (build it with `make fmus`)") from None
+    key = (str(path.resolve()), st.st_mtime_ns, st.st_size)
     if key not in _EXTRACTED:
         if not path.is_file():
             raise FmuError(f"FMU not found: {path} (build it with `make fmus`)")
@@ -39,10 +96,14 @@ def _extracted(path: Path):
             md = read_model_description(str(path))
         except Exception as e:  # fmpy raises several types for a broken archive
             raise FmuError(f"cannot read {path}: {e}") from e
-        target = tempfile.mkdtemp(prefix="eps-fmu-")
-        extract(str(path), target)
-        _EXTRACTED[key] = (md, target)
-    return _EXTRACTED[key]
+        digest = hashlib.sha256(path.read_bytes()).hexdigest()[:24]
+        target = cached_dir(f"{path.stem}-{digest}", lambda d: extract(str(path), str(d)))
+        _EXTRACTED[key] = (md, str(target))
+    md, target = _EXTRACTED[key]
+    if not Path(target).is_dir():  # pruned by another process after a long pause
+        del _EXTRACTED[key]
+        return _extracted(path)
+    return md, target
 
 
 def variable_names(model: str) -> set:
@@ -51,8 +112,7 @@ def variable_names(model: str) -> set:
 
 
 def cleanup():
-    for _, d in _EXTRACTED.values():
-        shutil.rmtree(d, ignore_errors=True)
+    """Forgets this process's extracted FMUs; the cache folders stay for the next run."""
     _EXTRACTED.clear()
 
 

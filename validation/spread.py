@@ -25,7 +25,6 @@ import os
 import resource
 import signal
 import sys
-import tempfile
 import time
 import tomllib
 from dataclasses import dataclass
@@ -108,13 +107,13 @@ _FMU_DIR: dict[str, str] = {}
 
 
 def use_fmus(blobs: dict) -> None:
-    """Writes the FMUs (name -> bytes) to a folder of this process once and points cosim at it."""
+    """Writes the FMUs (name -> bytes) to a cache folder once and points cosim at it."""
     key = hashlib.sha256(b"".join(blobs[k] for k in sorted(blobs))).hexdigest()
     if key not in _FMU_DIR:
-        d = tempfile.mkdtemp(prefix="eps-fmu-spread-")
-        for name, data in blobs.items():
-            Path(d, name).write_bytes(data)
-        _FMU_DIR[key] = d
+        def write(d: Path) -> None:
+            for name, data in blobs.items():
+                Path(d, name).write_bytes(data)
+        _FMU_DIR[key] = str(cosim.cached_dir(f"fmus-{key[:24]}", write))
     os.environ["EPS_FMU_DIR"] = _FMU_DIR[key]
 
 

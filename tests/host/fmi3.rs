@@ -44,8 +44,7 @@ pub fn packaged_library3(id: &str) -> PathBuf {
     }
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let fmu = root.join("target/fmu/fmi3").join(format!("{id}.fmu"));
-    let dir = std::env::temp_dir().join(format!("eps-fmu-host3-{}-{id}", std::process::id()));
-    extract_library3(&fmu, id, &dir)
+    extract_library3(&fmu, id, &super::extraction_dir(&fmu, id))
 }
 
 pub struct Fmu3 {

@@ -78,12 +78,29 @@ pub fn extract_binary(fmu: &Path, (folder, ext): (&str, &str), id: &str, dir: &P
     std::fs::create_dir_all(dir).unwrap();
     let path = dir.join(format!("{id}.{ext}"));
     if !path.exists() {
-        let partial = dir.join(format!("{id}.{ext}.partial"));
+        // other test processes (nextest runs one per test) may extract the same file at once
+        let partial = dir.join(format!("{id}.{ext}.partial-{}", std::process::id()));
         let mut out = std::fs::File::create(&partial).unwrap();
         std::io::copy(&mut entry, &mut out).unwrap();
-        std::fs::rename(&partial, &path).unwrap();
+        drop(out);
+        if std::fs::rename(&partial, &path).is_err() {
+            let _ = std::fs::remove_file(&partial);
+            assert!(path.exists(), "cannot move {} into place", partial.display());
+        }
     }
     path
+}
+
+/// Where the test hosts extract the library of the FMU at `fmu`: a folder in `target/`, named by
+/// the FMU's content, so every test process of one build shares it and nothing is left in the
+/// system's temporary folder (one folder per process there used to pile up run after run).
+pub fn extraction_dir(fmu: &Path, id: &str) -> PathBuf {
+    use std::hash::{Hash, Hasher};
+    let bytes = std::fs::read(fmu).unwrap_or_else(|e| panic!("{}: {e}; run `make fmus` first", fmu.display()));
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    bytes.hash(&mut h);
+    let folder = fmu.parent().and_then(|p| p.file_name()).and_then(|n| n.to_str()).unwrap_or("fmu");
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("target/host-extract").join(format!("{folder}-{id}-{:016x}", h.finish()))
 }
 
 /// The library cargo itself built beside this test (`target/<profile>/deps/libeps_fmu.so`, all
@@ -116,8 +133,7 @@ pub fn packaged_library(id: &str) -> PathBuf {
     }
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let fmu = root.join("target/fmu").join(format!("{id}.fmu"));
-    let dir = std::env::temp_dir().join(format!("eps-fmu-host-{}-{id}", std::process::id()));
-    extract_library(&fmu, id, &dir)
+    extract_library(&fmu, id, &extraction_dir(&fmu, id))
 }
 
 /// One loaded FMU library.

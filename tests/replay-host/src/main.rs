@@ -339,7 +339,8 @@ fn misuse(fmu: &Fmu, md: &Description, report: &mut Report) {
 fn run(fmu_path: &Path, dir: &Path, tolerance: f64) -> Result<usize, String> {
     let md = description(fmu_path)?;
     let id = fmu_path.file_stem().and_then(|s| s.to_str()).ok_or("FMU file name")?.to_string();
-    let extract = std::env::temp_dir().join(format!("eps-fmu-replay-{}-{id}", std::process::id()));
+    let extract = TempDir(std::env::temp_dir().join(format!("eps-fmu-replay-{}-{id}", std::process::id())));
+    let extract = &extract.0;
     let mut report = Report { failures: 0 };
     let summary = |report: &mut Report,
                    platform: &str,
@@ -351,16 +352,24 @@ fn run(fmu_path: &Path, dir: &Path, tolerance: f64) -> Result<usize, String> {
         );
     };
     if md.fmi3 {
-        let fmu = Fmu3::load_path(extract_library3(fmu_path, &id, &extract));
+        let fmu = Fmu3::load_path(extract_library3(fmu_path, &id, extract));
         summary(&mut report, PLATFORM3.0, replay3(&fmu, &md, &id, dir)?);
         misuse3(&fmu, &md, &mut report);
     } else {
-        let fmu = Fmu::load_path(extract_library(fmu_path, &id, &extract));
+        let fmu = Fmu::load_path(extract_library(fmu_path, &id, extract));
         summary(&mut report, PLATFORM.0, replay(&fmu, &md, &id, dir)?);
         misuse(&fmu, &md, &mut report);
     }
-    let _ = std::fs::remove_dir_all(&extract);
     Ok(report.failures)
+}
+
+/// A folder removed when it goes out of scope, on every return path.
+struct TempDir(PathBuf);
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
 }
 
 fn main() -> ExitCode {
