@@ -426,7 +426,7 @@
     </ScalarVariable>
     <!-- index 98 -->
     <ScalarVariable name="beta_dFr" valueReference="97" causality="parameter" variability="fixed" description="Model 2 disturbance model: decay rate of the rate state (F_r'' = -beta_dFr F_r' + w, a Gauss-Markov rate); 0: F_r'' = w">
-      <Real start="0" unit="1/s" min="0"/>
+      <Real start="15" unit="1/s" min="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -134,7 +134,7 @@
     <Float64 name="pole2_6" valueReference="94" description="Model 2 error dynamics while sliding: fastest pole" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
     <Float64 name="sigma_v_phi_2" valueReference="95" description="Model 2 LQE weight: measurement noise of the angle sensor" causality="parameter" variability="fixed" start="0.00005" unit="rad" displayUnit="deg" min="0"/>
     <Float64 name="beta_Fr" valueReference="96" description="Model 2 disturbance model: decay rate of F_r (F_r' = -beta_Fr F_r + F_r', a first-order Gauss-Markov force when the rate's weight is small); 0: none" causality="parameter" variability="fixed" start="0" unit="1/s" min="0"/>
-    <Float64 name="beta_dFr" valueReference="97" description="Model 2 disturbance model: decay rate of the rate state (F_r'' = -beta_dFr F_r' + w, a Gauss-Markov rate); 0: F_r'' = w" causality="parameter" variability="fixed" start="0" unit="1/s" min="0"/>
+    <Float64 name="beta_dFr" valueReference="97" description="Model 2 disturbance model: decay rate of the rate state (F_r'' = -beta_dFr F_r' + w, a Gauss-Markov rate); 0: F_r'' = w" causality="parameter" variability="fixed" start="15" unit="1/s" min="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="4" dependencies=""/>

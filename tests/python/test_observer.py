@@ -1,5 +1,7 @@
 """RackForceObserver: LQE gain against scipy, eq. 8a, recovery of a rack-force step on its own
 model, and the coupled bench run with EpsPlant."""
+import math
+
 import numpy as np
 import pytest
 import scipy.linalg as sl
@@ -53,17 +55,10 @@ MODEL2 = ["m_r", "J_wh", "i_li0", "J_ba", "i_sc", "J_ro", "i_be", "c_sc", "b_sc"
 L2_ROWS = ["xm", "vm", "xr", "vr", "F", "dF"]
 
 
-@pytest.mark.parametrize("start", [
-    {},
-    {"sigma_v_phi_2": 2e-4, "sigma_w_Fr": 30.0, "beta_dFr": 4.0},
-    {"beta_Fr": 2.0, "sigma_v_phi": 1e-3, "c_sc": 3e7, "T_s": 5e-4},
-])
-def test_extended_observers_sliding_gain_matches_scipy_riccati(start):
-    # The 2-mass model of two_mass.rs written out here from its equations (rack coordinates,
-    # ball screw and belt in series, the disturbance model's decay rates), discretised by scipy's
-    # expm and solved by scipy's DARE: the FMU's sliding gains L2_* and poles pole2_*.
-    obs = cosim.observer(start)
-    o = dict(zip(MODEL2, obs.get(*MODEL2)))
+def model2(o):
+    """The 2-mass model of two_mass.rs written out here from its equations (rack coordinates,
+    ball screw and belt in series, the disturbance model's decay rates), frictionless: the
+    continuous A of state [x_m, v_m, x, v, F_r, F_r'] and i_APA."""
     i_apa = o["i_be"] * o["i_sc"]
     mm = (o["J_ro"] + o["J_ba"] / o["i_be"] ** 2) * i_apa ** 2
     m2 = o["m_r"] + o["i_li0"] ** 2 * o["J_wh"]
@@ -75,6 +70,20 @@ def test_extended_observers_sliding_gain_matches_scipy_riccati(start):
     a[1, :4] = [-c / mm, -b / mm, c / mm, b / mm]
     a[3, :5] = [c / m2, b / m2, -c / m2, -b / m2, -1.0 / m2]
     a[4, 4], a[5, 5] = -o["beta_Fr"], -o["beta_dFr"]
+    return a, i_apa
+
+
+@pytest.mark.parametrize("start", [
+    {},
+    {"sigma_v_phi_2": 2e-4, "sigma_w_Fr": 30.0, "beta_dFr": 4.0},
+    {"beta_Fr": 2.0, "sigma_v_phi": 1e-3, "c_sc": 3e7, "T_s": 5e-4},
+])
+def test_extended_observers_sliding_gain_matches_scipy_riccati(start):
+    # The model discretised by scipy's expm and solved by scipy's DARE: the FMU's sliding
+    # gains L2_* and poles pole2_*.
+    obs = cosim.observer(start)
+    o = dict(zip(MODEL2, obs.get(*MODEL2)))
+    a, i_apa = model2(o)
     ad = sl.expm(a * o["T_s"])
     cm = np.zeros((2, 6))
     cm[0, 0] = cm[1, 1] = i_apa
@@ -88,6 +97,63 @@ def test_extended_observers_sliding_gain_matches_scipy_riccati(start):
     freqs = np.sort(np.abs(np.log(z.astype(complex))) / (2 * np.pi * o["T_s"]))
     assert np.allclose(obs.get(*[f"pole2_{k}" for k in range(1, 7)]), freqs, rtol=1e-6)
     obs.free()
+
+
+# Every friction and viscous term of the extended observer off: its model is then linear.
+FRICTIONLESS = {"F_c_r": 0.0, "F_s_r": 0.0, "b_r": 0.0, "T_c_ba": 0.0, "T_s_ba": 0.0, "b_ba": 0.0,
+                "T_c_ro": 0.0, "T_s_ro": 0.0, "b_ro": 0.0}
+
+
+@pytest.mark.parametrize("beta_dFr", [None, 0.0])
+def test_extended_observers_frequency_response_on_its_own_model_is_the_linear_filters(beta_dFr):
+    # The frictionless observer fed by its own model (rotor angle and speed of the 2-mass
+    # chain driven by F_r = 500 N sin(2 pi f t), held over each sample): F_r_est after each
+    # step is the Kalman predictor's x^-_{k+1}[4], so F_r_est / F_r is the transfer function
+    # of the loop [plant; predictor] built here from the FMU's own gain L2_* (the Riccati test
+    # above checks that gain on its own). This checks the FMU's time update and output, the
+    # decay rates included, against the linear filter at three frequencies, and shows the gain
+    # that the rate state's decay (default 15 1/s) takes out of the estimate near 10 Hz.
+    start = FRICTIONLESS if beta_dFr is None else {**FRICTIONLESS, "beta_dFr": beta_dFr}
+    obs = cosim.observer(start)
+    o = dict(zip(MODEL2, obs.get(*MODEL2)))
+    gain = np.array([obs.get(f"L2_{row}_phi", f"L2_{row}_omega") for row in L2_ROWS])
+    a, i_apa = model2(o)
+    h = o["T_s"]
+    ad = sl.expm(a * h)
+    e = sl.expm(np.pad(a[:4, :5], ((0, 1), (0, 0))) * h)  # the chain with F_r held over the sample
+    phi, gam = e[:4, :4], e[:4, 4]
+    cm = np.zeros((2, 6))
+    cm[0, 0] = cm[1, 1] = i_apa
+    cp = cm[:, :4]
+    loop = np.block([[phi, np.zeros((4, 6))], [ad @ gain @ cp, ad @ (np.eye(6) - gain @ cm)]])
+    into = np.concatenate([gam, np.zeros(6)])
+    out = loop[8]  # x^-_{k+1}[4]: the predictor's F_r after the step
+
+    def linear(f):
+        z = np.exp(2j * np.pi * f * h)
+        return out @ np.linalg.solve(z * np.eye(10) - loop, into)
+
+    measured = {}
+    for f in (2.0, 5.0, 10.0):
+        n = int(round(12 / f / h))
+        x = np.zeros(4)
+        f_r, est = np.zeros(n), np.zeros(n)
+        for k in range(n):
+            f_r[k] = 500.0 * math.sin(2 * math.pi * f * k * h)
+            obs.set_reals(["T_em", "T_sen", "phi_ro", "omega_ro"], [0.0, 0.0, i_apa * x[0], i_apa * x[1]])
+            obs.step(h)
+            est[k] = obs.get("F_r_est")[0]
+            x = phi @ x + gam * f_r[k]
+        # the last six periods, past the transient: one Fourier coefficient each
+        basis = np.exp(-2j * np.pi * f * np.arange(n - n // 2) * h)
+        measured[f] = (est[n // 2:] @ basis) / (f_r[n // 2:] @ basis)
+        want = linear(f)
+        assert abs(20 * np.log10(abs(measured[f] / want))) < 2e-3, (f, measured[f], want)
+        assert abs(np.degrees(np.angle(measured[f] / want))) < 0.05, (f, measured[f], want)
+    obs.free()
+    gain_10 = 20 * np.log10(abs(measured[10.0]))
+    # Measured once: +1.09 dB at 10 Hz with the default decay, +1.24 dB with F_r'' = w.
+    assert (1.0 < gain_10 < 1.15) if beta_dFr is None else (1.2 < gain_10 < 1.3), gain_10
 
 
 def test_rack_force_step_on_its_own_model_has_no_steady_state_error():

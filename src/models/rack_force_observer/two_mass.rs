@@ -11,12 +11,14 @@
 //! M_m x_m'' = i_APA (T_m - T_f,m(omega_ro)) - F_s            (eq. 2c, 2d with a rigid belt)
 //! m_2 x''   = F_s + i_pi T_sen - F_r - F_f,r(v)              (eq. 2b)
 //! F_s       = c_s (x_m - x) + b_s (v_m - v)
-//! F_r''     = w                                               (rate state)
+//! F_r''     = -beta_dFr F_r' + w                              (Gauss-Markov rate)
 //! ```
 //!
-//! The disturbance model can decay (`beta_Fr`, `beta_dFr`, 1/s; both 0 by default):
-//! (F_r)' = -beta_Fr F_r + F_r' and (F_r')' = -beta_dFr F_r' + w, a first-order Gauss-Markov
-//! rate, or with a small rate weight a first-order Gauss-Markov force.
+//! The disturbance model is a rate state that decays (`beta_dFr`, 15 1/s by default, a
+//! first-order Gauss-Markov rate; 0 gives F_r'' = w), and the force can decay too (`beta_Fr`,
+//! 0 by default): (F_r)' = -beta_Fr F_r + F_r', with a small rate weight a first-order
+//! Gauss-Markov force. The decay of the rate lowers the rise of the estimate's gain towards
+//! the observer's bandwidth that a pure double integrator gives (README, frequency response).
 //!
 //! State [x_m, v_m, x, v, F_r, F_r']; measurements phi_ro = i_APA x_m, omega_ro = i_APA v_m.
 //! T_f,m is the rotor's and the nut's friction (eq. 4) at the estimated rotor speed, F_f,r the

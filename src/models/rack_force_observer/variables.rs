@@ -109,5 +109,5 @@ model_variables! {
     pole2_6: Real CalculatedParameter Fixed = 0.0, "Hz", "Model 2 error dynamics while sliding: fastest pole";
     sigma_v_phi_2: Real Parameter Fixed = 5e-5, "rad", "Model 2 LQE weight: measurement noise of the angle sensor", min = 0.0;
     beta_Fr: Real Parameter Fixed = 0.0, "1/s", "Model 2 disturbance model: decay rate of F_r (F_r' = -beta_Fr F_r + F_r', a first-order Gauss-Markov force when the rate's weight is small); 0: none", min = 0.0;
-    beta_dFr: Real Parameter Fixed = 0.0, "1/s", "Model 2 disturbance model: decay rate of the rate state (F_r'' = -beta_dFr F_r' + w, a Gauss-Markov rate); 0: F_r'' = w", min = 0.0;
+    beta_dFr: Real Parameter Fixed = 15.0, "1/s", "Model 2 disturbance model: decay rate of the rate state (F_r'' = -beta_dFr F_r' + w, a Gauss-Markov rate); 0: F_r'' = w", min = 0.0;
 }
