@@ -7,6 +7,7 @@ import pytest
 import scipy.linalg as sl
 
 import cosim
+import figures as F
 import scenarios as S
 import error_budget as EB  # its one_mass: J_1m, i_APA, A_d, B_d by scipy's expm, not the FMU's closed form
 
@@ -280,3 +281,22 @@ def test_the_extended_observers_bench_error_is_the_racks_friction():
     floor = rows["no dry friction anywhere (plant and observer): the linear estimator's floor"]
     without_rack = rows["without the rack's dry friction (plant and observer)"]
     assert floor < without_rack < 0.5 * nominal, rows
+
+
+def test_the_stick_noise_keeps_the_sliding_gain_and_quiets_the_estimate_at_standstill():
+    # sigma_v_stick adds the friction linearisation's uncertainty where the friction is steep:
+    # sliding gains untouched; at standstill with the quantised sensors (the rack in its
+    # steepest friction) the estimate is quieter than without it (measured once, 2026-12-15:
+    # 0.60 N against 0.98 N).
+    gains = [f"L2_{row}_{m}" for row in L2_ROWS for m in ("phi", "omega")]
+    noise = {}
+    for stick in (0.0, 2e-4):
+        obs = cosim.observer({"sigma_v_stick": stick})
+        noise[stick] = obs.get(*gains)
+        obs.free()
+    assert noise[0.0] == noise[2e-4]
+    sc = S.ESTIMATE_RUNS["standstill"]
+    for stick in (0.0, 2e-4):
+        rec = S.cosimulate(sc, duration=sc.short_duration, observer_start={"sigma_v_stick": stick}, realism=S.Realism())
+        noise[stick] = F.estimate_noise(rec)
+    assert noise[2e-4] < 0.75 * noise[0.0], noise

@@ -225,6 +225,7 @@ fn extended_design(v: &Values, i_apa: f64, ts: f64) -> Result<TwoMass, String> {
         V::adapt_gain,
         V::beta_Fr,
         V::beta_dFr,
+        V::sigma_v_stick,
     ];
     for vr in non_negative {
         if !(v.get(vr) >= 0.0) {
@@ -276,6 +277,7 @@ fn extended_design(v: &Values, i_apa: f64, ts: f64) -> Result<TwoMass, String> {
         ],
         measurement: [v.get(V::sigma_v_phi_2), v.get(V::sigma_v_omega_2)],
         decay: [v.get(V::beta_Fr), v.get(V::beta_dFr)],
+        stick_speed: v.get(V::sigma_v_stick),
     };
     let samples = |t: f64| (t / ts).round().max(1.0) as usize;
     let adapt = (v.get(V::adapt_friction) != 0.0).then(|| two_mass::Adaptation {

@@ -95,6 +95,11 @@ pub struct Weights {
     pub process: [f64; N],
     pub measurement: [f64; 2],
     pub decay: [f64; 2],
+    /// The uncertainty of the rack speed at which the rack friction is linearised (m/s): at a
+    /// friction slope s the friction is uncertain by s times it, at most the static friction,
+    /// and that force enters the rack's speed as process noise of the table entry for s: large
+    /// where the rack sticks (s large), nothing while it slides (s = 0).
+    pub stick_speed: f64,
 }
 
 /// The tabulated design.
@@ -282,6 +287,8 @@ impl TwoMass {
         for (k, s) in grid.iter().enumerate() {
             let (a, b) = continuous(&p, *s, w.decay);
             let (a_d, b_d) = discretise(&a, &b, ts);
+            let mut q = q;
+            q[(3, 3)] += (ts * (s * w.stick_speed).min(p.rack.stiction) / p.rack_mass).powi(2);
             let pr = solve_filter_dare(&a_d, &c, &q, &r)
                 .map_err(|e| format!("at a rack friction slope of {s:.3e} N s/m: {e}"))?;
             gain[k] = filter_gain(&c, &r, &pr).ok_or("C P C' + R is singular")?;
@@ -530,6 +537,11 @@ mod tests {
     }
 
     fn observer_with(adapt: Adaptation) -> TwoMass {
+        design_with(0.0, Some(adapt))
+    }
+
+    /// The nominal 2-mass model with the friction linearisation's speed uncertainty `stick`.
+    fn design_with(stick: f64, adapt: Option<Adaptation>) -> TwoMass {
         let i_apa = 2.75 * 897.6;
         let phys = Physical {
             i_apa,
@@ -543,9 +555,42 @@ mod tests {
             nut: friction(0.05, 0.07, 4.5, 0.45, 1e-4),
             rotor: friction(0.02, 0.03, 12.0, 1.2, 5e-5),
         };
-        let weights =
-            Weights { process: [1e-9, 1e-5, 1e-9, 1e-5, 3.0, 1e3], measurement: [5e-5, 0.5], decay: [0.0, 0.0] };
-        TwoMass::design(phys, 1e-3, &weights, Some(adapt)).unwrap()
+        let weights = Weights {
+            process: [1e-9, 1e-5, 1e-9, 1e-5, 3.0, 1e3],
+            measurement: [5e-5, 0.5],
+            decay: [0.0, 0.0],
+            stick_speed: stick,
+        };
+        TwoMass::design(phys, 1e-3, &weights, adapt).unwrap()
+    }
+
+    #[test]
+    fn the_stick_noise_leaves_sliding_alone_grows_with_the_slope_and_stops_at_the_static_friction() {
+        let plain = design_with(0.0, None);
+        let stick = design_with(2e-4, None);
+        // Sliding (slope 0) the friction is certain: the gain is the same to the bit.
+        assert_eq!(plain.gain[0], stick.gain[0]);
+        // The noise is the slope times the speed uncertainty: 0.02 N at 100 N s/m changes the
+        // gain by less than 1e-6, while near the sticking rack's slopes (1e6 N s/m and more) the
+        // force row's gain changes by more than 5 %.
+        let force_gain = |t: &TwoMass, k: usize| t.gain[k].row(4).norm();
+        let change: Vec<f64> =
+            (1..SLOPES).map(|k| (force_gain(&stick, k) / force_gain(&plain, k) - 1.0).abs()).collect();
+        assert!(change[0] < 1e-6, "{change:?}");
+        let sticking = (1..SLOPES).filter(|&k| grid_slope(k) >= 1e6).map(|k| change[k - 1]);
+        assert!(sticking.clone().count() >= 3 && sticking.min_by(f64::total_cmp).unwrap() > 0.05, "{change:?}");
+        // Beyond s sigma = F_s_r (300 N) the noise is the static friction's: a hundred times the
+        // speed uncertainty changes only the entries below that slope.
+        let wide = design_with(2e-2, None);
+        let capped = |t: &TwoMass, k: usize| grid_slope(k) * t.phys.rack.stiction.recip() * 2e-2 >= 1.0;
+        for k in 1..SLOPES {
+            let same = wide.gain[k] == design_with(2.0, None).gain[k];
+            assert_eq!(same, capped(&wide, k), "slope {:.3e}", grid_slope(k));
+        }
+    }
+
+    fn grid_slope(k: usize) -> f64 {
+        slope_grid()[k]
     }
 
     /// Feeds the adaptation a rack-speed profile (m/s per sample) with the estimate

@@ -110,4 +110,5 @@ model_variables! {
     sigma_v_phi_2: Real Parameter Fixed = 5e-5, "rad", "Model 2 LQE weight: measurement noise of the angle sensor", min = 0.0;
     beta_Fr: Real Parameter Fixed = 0.0, "1/s", "Model 2 disturbance model: decay rate of F_r (F_r' = -beta_Fr F_r + F_r', a first-order Gauss-Markov force when the rate's weight is small); 0: none", min = 0.0;
     beta_dFr: Real Parameter Fixed = 15.0, "1/s", "Model 2 disturbance model: decay rate of the rate state (F_r'' = -beta_dFr F_r' + w, a Gauss-Markov rate); 0: F_r'' = w", min = 0.0;
+    sigma_v_stick: Real Parameter Fixed = 2e-4, "m/s", "Model 2 LQE weight: uncertainty of the rack speed at which the rack friction is linearised; the friction's slope times it (at most F_s_r) is rack-force noise per sample, large where the rack sticks; 0: none", min = 0.0;
 }
