@@ -14,6 +14,10 @@ at once, not one scenario at the cost of another.
 
   validation/tuning.py                 record, check the replay, search (about 20 minutes)
   validation/tuning.py --evaluate      the defaults' figures on the replays only
+  validation/tuning.py --objective guarded --also sigma_v_stick=2e-4
+                                       the nominal cases, no sensors + mismatch case more than
+                                       2 % worse than at the start (see the README on why its
+                                       result is not the default)
 """
 from __future__ import annotations
 
@@ -117,13 +121,23 @@ def evaluate(pool, params):
     return [figs[i] for i in range(len(_RECS))]
 
 
-def score(figures, which="both"):
+# "guarded": a sensors + mismatch figure more than this much worse than the start's is penalised.
+GUARD = 0.02
+
+
+def score(figures, which="both", start=None):
     """The worst figure over its target of the nominal cases, of the sensors + mismatch ones,
-    or ("both") the sum of the two worst, so that neither group is given up for the other."""
+    or ("both") the sum of the two worst, so that neither group is given up for the other; or
+    ("guarded") the nominal cases' worst while no sensors + mismatch figure gets more than
+    GUARD worse than at the start (`start`, the figures there), each excess weighed tenfold."""
     def worst(real):
         return max(f / c[2] for f, c in zip(figures, CASES) if c[1] == real)
     if which == "both":
         return worst(False) + worst(True)
+    if which == "guarded":
+        start = figures if start is None else start
+        excess = sum(max(0.0, f / b - 1.0 - GUARD) for f, b, c in zip(figures, start, CASES) if c[1])
+        return worst(False) + 10.0 * excess
     return worst(which == "realism")
 
 
@@ -140,8 +154,9 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--evaluate", action="store_true", help="the defaults' figures only, no search")
     ap.add_argument("--evaluations", type=int, default=300, help="Nelder-Mead evaluations")
-    ap.add_argument("--objective", choices=["both", "nominal", "realism"], default="both",
-                    help="the cases whose worst figure / target is minimised")
+    ap.add_argument("--objective", choices=["both", "nominal", "realism", "guarded"], default="both",
+                    help="the cases whose worst figure / target is minimised (guarded: the nominal cases "
+                         "while no sensors + mismatch case gets worse than at the start)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="worker processes")
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="a further observer parameter for every replay (for example adapt_friction=1)")
@@ -168,17 +183,17 @@ def main(argv=None):
     pool = mp.get_context("fork").Pool(args.workers)
     base = evaluate(pool, dict(fixed, **{w: defaults[w] for w in also}))
     rows = [("defaults", base)]
-    print(f"defaults: worst figure / target {score(base, args.objective):.3f} ({args.objective})", flush=True)
+    print(f"defaults: worst figure / target {score(base, args.objective, base):.3f} ({args.objective})", flush=True)
     if not args.evaluate:
         x0 = np.log10([defaults[w] for w in names])
         simplex = np.array([x0] + [x0 + 0.3 * np.eye(len(x0))[i] for i in range(len(x0))])
         count = [0]
-        best = [score(base, args.objective), x0, base]
+        best = [score(base, args.objective, base), x0, base]
 
         def objective(x):
             params = dict(fixed, **{w: 10.0 ** v for w, v in zip(names, x)})
             figs = evaluate(pool, params)
-            s = score(figs, args.objective)
+            s = score(figs, args.objective, base)
             count[0] += 1
             if s < best[0]:
                 best[:] = [s, x.copy(), figs]

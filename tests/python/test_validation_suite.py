@@ -247,3 +247,19 @@ def test_the_tuning_replay_reproduces_the_coupled_estimate_and_sees_a_parameter(
         assert not np.array_equal(other, same)
     # A parameter the FMU refuses is an infinite error, not an exception.
     assert tuning.rms_error(rec, tuning.replay(rec, {"c_sc": -1.0})) == float("inf")
+
+
+def test_the_tuning_objectives_weigh_the_cases_they_name():
+    import tuning
+    start = [c[2] * 0.5 for c in tuning.CASES]  # every case at half its target
+    worst_nominal = [f * 1.5 if not c[1] and c[0] == "parking" else f for f, c in zip(start, tuning.CASES)]
+    assert tuning.score(worst_nominal, "nominal") == 0.75
+    assert tuning.score(worst_nominal, "realism") == 0.5
+    assert tuning.score(worst_nominal, "both") == 1.25
+    # guarded: the nominal worst while no sensors + mismatch case is more than GUARD worse than
+    # at the start; a case 5 % worse adds ten times its excess.
+    assert tuning.score(worst_nominal, "guarded", start) == 0.75
+    worse = [f * 1.05 if c[1] and c[0] == "iso3888_dlc_80" else f for f, c in zip(worst_nominal, tuning.CASES)]
+    assert abs(tuning.score(worse, "guarded", start) - (0.75 + 10 * (0.05 - tuning.GUARD))) < 1e-12
+    better = [f * 0.9 if c[1] else f for f, c in zip(worst_nominal, tuning.CASES)]
+    assert tuning.score(better, "guarded", start) == 0.75
