@@ -290,23 +290,23 @@
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="sigma_w_xm" valueReference="63" causality="parameter" variability="fixed" description="Model 2 LQE weight: process noise per sample of the rotor-side position (at the rack)">
-      <Real start="0.000000001" unit="m" displayUnit="mm" min="0"/>
+      <Real start="0.0000000039" unit="m" displayUnit="mm" min="0"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="sigma_w_vm" valueReference="64" causality="parameter" variability="fixed" description="Model 2 LQE weight: process noise per sample of the rotor-side speed (at the rack)">
-      <Real start="0.00001" unit="m/s" displayUnit="mm/s" min="0"/>
+      <Real start="0.0000049" unit="m/s" displayUnit="mm/s" min="0"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="sigma_w_xr" valueReference="65" causality="parameter" variability="fixed" description="Model 2 LQE weight: process noise per sample of the rack position">
-      <Real start="0.000000001" unit="m" displayUnit="mm" min="0"/>
+      <Real start="0.00000000031" unit="m" displayUnit="mm" min="0"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="sigma_w_vr" valueReference="66" causality="parameter" variability="fixed" description="Model 2 LQE weight: process noise per sample of the rack speed">
-      <Real start="0.00001" unit="m/s" displayUnit="mm/s" min="0"/>
+      <Real start="0.000055" unit="m/s" displayUnit="mm/s" min="0"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="sigma_w_Fr" valueReference="67" causality="parameter" variability="fixed" description="Model 2 LQE weight: process noise per sample of the rack force">
-      <Real start="3" unit="N" min="0"/>
+      <Real start="2.75" unit="N" min="0"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="sigma_w_dFr" valueReference="68" causality="parameter" variability="fixed" description="Model 2 LQE weight: process noise per sample of the rack force's rate">
@@ -314,7 +314,7 @@
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="sigma_v_omega_2" valueReference="69" causality="parameter" variability="fixed" description="Model 2 LQE weight: measurement noise of the speed sensor">
-      <Real start="0.5" unit="rad/s" displayUnit="deg/s" min="0"/>
+      <Real start="0.177" unit="rad/s" displayUnit="deg/s" min="0"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="adapt_friction" valueReference="70" causality="parameter" variability="fixed" description="Model 2: adapt the friction levels online from the estimate's jump across each rack reversal">
@@ -418,7 +418,7 @@
     </ScalarVariable>
     <!-- index 96 -->
     <ScalarVariable name="sigma_v_phi_2" valueReference="95" causality="parameter" variability="fixed" description="Model 2 LQE weight: measurement noise of the angle sensor">
-      <Real start="0.00005" unit="rad" displayUnit="deg" min="0"/>
+      <Real start="0.000059" unit="rad" displayUnit="deg" min="0"/>
     </ScalarVariable>
     <!-- index 97 -->
     <ScalarVariable name="beta_Fr" valueReference="96" causality="parameter" variability="fixed" description="Model 2 disturbance model: decay rate of F_r (F_r' = -beta_Fr F_r + F_r', a first-order Gauss-Markov force when the rate's weight is small); 0: none">
@@ -430,7 +430,7 @@
     </ScalarVariable>
     <!-- index 99 -->
     <ScalarVariable name="sigma_v_stick" valueReference="98" causality="parameter" variability="fixed" description="Model 2 LQE weight: uncertainty of the rack speed at which the rack friction is linearised; the friction's slope times it (at most F_s_r) is rack-force noise per sample, large where the rack sticks; 0: none">
-      <Real start="0.0002" unit="m/s" displayUnit="mm/s" min="0"/>
+      <Real start="0.00053" unit="m/s" displayUnit="mm/s" min="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -56,6 +56,11 @@ CASES = [
     ("iso3888_dlc_80", True, 5.0, 7.0),
     ("ramp_steer_low_mu_80", True, 5.0, 8.0),
 ]
+# The same sensor effects with the observer's parameters right ("sensors only"): no target of
+# the issue's, but part of the guarded objective, so that a search cannot buy a sensors +
+# mismatch figure with an error that only cancels the mismatch's (README, error budget).
+SENSORS_ONLY = "sensors"
+CASES += [(sc, SENSORS_ONLY, target, d) for sc, real, target, d in CASES if real is True]
 
 
 def record(scenario: str, realism: bool, duration: float, h=1e-3, plant_start: dict | None = None) -> dict:
@@ -65,7 +70,7 @@ def record(scenario: str, realism: bool, duration: float, h=1e-3, plant_start: d
     inputs = np.zeros((n, 4))
     f_r = np.zeros(n)
     f_est = np.zeros(n)
-    real = S.Realism() if realism else None
+    real = S.Realism(mismatch=realism is True) if realism else None
     for k, (_, u, _, est, _, rig, _) in enumerate(S.steps(sc, h, duration, realism=real, plant_start=plant_start)):
         inputs[k] = rig.recorded["observer_inputs"]
         f_r[k] = u[2]
@@ -121,22 +126,23 @@ def evaluate(pool, params):
     return [figs[i] for i in range(len(_RECS))]
 
 
-# "guarded": a sensors + mismatch figure more than this much worse than the start's is penalised.
+# "guarded": a sensors + mismatch or sensors-only figure more than this much worse than the
+# start's is penalised.
 GUARD = 0.02
 
 
 def score(figures, which="both", start=None):
     """The worst figure over its target of the nominal cases, of the sensors + mismatch ones,
     or ("both") the sum of the two worst, so that neither group is given up for the other; or
-    ("guarded") the nominal cases' worst while no sensors + mismatch figure gets more than
-    GUARD worse than at the start (`start`, the figures there), each excess weighed tenfold."""
+    ("guarded") the nominal cases' worst while no sensors + mismatch or sensors-only figure
+    gets more than GUARD worse than at the start (`start`, the figures there), each excess weighed tenfold."""
     def worst(real):
-        return max(f / c[2] for f, c in zip(figures, CASES) if c[1] == real)
+        return max(f / c[2] for f, c in zip(figures, CASES) if c[1] is real)
     if which == "both":
         return worst(False) + worst(True)
     if which == "guarded":
         start = figures if start is None else start
-        excess = sum(max(0.0, f / b - 1.0 - GUARD) for f, b, c in zip(figures, start, CASES) if c[1])
+        excess = sum(max(0.0, f / b - 1.0 - GUARD) for f, b, c in zip(figures, start, CASES) if c[1] is not False)
         return worst(False) + 10.0 * excess
     return worst(which == "realism")
 
@@ -146,7 +152,8 @@ def table(rows):
     lines = [head, "|---|---|---|" + "---|" * len(rows)]
     for i, (sc, real, target, _) in enumerate(CASES):
         vals = " | ".join(f"{figs[i]:.2f}" for _, figs in rows)
-        lines.append(f"| {sc} | {'sensors + mismatch' if real else 'nominal'} | {target:g} | {vals} |")
+        case = {False: "nominal", True: "sensors + mismatch", SENSORS_ONLY: "sensors only"}[real]
+        lines.append(f"| {sc} | {case} | {target:g} | {vals} |")
     return "\n".join(lines)
 
 
@@ -156,7 +163,7 @@ def main(argv=None):
     ap.add_argument("--evaluations", type=int, default=300, help="Nelder-Mead evaluations")
     ap.add_argument("--objective", choices=["both", "nominal", "realism", "guarded"], default="both",
                     help="the cases whose worst figure / target is minimised (guarded: the nominal cases "
-                         "while no sensors + mismatch case gets worse than at the start)")
+                         "while no case with sensor effects gets worse than at the start)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="worker processes")
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="a further observer parameter for every replay (for example adapt_friction=1)")

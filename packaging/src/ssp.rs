@@ -56,8 +56,9 @@ pub const PARAMETER_SETS: &[ParameterSet] = &[
 ];
 
 /// The extended observer's weights for ideal sensors: `validation/tuning.py --objective nominal`
-/// with the measurement weights held at the defaults (only the ratio of process to measurement
-/// noise matters), 2026-12-15.
+/// with the measurement weights held at the defaults of then (only the ratio of process to
+/// measurement noise matters), 2026-12-15. Those measurement weights and the stick noise it was
+/// measured with are part of the set, since the defaults have moved on.
 pub const IDEAL_SENSOR_WEIGHTS: &[(&str, f64)] = &[
     ("sigma_w_xm", 1.07e-10),
     ("sigma_w_vm", 3.17e-3),
@@ -65,6 +66,9 @@ pub const IDEAL_SENSOR_WEIGHTS: &[(&str, f64)] = &[
     ("sigma_w_vr", 3.39e-3),
     ("sigma_w_Fr", 121.0),
     ("sigma_w_dFr", 3.09e4),
+    ("sigma_v_phi_2", 5e-5),
+    ("sigma_v_omega_2", 0.5),
+    ("sigma_v_stick", 2e-4),
 ];
 
 /// `<ssv:Real value=".." unit=".."/>` with a value (SSV), `<ssc:Real unit=".."/>` without (ssd).

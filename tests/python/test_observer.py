@@ -153,7 +153,8 @@ def test_extended_observers_frequency_response_on_its_own_model_is_the_linear_fi
         assert abs(np.degrees(np.angle(measured[f] / want))) < 0.05, (f, measured[f], want)
     obs.free()
     gain_10 = 20 * np.log10(abs(measured[10.0]))
-    # Measured once: +1.09 dB at 10 Hz with the default decay, +1.24 dB with F_r'' = w.
+    # Measured once (the defaults of 2026-12-15): +1.11 dB at 10 Hz with the default decay, +1.26 dB
+    # with F_r'' = w.
     assert (1.0 < gain_10 < 1.15) if beta_dFr is None else (1.2 < gain_10 < 1.3), gain_10
 
 

@@ -259,7 +259,12 @@ def test_the_tuning_objectives_weigh_the_cases_they_name():
     # guarded: the nominal worst while no sensors + mismatch case is more than GUARD worse than
     # at the start; a case 5 % worse adds ten times its excess.
     assert tuning.score(worst_nominal, "guarded", start) == 0.75
-    worse = [f * 1.05 if c[1] and c[0] == "iso3888_dlc_80" else f for f, c in zip(worst_nominal, tuning.CASES)]
-    assert abs(tuning.score(worse, "guarded", start) - (0.75 + 10 * (0.05 - tuning.GUARD))) < 1e-12
+    for group in (True, tuning.SENSORS_ONLY):
+        worse = [f * 1.05 if c[1] is group and c[0] == "iso3888_dlc_80" else f
+                 for f, c in zip(worst_nominal, tuning.CASES)]
+        assert abs(tuning.score(worse, "guarded", start) - (0.75 + 10 * (0.05 - tuning.GUARD))) < 1e-12, group
+    # the sensors-only cases are guarded but not part of the realism objective's worst
+    assert tuning.score(worse, "realism") == 0.5
     better = [f * 0.9 if c[1] else f for f, c in zip(worst_nominal, tuning.CASES)]
     assert tuning.score(better, "guarded", start) == 0.75
+    assert {c[1] for c in tuning.CASES} == {False, True, tuning.SENSORS_ONLY}

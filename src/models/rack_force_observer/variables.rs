@@ -75,13 +75,13 @@ model_variables! {
     omega_s_ro: Real Parameter Fixed = 12.0, "rad/s", "Stribeck velocity of the rotor (eq. 4; model 2)", min = 0.0;
     omega_96_ro: Real Parameter Fixed = 1.2, "rad/s", "Speed at 96 % of dry friction of the rotor (eq. 4; model 2)", min = 0.0;
     b_ro: Real Parameter Fixed = 5.0e-5, "N.m.s/rad", "Viscous friction of the rotor (eq. 4; model 2)", min = 0.0;
-    sigma_w_xm: Real Parameter Fixed = 1e-9, "m", "Model 2 LQE weight: process noise per sample of the rotor-side position (at the rack)", min = 0.0;
-    sigma_w_vm: Real Parameter Fixed = 1e-5, "m/s", "Model 2 LQE weight: process noise per sample of the rotor-side speed (at the rack)", min = 0.0;
-    sigma_w_xr: Real Parameter Fixed = 1e-9, "m", "Model 2 LQE weight: process noise per sample of the rack position", min = 0.0;
-    sigma_w_vr: Real Parameter Fixed = 1e-5, "m/s", "Model 2 LQE weight: process noise per sample of the rack speed", min = 0.0;
-    sigma_w_Fr: Real Parameter Fixed = 3.0, "N", "Model 2 LQE weight: process noise per sample of the rack force", min = 0.0;
+    sigma_w_xm: Real Parameter Fixed = 3.9e-9, "m", "Model 2 LQE weight: process noise per sample of the rotor-side position (at the rack)", min = 0.0;
+    sigma_w_vm: Real Parameter Fixed = 4.9e-6, "m/s", "Model 2 LQE weight: process noise per sample of the rotor-side speed (at the rack)", min = 0.0;
+    sigma_w_xr: Real Parameter Fixed = 3.1e-10, "m", "Model 2 LQE weight: process noise per sample of the rack position", min = 0.0;
+    sigma_w_vr: Real Parameter Fixed = 5.5e-5, "m/s", "Model 2 LQE weight: process noise per sample of the rack speed", min = 0.0;
+    sigma_w_Fr: Real Parameter Fixed = 2.75, "N", "Model 2 LQE weight: process noise per sample of the rack force", min = 0.0;
     sigma_w_dFr: Real Parameter Fixed = 1000.0, "N/s", "Model 2 LQE weight: process noise per sample of the rack force's rate", min = 0.0;
-    sigma_v_omega_2: Real Parameter Fixed = 0.5, "rad/s", "Model 2 LQE weight: measurement noise of the speed sensor", min = 0.0;
+    sigma_v_omega_2: Real Parameter Fixed = 0.177, "rad/s", "Model 2 LQE weight: measurement noise of the speed sensor", min = 0.0;
     adapt_friction: Boolean Parameter Fixed = 0.0, "", "Model 2: adapt the friction levels online from the estimate's jump across each rack reversal";
     adapt_gain: Real Parameter Fixed = 0.1, "1", "Model 2: fraction of each reversal's measured friction error applied to the friction scale", min = 0.0;
     adapt_window: Real Parameter Fixed = 0.02, "s", "Model 2: length of the windows before and after a reversal in which the rack force is fitted by a quadratic (at most 64 samples)", min = 0.0;
@@ -107,8 +107,8 @@ model_variables! {
     pole2_4: Real CalculatedParameter Fixed = 0.0, "Hz", "Model 2 error dynamics while sliding: fourth pole";
     pole2_5: Real CalculatedParameter Fixed = 0.0, "Hz", "Model 2 error dynamics while sliding: fifth pole";
     pole2_6: Real CalculatedParameter Fixed = 0.0, "Hz", "Model 2 error dynamics while sliding: fastest pole";
-    sigma_v_phi_2: Real Parameter Fixed = 5e-5, "rad", "Model 2 LQE weight: measurement noise of the angle sensor", min = 0.0;
+    sigma_v_phi_2: Real Parameter Fixed = 5.9e-5, "rad", "Model 2 LQE weight: measurement noise of the angle sensor", min = 0.0;
     beta_Fr: Real Parameter Fixed = 0.0, "1/s", "Model 2 disturbance model: decay rate of F_r (F_r' = -beta_Fr F_r + F_r', a first-order Gauss-Markov force when the rate's weight is small); 0: none", min = 0.0;
     beta_dFr: Real Parameter Fixed = 15.0, "1/s", "Model 2 disturbance model: decay rate of the rate state (F_r'' = -beta_dFr F_r' + w, a Gauss-Markov rate); 0: F_r'' = w", min = 0.0;
-    sigma_v_stick: Real Parameter Fixed = 2e-4, "m/s", "Model 2 LQE weight: uncertainty of the rack speed at which the rack friction is linearised; the friction's slope times it (at most F_s_r) is rack-force noise per sample, large where the rack sticks; 0: none", min = 0.0;
+    sigma_v_stick: Real Parameter Fixed = 5.3e-4, "m/s", "Model 2 LQE weight: uncertainty of the rack speed at which the rack friction is linearised; the friction's slope times it (at most F_s_r) is rack-force noise per sample, large where the rack sticks; 0: none", min = 0.0;
 }
