@@ -289,13 +289,14 @@ def test_the_stick_noise_keeps_the_sliding_gain_and_quiets_the_estimate_at_stand
     # sliding gains untouched; at standstill with the quantised sensors (the rack in its
     # steepest friction) the estimate is quieter than without it (measured once, 2026-12-15:
     # 0.60 N against 0.98 N).
-    gains = [f"L2_{row}_{m}" for row in L2_ROWS for m in ("phi", "omega")]
-    noise = {}
+    names = [f"L2_{row}_{m}" for row in L2_ROWS for m in ("phi", "omega")]
+    gains = {}
     for stick in (0.0, 2e-4):
         obs = cosim.observer({"sigma_v_stick": stick})
-        noise[stick] = obs.get(*gains)
+        gains[stick] = obs.get(*names)
         obs.free()
-    assert noise[0.0] == noise[2e-4]
+    assert gains[0.0] == gains[2e-4]
+    noise = {}
     sc = S.ESTIMATE_RUNS["standstill"]
     for stick in (0.0, 2e-4):
         rec = S.cosimulate(sc, duration=sc.short_duration, observer_start={"sigma_v_stick": stick}, realism=S.Realism())

@@ -577,20 +577,16 @@ mod tests {
         let change: Vec<f64> =
             (1..SLOPES).map(|k| (force_gain(&stick, k) / force_gain(&plain, k) - 1.0).abs()).collect();
         assert!(change[0] < 1e-6, "{change:?}");
-        let sticking = (1..SLOPES).filter(|&k| grid_slope(k) >= 1e6).map(|k| change[k - 1]);
+        let grid = slope_grid();
+        let sticking = (1..SLOPES).filter(|&k| grid[k] >= 1e6).map(|k| change[k - 1]);
         assert!(sticking.clone().count() >= 3 && sticking.min_by(f64::total_cmp).unwrap() > 0.05, "{change:?}");
         // Beyond s sigma = F_s_r (300 N) the noise is the static friction's: a hundred times the
         // speed uncertainty changes only the entries below that slope.
-        let wide = design_with(2e-2, None);
-        let capped = |t: &TwoMass, k: usize| grid_slope(k) * t.phys.rack.stiction.recip() * 2e-2 >= 1.0;
-        for k in 1..SLOPES {
-            let same = wide.gain[k] == design_with(2.0, None).gain[k];
-            assert_eq!(same, capped(&wide, k), "slope {:.3e}", grid_slope(k));
+        let (wide, huge) = (design_with(2e-2, None), design_with(2.0, None));
+        for (k, s) in slope_grid().iter().enumerate().skip(1) {
+            let capped = s * 2e-2 >= wide.phys.rack.stiction;
+            assert_eq!(wide.gain[k] == huge.gain[k], capped, "slope {s:.3e}");
         }
-    }
-
-    fn grid_slope(k: usize) -> f64 {
-        slope_grid()[k]
     }
 
     /// Feeds the adaptation a rack-speed profile (m/s per sample) with the estimate
