@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all examples docs planted-bugs setup system-deps fmus platform-hosts spread spread-scaling soak demo test test-rust test-python bench error-budget tune model-descriptions panic-probe memcheck memcheck-short mutants clean
+.PHONY: all examples docs planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo test test-rust test-python bench error-budget tune model-descriptions panic-probe memcheck memcheck-short mutants clean
 
 all: demo
 
@@ -73,7 +73,12 @@ spread-scaling: fmus
 # The C host of examples/c (dlopen, no FMI header); tests/python/test_examples.py runs it.
 examples: target/examples/host
 
-target/examples/host: examples/c/host.c
+target/examples/host: examples/c/host.c examples/c/fmi2_host.h
+	mkdir -p target/examples
+	$(CC) -O2 -std=c11 -Wall -Wextra -Werror -o $@ $< -ldl -lm
+
+# The real-time mode's timing host (benches/realtime_host.c), run by make bench.
+target/examples/realtime_host: benches/realtime_host.c examples/c/fmi2_host.h
 	mkdir -p target/examples
 	$(CC) -O2 -std=c11 -Wall -Wextra -Werror -o $@ $< -ldl -lm
 
@@ -81,9 +86,18 @@ target/examples/host: examples/c/host.c
 docs: setup
 	$(CARGO) run --release --quiet -p packaging -- --write-docs
 
-# Speed figures (printed; nothing is asserted on time).
-bench: fmus
+# Speed figures (printed; nothing is asserted on time): the Rust bench, then the real-time mode in
+# a plain C host (validation/realtime_bench.py). BENCH_DOCS=1 writes both into docs/plant.md.
+bench: fmus target/examples/realtime_host
 	$(CARGO) bench --bench speed
+	$(PY) validation/realtime_bench.py $(if $(BENCH_DOCS),--write-docs)
+
+# The plant's accuracy promise on more members of the property family than make test's 50 (the
+# worst seen, printed and written into the README), then solver configurations compared on 36
+# members (docs/plant.md).
+PLANT_FAMILY_MEMBERS ?= 500
+plant-family: fmus
+	$(PY) validation/plant_family.py --promise-members $(PLANT_FAMILY_MEMBERS) --members 36 --write-docs
 
 # Why the bench torque sweep misses 3 %: the observer's error budget (printed, results/error_budget.md).
 error-budget: fmus

@@ -161,9 +161,14 @@ fn observer_step_ns(model: f64, adapt: bool, steps: usize) -> f64 {
         set(&mut i, VarType::Real, V::omega_ro, w);
         set(&mut i, VarType::Real, V::phi_ro, -50.0 / 6.0 * (6.0 * t).cos());
         set(&mut i, VarType::Real, V::T_em, 0.3 * (6.0 * t).cos());
+        // A torque sensor that moves with the rotor: a constant one is flagged as frozen, and
+        // the bench would time the fault path (no filter update) instead of the estimator.
+        set(&mut i, VarType::Real, V::T_sen, 1.2 * (6.0 * t).cos() + 0.1 * (23.0 * t).sin());
         assert_eq!(i.do_step(t, h), Status::Ok);
     }
-    clock.elapsed().as_secs_f64() * 1e9 / steps as f64
+    let elapsed = clock.elapsed().as_secs_f64() * 1e9 / steps as f64;
+    assert_eq!(i.values().get(V::estimate_valid), 1.0, "the bench's inputs must not look like a sensor fault");
+    elapsed
 }
 
 /// What the bench prints, kept to be written into docs/plant.md when asked.
@@ -203,8 +208,20 @@ fn main() {
         "| model_order | solver | rel_tol | cost per simulated s (ms) | real-time factor | internal steps per s |",
     );
     out.line("|---|---|---|---|---|---|");
-    // The default (RODAS3, 1e-4) and the first release's (ROS2, 1e-5) side by side.
-    for (solver, name, rel_tol) in [(2.0, "RODAS3", 1e-4), (1.0, "ROS2", 1e-5)] {
+    // The default (from the variable table), the default until 2026-12-17 (RODAS3, 1e-4) and
+    // the first release's (ROS2, 1e-5) side by side.
+    let table = eps_plant::variables::VARIABLES;
+    let default_solver = table[eps_plant::variables::V::solver as usize].start;
+    let default_tol = table[eps_plant::variables::V::rel_tol as usize].start;
+    let name = |solver: f64| ["ROS2", "RODAS3", "RODAS4"][solver as usize - 1];
+    let mut configurations = vec![(default_solver, default_tol)];
+    for earlier in [(2.0, 1e-4), (1.0, 1e-5)] {
+        if !configurations.contains(&earlier) {
+            configurations.push(earlier);
+        }
+    }
+    for (solver, rel_tol) in configurations {
+        let name = name(solver);
         for order in [4.0, 3.0, 2.0, 1.0] {
             plant(order, solver, rel_tol, 2.0); // warm-up
                                                 // The fastest of five identical runs (see `accuracy_table`).

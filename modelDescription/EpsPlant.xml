@@ -111,8 +111,8 @@
       <Real start="0" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="rel_tol" valueReference="19" causality="parameter" variability="fixed" description="Relative tolerance of the integrator's error control (default: within 1e-3 of each output's range with the default solver)">
-      <Real start="0.0001" unit="1" min="0.000000000001" max="0.1"/>
+    <ScalarVariable name="rel_tol" valueReference="19" causality="parameter" variability="fixed" description="Relative tolerance of the integrator's error control (the default with the default solver: within 1e-3 of each output's range on every input of the property family tried, docs/plant.md)">
+      <Real start="0.000001" unit="1" min="0.000000000001" max="0.1"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="J_sw" valueReference="20" causality="parameter" variability="fixed" description="Steering wheel and upper column inertia J_1">
@@ -287,35 +287,43 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="solver" valueReference="63" causality="parameter" variability="fixed" description="Integration method: 1 ROS2 (order 2, the first release's), 2 RODAS3 (order 3), 3 RODAS4 (order 4); L-stable Rosenbrock methods with embedded error estimates">
-      <Integer start="2" min="1" max="3"/>
+    <ScalarVariable name="solver" valueReference="63" causality="parameter" variability="fixed" description="Integration method: 1 ROS2 (order 2, the first release's), 2 RODAS3 (order 3, the default until 2026-12-17), 3 RODAS4 (order 4, the default); L-stable Rosenbrock methods with embedded error estimates">
+      <Integer start="3" min="1" max="3"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="alpha_sw" valueReference="64" causality="local" variability="continuous" initial="calculated" description="Steering wheel angular acceleration, derivative of omega_sw (eq. 2a)">
-      <Real derivative="5" unit="rad/s2"/>
+    <ScalarVariable name="realtime" valueReference="64" causality="parameter" variability="fixed" description="Fixed-cost mode for real-time rigs: realtime_substeps steps of the solver's method per communication step, no error control, no rejected step, so every fmi2DoStep does the same work (Co-Simulation; rel_tol is not used)">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="a_r" valueReference="65" causality="local" variability="continuous" initial="calculated" description="Rack acceleration, derivative of v_r (eq. 2b)">
-      <Real derivative="8" unit="m/s2"/>
+    <ScalarVariable name="realtime_substeps" valueReference="65" causality="parameter" variability="fixed" description="Real-time mode: integrator steps per communication step">
+      <Integer start="1" min="1" max="64"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="alpha_ba" valueReference="66" causality="local" variability="continuous" initial="calculated" description="Ball nut angular acceleration, derivative of omega_ba (eq. 2c)">
-      <Real derivative="10" unit="rad/s2"/>
+    <ScalarVariable name="alpha_sw" valueReference="66" causality="local" variability="continuous" initial="calculated" description="Steering wheel angular acceleration, derivative of omega_sw (eq. 2a)">
+      <Real derivative="5" unit="rad/s2"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="alpha_ro" valueReference="67" causality="local" variability="continuous" initial="calculated" description="Rotor angular acceleration, derivative of omega_ro (eq. 2d)">
-      <Real derivative="12" unit="rad/s2"/>
+    <ScalarVariable name="a_r" valueReference="67" causality="local" variability="continuous" initial="calculated" description="Rack acceleration, derivative of v_r (eq. 2b)">
+      <Real derivative="8" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="T_em_rate" valueReference="68" causality="local" variability="continuous" initial="calculated" description="Rate of the motor torque, derivative of T_em (eq. 2e)">
-      <Real derivative="13" unit="N.m/s"/>
+    <ScalarVariable name="alpha_ba" valueReference="68" causality="local" variability="continuous" initial="calculated" description="Ball nut angular acceleration, derivative of omega_ba (eq. 2c)">
+      <Real derivative="10" unit="rad/s2"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="P_in" valueReference="69" causality="local" variability="continuous" initial="calculated" description="Input power of T_ha, T_em and F_r, derivative of W_in">
-      <Real derivative="15" unit="W"/>
+    <ScalarVariable name="alpha_ro" valueReference="69" causality="local" variability="continuous" initial="calculated" description="Rotor angular acceleration, derivative of omega_ro (eq. 2d)">
+      <Real derivative="12" unit="rad/s2"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="P_diss" valueReference="70" causality="local" variability="continuous" initial="calculated" description="Power dissipated by friction, dampers and the end stop, derivative of W_diss">
+    <ScalarVariable name="T_em_rate" valueReference="70" causality="local" variability="continuous" initial="calculated" description="Rate of the motor torque, derivative of T_em (eq. 2e)">
+      <Real derivative="13" unit="N.m/s"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="P_in" valueReference="71" causality="local" variability="continuous" initial="calculated" description="Input power of T_ha, T_em and F_r, derivative of W_in">
+      <Real derivative="15" unit="W"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="P_diss" valueReference="72" causality="local" variability="continuous" initial="calculated" description="Power dissipated by friction, dampers and the end stop, derivative of W_diss">
       <Real derivative="16" unit="W"/>
     </ScalarVariable>
   </ModelVariables>
@@ -342,37 +350,37 @@
       <Unknown index="8"/>
       <Unknown index="10"/>
       <Unknown index="12"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
       <Unknown index="70"/>
       <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="4" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="5" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="6" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="7" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="8" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="9" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="10" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="11" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="12" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="13" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="14" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="15" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="16" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="17" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="63" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="65" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="66" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="67" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="68" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="69" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="70" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
-      <Unknown index="71" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64"/>
+      <Unknown index="4" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="5" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="6" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="7" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="8" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="9" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="10" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="11" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="12" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="13" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="14" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="15" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="16" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="17" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="63" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="67" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="68" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="69" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="70" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="71" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="72" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
+      <Unknown index="73" dependencies="1 2 3 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 64 65 66"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -54,7 +54,7 @@
     <Int32 name="solver_steps" valueReference="16" description="Internal integrator steps accepted since the start" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="model_order" valueReference="17" description="Number of bodies: 4 (eq. 2), 3 (rigid ball screw), 2 (and rigid belt), 1 (and rigid column) as in sec. 2.2" causality="parameter" variability="fixed" start="4" min="1" max="4"/>
     <Float64 name="x_r_start" valueReference="18" description="Initial rack position; all springs relaxed, all bodies at rest" causality="parameter" variability="fixed" start="0" unit="m" displayUnit="mm"/>
-    <Float64 name="rel_tol" valueReference="19" description="Relative tolerance of the integrator's error control (default: within 1e-3 of each output's range with the default solver)" causality="parameter" variability="fixed" start="0.0001" unit="1" min="0.000000000001" max="0.1"/>
+    <Float64 name="rel_tol" valueReference="19" description="Relative tolerance of the integrator's error control (the default with the default solver: within 1e-3 of each output's range on every input of the property family tried, docs/plant.md)" causality="parameter" variability="fixed" start="0.000001" unit="1" min="0.000000000001" max="0.1"/>
     <Float64 name="J_sw" valueReference="20" description="Steering wheel and upper column inertia J_1" causality="parameter" variability="fixed" start="0.04" unit="kg.m2" min="0"/>
     <Float64 name="c_sen" valueReference="21" description="Torsion bar (torque sensor) stiffness" causality="parameter" variability="fixed" start="143" unit="N.m/rad" min="0"/>
     <Float64 name="b_sen" valueReference="22" description="Torsion bar damping" causality="parameter" variability="fixed" start="0.05" unit="N.m.s/rad" min="0"/>
@@ -98,14 +98,16 @@
     <Float64 name="omega_96_ro" valueReference="60" description="Speed at 96 % of dry friction of the rotor (eq. 4)" causality="parameter" variability="fixed" start="1.2" unit="rad/s" displayUnit="deg/s" min="0"/>
     <Float64 name="b_ro" valueReference="61" description="Viscous friction of the rotor (eq. 4)" causality="parameter" variability="fixed" start="0.00005" unit="N.m.s/rad" min="0"/>
     <Float64 name="F_stop" valueReference="62" description="End-stop force on the rack beyond |x_r| &gt; x_r_max, signed like F_r (positive pushes the rack toward negative x_r); 0 off the stop" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Int32 name="solver" valueReference="63" description="Integration method: 1 ROS2 (order 2, the first release's), 2 RODAS3 (order 3), 3 RODAS4 (order 4); L-stable Rosenbrock methods with embedded error estimates" causality="parameter" variability="fixed" start="2" min="1" max="3"/>
-    <Float64 name="alpha_sw" valueReference="64" description="Steering wheel angular acceleration, derivative of omega_sw (eq. 2a)" causality="local" variability="continuous" initial="calculated" derivative="4" unit="rad/s2"/>
-    <Float64 name="a_r" valueReference="65" description="Rack acceleration, derivative of v_r (eq. 2b)" causality="local" variability="continuous" initial="calculated" derivative="7" unit="m/s2"/>
-    <Float64 name="alpha_ba" valueReference="66" description="Ball nut angular acceleration, derivative of omega_ba (eq. 2c)" causality="local" variability="continuous" initial="calculated" derivative="9" unit="rad/s2"/>
-    <Float64 name="alpha_ro" valueReference="67" description="Rotor angular acceleration, derivative of omega_ro (eq. 2d)" causality="local" variability="continuous" initial="calculated" derivative="11" unit="rad/s2"/>
-    <Float64 name="T_em_rate" valueReference="68" description="Rate of the motor torque, derivative of T_em (eq. 2e)" causality="local" variability="continuous" initial="calculated" derivative="12" unit="N.m/s"/>
-    <Float64 name="P_in" valueReference="69" description="Input power of T_ha, T_em and F_r, derivative of W_in" causality="local" variability="continuous" initial="calculated" derivative="14" unit="W"/>
-    <Float64 name="P_diss" valueReference="70" description="Power dissipated by friction, dampers and the end stop, derivative of W_diss" causality="local" variability="continuous" initial="calculated" derivative="15" unit="W"/>
+    <Int32 name="solver" valueReference="63" description="Integration method: 1 ROS2 (order 2, the first release's), 2 RODAS3 (order 3, the default until 2026-12-17), 3 RODAS4 (order 4, the default); L-stable Rosenbrock methods with embedded error estimates" causality="parameter" variability="fixed" start="3" min="1" max="3"/>
+    <Boolean name="realtime" valueReference="64" description="Fixed-cost mode for real-time rigs: realtime_substeps steps of the solver's method per communication step, no error control, no rejected step, so every fmi2DoStep does the same work (Co-Simulation; rel_tol is not used)" causality="parameter" variability="fixed" start="false"/>
+    <Int32 name="realtime_substeps" valueReference="65" description="Real-time mode: integrator steps per communication step" causality="parameter" variability="fixed" start="1" min="1" max="64"/>
+    <Float64 name="alpha_sw" valueReference="66" description="Steering wheel angular acceleration, derivative of omega_sw (eq. 2a)" causality="local" variability="continuous" initial="calculated" derivative="4" unit="rad/s2"/>
+    <Float64 name="a_r" valueReference="67" description="Rack acceleration, derivative of v_r (eq. 2b)" causality="local" variability="continuous" initial="calculated" derivative="7" unit="m/s2"/>
+    <Float64 name="alpha_ba" valueReference="68" description="Ball nut angular acceleration, derivative of omega_ba (eq. 2c)" causality="local" variability="continuous" initial="calculated" derivative="9" unit="rad/s2"/>
+    <Float64 name="alpha_ro" valueReference="69" description="Rotor angular acceleration, derivative of omega_ro (eq. 2d)" causality="local" variability="continuous" initial="calculated" derivative="11" unit="rad/s2"/>
+    <Float64 name="T_em_rate" valueReference="70" description="Rate of the motor torque, derivative of T_em (eq. 2e)" causality="local" variability="continuous" initial="calculated" derivative="12" unit="N.m/s"/>
+    <Float64 name="P_in" valueReference="71" description="Input power of T_ha, T_em and F_r, derivative of W_in" causality="local" variability="continuous" initial="calculated" derivative="14" unit="W"/>
+    <Float64 name="P_diss" valueReference="72" description="Power dissipated by friction, dampers and the end stop, derivative of W_diss" causality="local" variability="continuous" initial="calculated" derivative="15" unit="W"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3" dependencies="3 4 6 7 8 9 10 11 12 14 15"/>
@@ -127,34 +129,34 @@
     <ContinuousStateDerivative valueReference="7"/>
     <ContinuousStateDerivative valueReference="9"/>
     <ContinuousStateDerivative valueReference="11"/>
-    <ContinuousStateDerivative valueReference="64"/>
-    <ContinuousStateDerivative valueReference="65"/>
     <ContinuousStateDerivative valueReference="66"/>
     <ContinuousStateDerivative valueReference="67"/>
     <ContinuousStateDerivative valueReference="68"/>
     <ContinuousStateDerivative valueReference="69"/>
     <ContinuousStateDerivative valueReference="70"/>
-    <InitialUnknown valueReference="3" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="4" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="5" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="6" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="7" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="8" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="9" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="10" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="11" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="12" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="13" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="14" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="15" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="16" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="62" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="64" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="65" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="66" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="67" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="68" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="69" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
-    <InitialUnknown valueReference="70" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63"/>
+    <ContinuousStateDerivative valueReference="71"/>
+    <ContinuousStateDerivative valueReference="72"/>
+    <InitialUnknown valueReference="3" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="4" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="5" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="6" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="7" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="8" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="9" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="10" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="11" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="12" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="13" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="14" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="15" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="16" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="62" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="66" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="67" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="68" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="69" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="70" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="71" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
+    <InitialUnknown valueReference="72" dependencies="0 1 2 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 63 64 65"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -328,6 +328,35 @@ pub fn integrate<const S: usize, O: StiffOde<S>>(
     Ok(stats)
 }
 
+/// Integrates `y` over `span` seconds in exactly `n` steps of span / n with `method`, without
+/// error control: the fixed-cost integration of a real-time rig (the same work whatever the
+/// solution does). `on_step` as for [`integrate`]. An L-stable method keeps the stiff modes
+/// damped at any step; the accuracy is whatever the step gives.
+pub fn fixed<const S: usize, O: StiffOde<S>>(
+    ode: &O,
+    y: &mut SVector<f64, S>,
+    span: f64,
+    n: u32,
+    method: &Method,
+    mut on_step: impl FnMut(f64, &SVector<f64, S>, &mut SVector<f64, S>, f64),
+) -> Result<Stats, String> {
+    let dt = span / n as f64;
+    for k in 0..n {
+        let t = k as f64 * dt;
+        // The last step ends exactly at `span`.
+        let step = if k + 1 == n { span - t } else { dt };
+        let Some((mut y_new, _)) = attempt(ode, method, t, y, step) else {
+            return Err("a fixed step met a singular stage matrix I - gamma h J".into());
+        };
+        on_step(t + step, y, &mut y_new, step);
+        *y = y_new;
+        if !y.iter().all(|v| v.is_finite()) {
+            return Err("the state is no longer finite".into());
+        }
+    }
+    Ok(Stats { accepted: n, rejected: 0 })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -609,5 +638,29 @@ mod tests {
         // Slow mode: x' = -x / 1e7 (time constant 1e7 s) barely moves.
         assert!((y[0] - 1.0).abs() < 1e-5, "x = {}", y[0]);
         assert!(stats.accepted < 100, "{stats:?}");
+    }
+
+    #[test]
+    fn fixed_steps_are_exactly_n_damp_a_stiff_mode_and_converge_at_the_methods_order() {
+        // The real-time mode's integration: n equal steps that end exactly at the span, every
+        // step reported once, a stiff decay damped in one step (L-stable), and on the oscillator
+        // the error falls by 2^order when n doubles.
+        for (method, order) in [(&ROS2, 2.0), (&RODAS3, 3.0), (&RODAS4, 4.0)] {
+            let mut y = Vector2::new(1.0, -2.0);
+            let mut ends = Vec::new();
+            let stats = fixed(&Decay(-1e9), &mut y, 1e-3, 3, method, |t, _, _, dt| ends.push((t, dt))).unwrap();
+            assert_eq!(stats, Stats { accepted: 3, rejected: 0 });
+            assert_eq!(ends.len(), 3);
+            assert_eq!(ends[2].0, 1e-3, "{}: the last step ends at the span", method.name);
+            assert!(y.amax() < 1e-6, "{}: {y}", method.name);
+            let error = |n: u32| {
+                let ode = Oscillator { omega: 2.0 * std::f64::consts::PI, damping: 0.0 };
+                let mut y = Vector2::new(1.0, 0.0);
+                fixed(&ode, &mut y, 1.0, n, method, |_, _, _, _| {}).unwrap();
+                (y[0] - 1.0).abs() + y[1].abs()
+            };
+            let observed = (error(200) / error(400)).log2();
+            assert!((observed - order).abs() < 0.35, "{}: observed order {observed}", method.name);
+        }
     }
 }

@@ -24,9 +24,9 @@ def run(plant, h, n, inputs):
 def test_energy_is_conserved_without_friction_damping_inputs_and_stops():
     # A smooth torque pulse sets the chain moving, then every input is zero. The rack drifts
     # about 54 mm, so m_2(x_r) changes and only the Lagrange term keeps the energy constant.
-    # Tolerance 1e-6 (the issue's). Measured at rel_tol 1e-8: 1.6e-7 with the default RODAS3,
-    # whose larger steps damp the undamped 97 Hz and 766 Hz modes a little (L-stability), and
-    # 7.5e-9 with ROS2; the 1-mass model, which has no such modes, 8e-14.
+    # Tolerance 1e-6 (the issue's). Measured at rel_tol 1e-8: 5.2e-12 with the default RODAS4
+    # (2026-12-17), 1.6e-7 with RODAS3, whose larger steps damp the undamped 97 Hz and 766 Hz modes
+    # a little (L-stability), and 7.5e-9 with ROS2; the 1-mass model, which has no such modes, 8e-14.
     for order in (4, 3, 2, 1):
         p = cosim.plant(dict(FRICTIONLESS, **UNDAMPED, **NO_STOPS, rel_tol=1e-8, model_order=order))
         h = 1e-3
@@ -195,24 +195,28 @@ def multi_sine(t):
             "F_r": 800.0 * w(0.9) + 300.0 * w(5.3) + 100.0 * w(17.0)}
 
 
-def multi_sine_run(start, duration=3.0, h=1e-3):
+def multi_sine_run(start, duration=3.0, h=1e-3, force_step=0.0):
     p = cosim.plant(dict(start, T_t=1.5e-3))
     out = []
     for k in range(int(round(duration / h))):
-        p.set_reals(["T_ha", "T_em_ref", "F_r"], list(multi_sine(k * h).values()))
+        u = multi_sine(k * h)
+        u["F_r"] += force_step if k * h >= 1.0 else 0.0
+        p.set_reals(["T_ha", "T_em_ref", "F_r"], list(u.values()))
         p.step(h)
         out.append(p.get(*ACCURACY_OUTPUTS))
     p.free()
     return np.array(out)
 
 
-def test_the_default_tolerance_keeps_every_output_within_1e_3_of_its_range():
+@pytest.mark.parametrize("force_step", [0.0, 200.0], ids=["multi-sine", "with a 200 N step at 1 s"])
+def test_the_default_tolerance_keeps_every_output_within_1e_3_of_its_range(force_step):
     # The default solver and rel_tol against the same FMU at rel_tol 1e-10, on a multi-sine of
     # T_ha, T_em_ref and F_r with a motor dead time of 1.5 ms (not a multiple of the 1 ms step, so
-    # the delayed reference changes inside each step). Measured: 5.2e-4 (v_r) with RODAS3 at 1e-4;
-    # ROS2 at that tolerance is off by 3e-2 and needs 1e-6 for 7e-4 (benches/speed.rs).
-    default = multi_sine_run({})
-    reference = multi_sine_run({"rel_tol": 1e-10})
+    # the delayed reference changes inside each step), and the same with the 200 N step in F_r of
+    # issue 25, where the default until 2026-12-17 (RODAS3 at 1e-4) ended 1.75e-3 of T_sen's range
+    # off. tests/python/test_plant_property.py holds the default to the bound on a whole family.
+    default = multi_sine_run({}, force_step=force_step)
+    reference = multi_sine_run({"rel_tol": 1e-10}, force_step=force_step)
     dev = np.max(np.abs(default - reference), axis=0) / np.ptp(reference, axis=0)
     worst = ACCURACY_OUTPUTS[int(np.argmax(dev))]
     print(f"default tolerance: worst {dev.max():.1e} of the range ({worst})")
@@ -258,12 +262,13 @@ def test_every_solver_converges_to_the_same_trajectory(solver):
     assert dev < 2e-5, f"solver {solver}: {dev:.2e}"
 
 
-@pytest.mark.parametrize("rel_tol,bound", [(1e-5, 5e-3), (1e-8, 1e-5)])
+@pytest.mark.parametrize("rel_tol,bound", [(1e-5, 1e-3), (1e-8, 1e-6)])
 def test_communication_steps_from_10us_to_10ms_agree(rel_tol, bound):
     # The same inputs (held on a 10 ms grid) with 10 ms, 1 ms and 10 us communication steps.
     # Internal steps are error-controlled, so only the forced step boundaries differ and the
     # runs agree to the integrator's global error, which shrinks with rel_tol: measured with the
-    # default solver (RODAS3) 2.8e-3 of each output's range at 1e-5 and 1.1e-6 at 1e-8 (ROS2, the
+    # default solver (RODAS4, 2026-12-17) 9.3e-5 of each output's range at 1e-5 and 1.1e-7 at 1e-8;
+    # the bounds are ten times that (RODAS3, the default before: 2.8e-3 and 1.1e-6; ROS2, the
     # first release's: 3e-3 and 3.1e-6).
     runs = {h: sampled_run(h, start={"rel_tol": rel_tol}) for h in (10e-3, 1e-3, 1e-5)}
     scale = np.ptp(runs[1e-5], axis=0)

@@ -6,7 +6,8 @@
 //! * [`friction`]: eq. 4 and 5.
 //! * [`dynamics`]: forces on the four bodies (eq. 2a-2d), energy and power.
 //! * [`reduced`]: the chain in the coordinates of the selected model order, integrated by the
-//!   Rosenbrock method of the `solver` parameter (RODAS3 by default).
+//!   Rosenbrock method of the `solver` parameter (RODAS4 by default), adaptive or, in the real-time
+//!   mode (`realtime`), a fixed number of steps per communication step.
 //! * [`dead_time`]: the exact motor dead time (eq. 2e), over communication steps and, for Model
 //!   Exchange, over the importer's own steps.
 //!
@@ -176,6 +177,30 @@ impl Model for EpsPlant {
         let end = t + h;
         let mut s = t;
         let mut u = Inputs { t_ha, f_r, t_em_ref_delayed: 0.0 };
+        if let Some(substeps) = p.realtime {
+            // The real-time mode: the step in one piece, the delayed reference's changes inside
+            // it passed on to the motor torque (eq. 2e, exact), a fixed number of steps.
+            u.t_em_ref_delayed = dead_time.value_at(t);
+            let mut switches = [(0.0, 0.0); reduced::MAX_SWITCHES + 1];
+            let mut n = 0;
+            while let Some(b) = dead_time.next_change_after(s) {
+                if b >= end - 1e-12 * end.abs().max(1.0) || n > reduced::MAX_SWITCHES {
+                    break;
+                }
+                switches[n] = (b - t, dead_time.value_at(b));
+                n += 1;
+                s = b;
+            }
+            with_chain!(solver, c => c.advance_fixed(p, u, &switches[..n], h, substeps))?;
+            // The reference of the step's last piece, as the adaptive mode's last segment has it.
+            if n > 0 {
+                u.t_em_ref_delayed = switches[n - 1].1;
+            }
+            with_chain!(solver, c => c.close_power_quadrature(p, &u));
+            dead_time.prune(end);
+            self.report(values, &u);
+            return Ok(());
+        }
         // Segments between the instants at which the delayed reference changes (eq. 2e).
         while s < end {
             u.t_em_ref_delayed = dead_time.value_at(s);

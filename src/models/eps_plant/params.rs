@@ -28,6 +28,8 @@ pub struct Params {
     pub rel_tol: f64,
     /// The integration method: `rosenbrock::METHODS[solver - 1]`.
     pub solver: usize,
+    /// The real-time mode's steps per communication step; `None`: the adaptive integration.
+    pub realtime: Option<u32>,
     /// Inertias J_sw, (rack: m_r, see `rack_mass`), J_ba, J_ro.
     pub inertia: [f64; 4],
     pub m_r: f64,
@@ -159,6 +161,10 @@ impl Params {
         if ![1.0, 2.0, 3.0].contains(&solver) {
             return Err(format!("parameter solver = {solver} must be 1 (ROS2), 2 (RODAS3) or 3 (RODAS4)"));
         }
+        let substeps = v.get(V::realtime_substeps);
+        if !(1.0..=64.0).contains(&substeps) || substeps.fract() != 0.0 {
+            return Err(format!("parameter realtime_substeps = {substeps} must be a whole number from 1 to 64"));
+        }
         let (x_max, x0) = (v.get(V::x_r_max), v.get(V::x_r_start));
         if x0.abs() > x_max {
             return Err(format!("parameter x_r_start = {x0} m lies beyond the end stop x_r_max = {x_max} m"));
@@ -177,6 +183,7 @@ impl Params {
             x_r_start: x0,
             rel_tol: v.get(V::rel_tol),
             solver: solver as usize,
+            realtime: (v.get(V::realtime) != 0.0).then_some(substeps as u32),
             inertia: [v.get(V::J_sw), v.get(V::m_r), v.get(V::J_ba), v.get(V::J_ro)],
             m_r: v.get(V::m_r),
             j_wh: v.get(V::J_wh),

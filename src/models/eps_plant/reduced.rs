@@ -132,7 +132,17 @@ struct ChainOde<'a, const N: usize> {
     /// The last (t, T_em(t)): a step's end time is its last stages' time, the accepted state's
     /// T_em and the next step's start, so one exponential per step serves all four.
     t_em_cache: Cell<(f64, f64)>,
+    /// The real-time mode integrates a communication step without splitting it: the instants
+    /// (from the segment's start) at which the delayed reference changes inside it, with the
+    /// reference from then on. None in the adaptive mode, whose segments end there.
+    switches: [(f64, f64); MAX_SWITCHES],
+    n_switches: usize,
 }
+
+/// The most changes of the delayed reference inside one real-time communication step: one per
+/// communication step of the inputs' own step size, so a few when a step is longer than those
+/// before it.
+pub const MAX_SWITCHES: usize = 8;
 
 /// Trapezoidal quadrature of the input and the dissipated power over the internal steps
 /// (J). A step's end is the next step's start, where the linearisation evaluates the friction
@@ -188,21 +198,32 @@ fn motor_torque(start: f64, reference: f64, tau: f64, t: f64) -> f64 {
 impl<'a, const N: usize> ChainOde<'a, N> {
     fn new(p: &'a Params, lump: &'a Lumping<N>, u: Inputs, t_em_start: f64) -> Self {
         let t_em_cache = Cell::new((f64::NAN, f64::NAN));
-        ChainOde { p, lump, u, t_em_start, quadrature: Cell::default(), t_em_cache }
+        let switches = [(0.0, 0.0); MAX_SWITCHES];
+        ChainOde { p, lump, u, t_em_start, quadrature: Cell::default(), t_em_cache, switches, n_switches: 0 }
     }
 
-    /// T_em at time t of the segment (eq. 2e, exact) and its rate.
+    /// T_em at time t of the segment (eq. 2e, exact: an exponential per piece of constant
+    /// delayed reference) and its rate.
     fn t_em_at(&self, t: f64) -> (f64, f64) {
-        let r = self.u.t_em_ref_delayed;
+        let tau = self.p.tau_em;
+        // The piece t falls in: its start, T_em there and the reference over it.
+        let (mut t0, mut start, mut r) = (0.0, self.t_em_start, self.u.t_em_ref_delayed);
+        for &(b, next) in &self.switches[..self.n_switches] {
+            if t < b {
+                break;
+            }
+            start = motor_torque(start, r, tau, b - t0);
+            (t0, r) = (b, next);
+        }
         let (cached_t, cached) = self.t_em_cache.get();
         let t_em = if t == cached_t {
             cached
         } else {
-            let t_em = motor_torque(self.t_em_start, r, self.p.tau_em, t);
+            let t_em = motor_torque(start, r, tau, t - t0);
             self.t_em_cache.set((t, t_em));
             t_em
         };
-        (t_em, (r - t_em) / self.p.tau_em)
+        (t_em, (r - t_em) / tau)
     }
 
     /// f(t, y), and the Jacobian's blocks into `jac` when given.
@@ -426,6 +447,37 @@ impl<const N: usize, const S: usize> Chain<N, S> {
             self.open.take().unwrap_or(PowerQuadrature { w_in: self.w_in, w_diss: self.w_diss, ..Default::default() });
         let ode = ChainOde { quadrature: Cell::new(start), ..ChainOde::new(p, &self.lump, u, self.y[2 * N]) };
         let stats = rosenbrock::integrate(&ode, &mut self.y, span, &mut self.h_next, &self.tol, |t_end, _, y1, dt| {
+            y1[2 * N] = ode.t_em_at(t_end).0;
+            ode.quadrature.update(|q| PowerQuadrature { pending: Some(dt), ..q });
+        })?;
+        self.open = Some(ode.quadrature.get());
+        self.steps += stats.accepted as u64;
+        Ok(())
+    }
+
+    /// The real-time mode's communication step: `substeps` fixed steps over `span` with the
+    /// inputs `u`, the delayed reference switching at `switches` (time from the start, reference
+    /// from then on) inside the step; no error control, the same work whatever the inputs.
+    pub fn advance_fixed(
+        &mut self,
+        p: &Params,
+        u: Inputs,
+        switches: &[(f64, f64)],
+        span: f64,
+        substeps: u32,
+    ) -> Result<(), String> {
+        if switches.len() > MAX_SWITCHES {
+            return Err(format!(
+                "the delayed motor torque reference changes {} times inside one step (at most {MAX_SWITCHES} in the real-time mode: a step far longer than the ones before it)",
+                switches.len()
+            ));
+        }
+        let start =
+            self.open.take().unwrap_or(PowerQuadrature { w_in: self.w_in, w_diss: self.w_diss, ..Default::default() });
+        let mut ode = ChainOde { quadrature: Cell::new(start), ..ChainOde::new(p, &self.lump, u, self.y[2 * N]) };
+        ode.switches[..switches.len()].copy_from_slice(switches);
+        ode.n_switches = switches.len();
+        let stats = rosenbrock::fixed(&ode, &mut self.y, span, substeps, self.tol.method, |t_end, _, y1, dt| {
             y1[2 * N] = ode.t_em_at(t_end).0;
             ode.quadrature.update(|q| PowerQuadrature { pending: Some(dt), ..q });
         })?;

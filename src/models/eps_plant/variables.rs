@@ -26,7 +26,7 @@ model_variables! {
     // Structure and initial state
     model_order: Integer Parameter Fixed = 4.0, "", "Number of bodies: 4 (eq. 2), 3 (rigid ball screw), 2 (and rigid belt), 1 (and rigid column) as in sec. 2.2", min = 1.0, max = 4.0;
     x_r_start: Real Parameter Fixed = 0.0, "m", "Initial rack position; all springs relaxed, all bodies at rest";
-    rel_tol: Real Parameter Fixed = 1e-4, "1", "Relative tolerance of the integrator's error control (default: within 1e-3 of each output's range with the default solver)", min = 1e-12, max = 0.1;
+    rel_tol: Real Parameter Fixed = 1e-6, "1", "Relative tolerance of the integrator's error control (the default with the default solver: within 1e-3 of each output's range on every input of the property family tried, docs/plant.md)", min = 1e-12, max = 0.1;
     // Column, body 1
     J_sw: Real Parameter Fixed = 0.04, "kg.m2", "Steering wheel and upper column inertia J_1", min = 0.0;
     c_sen: Real Parameter Fixed = 143.0, "N.m/rad", "Torsion bar (torque sensor) stiffness", min = 0.0;
@@ -75,7 +75,10 @@ model_variables! {
     b_ro: Real Parameter Fixed = 5.0e-5, "N.m.s/rad", "Viscous friction of the rotor (eq. 4)", min = 0.0;
     // Outputs added after the first release (appended, so earlier value references stay)
     F_stop: Real Output Continuous = 0.0, "N", "End-stop force on the rack beyond |x_r| > x_r_max, signed like F_r (positive pushes the rack toward negative x_r); 0 off the stop";
-    solver: Integer Parameter Fixed = 2.0, "", "Integration method: 1 ROS2 (order 2, the first release's), 2 RODAS3 (order 3), 3 RODAS4 (order 4); L-stable Rosenbrock methods with embedded error estimates", min = 1.0, max = 3.0;
+    solver: Integer Parameter Fixed = 3.0, "", "Integration method: 1 ROS2 (order 2, the first release's), 2 RODAS3 (order 3, the default until 2026-12-17), 3 RODAS4 (order 4, the default); L-stable Rosenbrock methods with embedded error estimates", min = 1.0, max = 3.0;
+    // The real-time mode (appended, so earlier value references stay)
+    realtime: Boolean Parameter Fixed = 0.0, "", "Fixed-cost mode for real-time rigs: realtime_substeps steps of the solver's method per communication step, no error control, no rejected step, so every fmi2DoStep does the same work (Co-Simulation; rel_tol is not used)";
+    realtime_substeps: Integer Parameter Fixed = 1.0, "", "Real-time mode: integrator steps per communication step", min = 1.0, max = 64.0;
     // The state derivatives that Model Exchange needs beside the state outputs (also computed in
     // Co-Simulation, at each communication point)
     alpha_sw: Real Local Continuous = 0.0, "rad/s2", "Steering wheel angular acceleration, derivative of omega_sw (eq. 2a)";
