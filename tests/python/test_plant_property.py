@@ -1,7 +1,8 @@
 """The plant's accuracy promise on a family of inputs (validation/plant_family.py): every output
-within 1e-3 of its range of a tight-tolerance run at the default solver and tolerance, on 50
+within 1e-3 of its range of a tight-tolerance run at the default solver and tolerance, on 100
 random members (multi-sines, steps, end-stop hits, long sticking, many reversals; dead times off
-the step grid; every packaged parameter set). `make plant-family` runs more members."""
+the step grid; every packaged parameter set). `make plant-family` runs 500. Members 55 and 115 are two of the ten that the error norm before
+2026-12-17 (a creep speed scale of 0.5 m/s) left over the bound."""
 import os
 
 import numpy as np
@@ -9,7 +10,7 @@ import pytest
 
 import plant_family as PF
 
-MEMBERS = int(os.environ.get("PLANT_FAMILY_MEMBERS", "50"))
+MEMBERS = int(os.environ.get("PLANT_FAMILY_MEMBERS", "100"))
 BOUND = 1e-3
 
 

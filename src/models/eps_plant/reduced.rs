@@ -29,9 +29,14 @@ use crate::numerics::lu::{inverse4, Lu};
 use crate::numerics::rosenbrock::{self, LinearSolve, StiffOde, Tolerances};
 
 /// Absolute tolerances are rel_tol times these rack-equivalent scales of position (m) and
-/// speed (m/s), referred to each coordinate by its ratio to the rack.
+/// speed (m/s), referred to each coordinate by its ratio to the rack. The speed scale is a
+/// slow creep's, not a steering speed's: while the rack sticks or creeps, the absolute part is
+/// what controls the error, and a local error there moves the sticking position for good. At
+/// 0.5 m/s (until 2026-12-17) 10 of 500 members of the property family with long still phases
+/// ended up to 3.5e-3 of v_r's range off at rel_tol 1e-6; at 0.01 m/s none over 1e-3 (worst
+/// 3.0e-4), for 19 % more internal steps than at 0.05 m/s (validation/plant_family.py).
 const RACK_POSITION_SCALE: f64 = 0.01;
-const RACK_SPEED_SCALE: f64 = 0.5;
+const RACK_SPEED_SCALE: f64 = 0.01;
 /// T_em is exact within a step (see `ChainOde`) and set to its exact value after every step, so
 /// its bookkeeping slot takes no part in the error control.
 const ATOL_MOTOR_TORQUE: f64 = 1e3;

@@ -336,9 +336,11 @@ impl Monitor {
                 code |= INCONSISTENT;
             }
             if s.filled == WINDOW {
-                let mut sorted = s.roughness;
-                sorted.sort_unstable_by(f64::total_cmp);
-                let median = 0.5 * (sorted[WINDOW / 2 - 1] + sorted[WINDOW / 2]);
+                // The two middle values by selection, not a sort (a third of the observer's step).
+                let mut window = s.roughness;
+                let (lower, upper, _) = window.select_nth_unstable_by(WINDOW / 2, f64::total_cmp);
+                let below = lower.iter().copied().max_by(f64::total_cmp).unwrap_or(*upper);
+                let median = 0.5 * (below + *upper);
                 // White noise of standard deviation sigma has a second difference of sqrt(6)
                 // sigma, whose absolute value has the median 0.6745 sqrt(6) sigma.
                 if median / (0.6745 * 6f64.sqrt()) > l.t_sen_noise {
