@@ -5,7 +5,8 @@
 //!   and real-time factor, in process (no FMI call overhead beyond the safe layer).
 //! * EpsPlant accuracy per cost: 4-mass, a multi-sine of all three inputs, each solver and
 //!   tolerance against a RODAS4 run at 1e-11, with a 1.5 ms and the nominal 1 ms dead time.
-//! * RackForceObserver: cost of one 1 ms step.
+//! * RackForceObserver: cost of one 1 ms step, with and without the sensor fault checks
+//!   (`BENCH_ONLY=observer cargo bench --bench speed` runs these lines alone).
 //!
 //! `BENCH_DOCS=1 make bench` also writes the tables into docs/plant.md between its markers.
 
@@ -145,13 +146,14 @@ fn accuracy_table(out: &mut Report, dead_time: f64, tolerances: &[f64]) {
     }
 }
 
-fn observer_step_ns(model: f64, adapt: bool, steps: usize) -> f64 {
+fn observer_step_ns(model: f64, adapt: bool, checks: bool, steps: usize) -> f64 {
     use rack_force_observer::variables::V;
     let mut i = Instance::new(&rack_force_observer::INFO, "bench", Box::new(Quiet), false);
     i.setup_experiment(None, 0.0, None);
     i.enter_initialization_mode();
     set(&mut i, VarType::Integer, V::observer_model, model);
     set(&mut i, VarType::Boolean, V::adapt_friction, if adapt { 1.0 } else { 0.0 });
+    set(&mut i, VarType::Boolean, V::fault_detection, if checks { 1.0 } else { 0.0 });
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
     let h = 1e-3;
     let clock = Instant::now();
@@ -197,8 +199,33 @@ fn write_docs(report: &Report) {
     println!("(written into docs/plant.md)");
 }
 
+/// The observers' cost per step, with and without the sensor fault checks (issue 24).
+fn observer_lines(out: &mut Report) {
+    // The rotor swings at about 1 Hz with 20 mm/s at the rack: the adaptation sees a reversal
+    // every half second.
+    for (model, adapt, checks, name) in [
+        (1.0, false, true, "paper's, sec. 3"),
+        (2.0, false, true, "extended"),
+        (2.0, true, true, "extended, adapt_friction on"),
+        (2.0, false, false, "extended, fault_detection off"),
+    ] {
+        observer_step_ns(model, adapt, checks, 10_000);
+        let ns = observer_step_ns(model, adapt, checks, 1_000_000);
+        out.line(format!(
+            "RackForceObserver, observer_model {model} ({name}): {ns:.0} ns per 1 ms step (set 3 inputs + fmi2DoStep, in process); ECU budget 1 ms: {:.0}x.",
+            1e6 / ns
+        ));
+        out.line("");
+    }
+}
+
 fn main() {
     let mut out = Report::default();
+    // BENCH_ONLY=observer: the observers' lines alone (nothing written into the docs).
+    if std::env::var("BENCH_ONLY").as_deref() == Ok("observer") {
+        observer_lines(&mut out);
+        return;
+    }
     let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
     out.line(format!("eps-fmu speed figures ({cores} cores available, one used)."));
     out.line("");
@@ -242,19 +269,7 @@ fn main() {
     out.line("");
     accuracy_table(&mut out, 1.0e-3, &[1e-3, 1e-4, 1e-5, 1e-6]);
     out.line("");
-    // The rotor swings at about 1 Hz with 20 mm/s at the rack: the adaptation sees a reversal
-    // every half second.
-    for (model, adapt, name) in
-        [(1.0, false, "paper's, sec. 3"), (2.0, false, "extended"), (2.0, true, "extended, adapt_friction on")]
-    {
-        observer_step_ns(model, adapt, 10_000);
-        let ns = observer_step_ns(model, adapt, 1_000_000);
-        out.line(format!(
-            "RackForceObserver, observer_model {model} ({name}): {ns:.0} ns per 1 ms step (set 3 inputs + fmi2DoStep, in process); ECU budget 1 ms: {:.0}x.",
-            1e6 / ns
-        ));
-        out.line("");
-    }
+    observer_lines(&mut out);
     if std::env::var_os("BENCH_DOCS").is_some() {
         write_docs(&out);
     }
