@@ -108,6 +108,17 @@ pub enum Event {
     Recovered { code: u32, samples: u64 },
 }
 
+/// Keeps `sorted` the sorted copy of a ring whose slot holding `old` now holds `new`: one
+/// removal and one insertion (total order, so a NaN has its place too).
+fn replace_sorted(sorted: &mut [f64; WINDOW], old: f64, new: f64) {
+    // `old` is in the ring, hence in `sorted`; were it not, the largest value goes instead.
+    let i = sorted.iter().position(|x| x.to_bits() == old.to_bits()).unwrap_or(WINDOW - 1);
+    sorted.copy_within(i + 1.., i);
+    let at = sorted[..WINDOW - 1].partition_point(|x| x.total_cmp(&new).is_le());
+    sorted.copy_within(at..WINDOW - 1, at + 1);
+    sorted[at] = new;
+}
+
 /// The monitor's state between samples.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MonitorState {
@@ -124,6 +135,9 @@ pub struct MonitorState {
     /// (slots not filled are 0); the NIS, likewise.
     pub discrepancy: [f64; WINDOW],
     pub roughness: [f64; WINDOW],
+    /// `roughness` sorted (total order): kept up to date by one removal and one insertion per
+    /// sample, so the median needs no sort. Not serialised; [`MonitorState::load`] rebuilds it.
+    pub roughness_sorted: [f64; WINDOW],
     /// The speed of each input set in the window (rad/s).
     pub speeds: [f64; WINDOW],
     pub head: usize,
@@ -160,6 +174,7 @@ impl Default for MonitorState {
             have_before: false,
             discrepancy: [0.0; WINDOW],
             roughness: [0.0; WINDOW],
+            roughness_sorted: [0.0; WINDOW],
             speeds: [0.0; WINDOW],
             head: 0,
             filled: 0,
@@ -236,6 +251,8 @@ impl MonitorState {
                 *x = next();
             }
         }
+        s.roughness_sorted = s.roughness;
+        s.roughness_sorted.sort_unstable_by(f64::total_cmp);
         s.head = count(next(), w - 1.0)? as usize;
         s.filled = count(next(), w)? as usize;
         s.nis_head = count(next(), w - 1.0)? as usize;
@@ -275,6 +292,7 @@ impl MonitorState {
         self.have_before = false;
         self.discrepancy = [0.0; WINDOW];
         self.roughness = [0.0; WINDOW];
+        self.roughness_sorted = [0.0; WINDOW];
         self.speeds = [0.0; WINDOW];
         self.head = 0;
         self.filled = 0;
@@ -325,7 +343,9 @@ impl Monitor {
             if step.abs() > l.t_sen_rate * dt {
                 code |= SPIKE;
             }
-            s.roughness[s.head] = if s.have_before { (t_sen - 2.0 * t_sen_last + s.t_sen_before).abs() } else { 0.0 };
+            let roughness = if s.have_before { (t_sen - 2.0 * t_sen_last + s.t_sen_before).abs() } else { 0.0 };
+            replace_sorted(&mut s.roughness_sorted, s.roughness[s.head], roughness);
+            s.roughness[s.head] = roughness;
             // The speed a window ago (0 while the window fills) leaves this slot now.
             let slack = 0.5 * dt * (omega - s.speeds[s.head]).abs();
             s.speeds[s.head] = omega;
@@ -336,11 +356,8 @@ impl Monitor {
                 code |= INCONSISTENT;
             }
             if s.filled == WINDOW {
-                // The two middle values by selection, not a sort (a third of the observer's step).
-                let mut window = s.roughness;
-                let (lower, upper, _) = window.select_nth_unstable_by(WINDOW / 2, f64::total_cmp);
-                let below = lower.iter().copied().max_by(f64::total_cmp).unwrap_or(*upper);
-                let median = 0.5 * (below + *upper);
+                let sorted = &s.roughness_sorted;
+                let median = 0.5 * (sorted[WINDOW / 2 - 1] + sorted[WINDOW / 2]);
                 // White noise of standard deviation sigma has a second difference of sqrt(6)
                 // sigma, whose absolute value has the median 0.6745 sqrt(6) sigma.
                 if median / (0.6745 * 6f64.sqrt()) > l.t_sen_noise {
@@ -486,6 +503,29 @@ mod tests {
     use super::*;
 
     const TS: f64 = 1e-3;
+
+    #[test]
+    fn the_sorted_roughness_is_the_sorted_ring_after_every_replacement() {
+        // Replacements with repeats, zeros and a spread of magnitudes: after each one the kept
+        // copy equals the ring sorted afresh, bit for bit, so the median is the sort's.
+        let mut ring = [0.0; WINDOW];
+        let mut sorted = [0.0; WINDOW];
+        let mut x: u64 = 12345;
+        for k in 0..5000 {
+            x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            let new = match x >> 61 {
+                0 => 0.0,
+                1 => 0.5,
+                _ => ((x >> 11) as f64 / (1u64 << 53) as f64) * 10f64.powi((x % 7) as i32 - 3),
+            };
+            let slot = k % WINDOW;
+            replace_sorted(&mut sorted, ring[slot], new);
+            ring[slot] = new;
+            let mut want = ring;
+            want.sort_unstable_by(f64::total_cmp);
+            assert_eq!(sorted.map(f64::to_bits), want.map(f64::to_bits), "after replacement {k}");
+        }
+    }
 
     /// The default limits of the FMU's parameters.
     fn monitor() -> Monitor {
