@@ -167,4 +167,25 @@ mod tests {
         assert!((ad3[(1, 1)] - e2[(1, 1)]).abs() < 1e-12);
         assert!((bd3[0] - e2[(0, 3)]).abs() <= 1e-10 * e2[(0, 3)].abs());
     }
+
+    #[test]
+    fn the_series_branch_is_exact_up_to_its_edge() {
+        // a T = 0.009, just inside the series branch: g1 and g2 to 1e-14 of the matrix
+        // exponential's, where each term of the series counts (the fourth-order one is 7e-11
+        // of g1, which the nominal a T of 4e-4 leaves below rounding).
+        let inertia = 2.68e-4;
+        let m = OneMass { inertia, damping: 9.0 * inertia, i_apa: 2468.4 };
+        let ts = 1e-3;
+        let mut a = SMatrix::<f64, 4, 4>::zeros();
+        a[(0, 1)] = 1.0;
+        a[(1, 1)] = -m.damping / m.inertia;
+        a[(1, 2)] = -1.0 / (m.i_apa * m.inertia);
+        a[(1, 3)] = 1.0 / m.inertia;
+        let e = (a * ts).exp();
+        let (ad, bd) = discretise(&m, ts);
+        let g1 = e[(1, 3)] * inertia;
+        let g2 = e[(0, 3)] * inertia;
+        assert!((ad[(0, 1)] / g1 - 1.0).abs() < 1e-14, "g1 {} vs {g1}", ad[(0, 1)]);
+        assert!((bd[0] * inertia / g2 - 1.0).abs() < 1e-14, "g2 {} vs {g2}", bd[0] * inertia);
+    }
 }
