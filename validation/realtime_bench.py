@@ -105,13 +105,14 @@ def main(argv=None) -> int:
             "|---|---|---|---|---|---|---|---|---|"]
     # The default method at every step and substep count, then the cheaper methods at 1 ms.
     runs = [(0, h, n) for h in STEPS for n in SUBSTEPS] + [(s, 1e-3, 1) for s in (2, 1)]
+    names = method_names()
     with tempfile.TemporaryDirectory() as tmp:
         zipfile.ZipFile(cosim.fmu_path("EpsPlant")).extractall(tmp)
         for solver, h, n in runs:
             started = time.perf_counter()
             t = timings(Path(tmp), h, n, args.steps, solver)
             e, where = accuracy(h, n, args.members, solver)
-            name = method_names()[solver]
+            name = names[solver]
             rows.append(f"| {name} | {1e3 * h:g} | {n} | {t['median']} | {t['p999']} | {t['max']} | "
                         f"{t['p999'] / t['median']:.1f} ({t['machine']:.1f}) | {t['counted'] / args.steps:.3f} | "
                         f"{e:.1e} ({where}) |")

@@ -448,16 +448,7 @@ impl<const N: usize, const S: usize> Chain<N, S> {
     /// Integrates one segment of constant inputs. Segments of one communication step follow one
     /// another; [`Self::close_power_quadrature`] ends the step.
     pub fn advance(&mut self, p: &Params, u: Inputs, span: f64) -> Result<(), String> {
-        let start =
-            self.open.take().unwrap_or(PowerQuadrature { w_in: self.w_in, w_diss: self.w_diss, ..Default::default() });
-        let ode = ChainOde { quadrature: Cell::new(start), ..ChainOde::new(p, &self.lump, u, self.y[2 * N]) };
-        let stats = rosenbrock::integrate(&ode, &mut self.y, span, &mut self.h_next, &self.tol, |t_end, _, y1, dt| {
-            y1[2 * N] = ode.t_em_at(t_end).0;
-            ode.quadrature.update(|q| PowerQuadrature { pending: Some(dt), ..q });
-        })?;
-        self.open = Some(ode.quadrature.get());
-        self.steps += stats.accepted as u64;
-        Ok(())
+        self.segment(p, u, &[], span, None)
     }
 
     /// The real-time mode's communication step: `substeps` fixed steps over `span` with the
@@ -477,15 +468,32 @@ impl<const N: usize, const S: usize> Chain<N, S> {
                 switches.len()
             ));
         }
+        self.segment(p, u, switches, span, Some(substeps))
+    }
+
+    /// One segment, adaptive (`substeps` None) or in a fixed number of steps, with the power
+    /// quadrature carried on from the segment before and T_em set exact after every step.
+    fn segment(
+        &mut self,
+        p: &Params,
+        u: Inputs,
+        switches: &[(f64, f64)],
+        span: f64,
+        substeps: Option<u32>,
+    ) -> Result<(), String> {
         let start =
             self.open.take().unwrap_or(PowerQuadrature { w_in: self.w_in, w_diss: self.w_diss, ..Default::default() });
         let mut ode = ChainOde { quadrature: Cell::new(start), ..ChainOde::new(p, &self.lump, u, self.y[2 * N]) };
         ode.switches[..switches.len()].copy_from_slice(switches);
         ode.n_switches = switches.len();
-        let stats = rosenbrock::fixed(&ode, &mut self.y, span, substeps, self.tol.method, |t_end, _, y1, dt| {
+        let on_step = |t_end: f64, _: &SVector<f64, S>, y1: &mut SVector<f64, S>, dt: f64| {
             y1[2 * N] = ode.t_em_at(t_end).0;
             ode.quadrature.update(|q| PowerQuadrature { pending: Some(dt), ..q });
-        })?;
+        };
+        let stats = match substeps {
+            None => rosenbrock::integrate(&ode, &mut self.y, span, &mut self.h_next, &self.tol, on_step)?,
+            Some(n) => rosenbrock::fixed(&ode, &mut self.y, span, n, self.tol.method, on_step)?,
+        };
         self.open = Some(ode.quadrature.get());
         self.steps += stats.accepted as u64;
         Ok(())

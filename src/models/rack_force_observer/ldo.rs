@@ -133,16 +133,21 @@ impl Ldo {
 mod tests {
     use super::*;
 
-    #[test]
-    fn discretisation_matches_the_matrix_exponential() {
-        let m = OneMass { inertia: 2.68e-4, damping: 1.12e-4, i_apa: 2468.4 };
-        let ts = 1e-3;
+    /// The continuous model with its input as a fourth, constant state: exp(A T) holds A_d and B_d.
+    fn augmented(m: &OneMass) -> SMatrix<f64, 4, 4> {
         let mut a = SMatrix::<f64, 4, 4>::zeros();
         a[(0, 1)] = 1.0;
         a[(1, 1)] = -m.damping / m.inertia;
         a[(1, 2)] = -1.0 / (m.i_apa * m.inertia);
         a[(1, 3)] = 1.0 / m.inertia;
-        let e = (a * ts).exp();
+        a
+    }
+
+    #[test]
+    fn discretisation_matches_the_matrix_exponential() {
+        let m = OneMass { inertia: 2.68e-4, damping: 1.12e-4, i_apa: 2468.4 };
+        let ts = 1e-3;
+        let e = (augmented(&m) * ts).exp();
         let (ad, bd) = discretise(&m, ts);
         for i in 0..3 {
             for j in 0..3 {
@@ -160,9 +165,7 @@ mod tests {
         let (ad2, _) = discretise(&slow, ts);
         assert!((ad2[(0, 1)] - ts).abs() < 1e-14);
         let fast = OneMass { damping: 0.1, ..m };
-        let mut a2 = a;
-        a2[(1, 1)] = -fast.damping / fast.inertia;
-        let e2 = (a2 * ts).exp();
+        let e2 = (augmented(&fast) * ts).exp();
         let (ad3, bd3) = discretise(&fast, ts);
         assert!((ad3[(1, 1)] - e2[(1, 1)]).abs() < 1e-12);
         assert!((bd3[0] - e2[(0, 3)]).abs() <= 1e-10 * e2[(0, 3)].abs());
@@ -176,12 +179,7 @@ mod tests {
         let inertia = 2.68e-4;
         let m = OneMass { inertia, damping: 9.0 * inertia, i_apa: 2468.4 };
         let ts = 1e-3;
-        let mut a = SMatrix::<f64, 4, 4>::zeros();
-        a[(0, 1)] = 1.0;
-        a[(1, 1)] = -m.damping / m.inertia;
-        a[(1, 2)] = -1.0 / (m.i_apa * m.inertia);
-        a[(1, 3)] = 1.0 / m.inertia;
-        let e = (a * ts).exp();
+        let e = (augmented(&m) * ts).exp();
         let (ad, bd) = discretise(&m, ts);
         let g1 = e[(1, 3)] * inertia;
         let g2 = e[(0, 3)] * inertia;
