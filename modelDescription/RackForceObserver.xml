@@ -13,8 +13,11 @@
     <Unit name="N.m/s"><BaseUnit kg="1" m="2" s="-3"/></Unit>
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="N.s/rad"><BaseUnit kg="1" m="1" s="-1" rad="-1"/></Unit>
+    <Unit name="N.s2/m"><BaseUnit kg="1"/></Unit>
+    <Unit name="N.s2/rad"><BaseUnit kg="1" m="1" rad="-1"/></Unit>
     <Unit name="N/(s.rad)"><BaseUnit kg="1" m="1" s="-3" rad="-1"/></Unit>
     <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="N/m3"><BaseUnit kg="1" m="-2" s="-2"/></Unit>
     <Unit name="N/rad"><BaseUnit kg="1" m="1" s="-2" rad="-1"/></Unit>
     <Unit name="N/s"><BaseUnit kg="1" m="1" s="-3"/></Unit>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
@@ -24,6 +27,7 @@
     <Unit name="m/(s.rad)"><BaseUnit m="1" s="-1" rad="-1"/></Unit>
     <Unit name="m/rad"><BaseUnit m="1" rad="-1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/><DisplayUnit name="mm/s" factor="1000"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
     <Unit name="rad/m"><BaseUnit rad="1" m="-1"/></Unit>
     <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
@@ -493,6 +497,122 @@
     <ScalarVariable name="fault_decay" valueReference="113" causality="parameter" variability="fixed" description="Time constant with which the held estimate decays to 0 while the estimate is not valid">
       <Real start="0.5" unit="s" displayUnit="ms" min="0"/>
     </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="v_x" valueReference="114" causality="input" variability="continuous" description="Vehicle speed from the vehicle bus (optional); below 1 m/s (0: not connected, the bench, parking) the observer is steering-only">
+      <Real start="0" unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="a_y" valueReference="115" causality="input" variability="continuous" description="Lateral acceleration from the vehicle bus (optional, used when v_x &gt;= 1 m/s)">
+      <Real start="0" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="omega_z" valueReference="116" causality="input" variability="continuous" description="Yaw rate from the vehicle bus (optional, used when v_x &gt;= 1 m/s)">
+      <Real start="0" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="learn_gear" valueReference="117" causality="parameter" variability="fixed" description="Model 2: identify the friction level and a load model of the rack force online (recursive least squares where the rack slides) and use the load model where the rack sticks; off: the calibrated friction and no load model">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="learn_memory" valueReference="118" causality="parameter" variability="fixed" description="Model 2 learning: memory of the friction level (temperature, wear): its random walk per learned sample is its prior variance times T_s / learn_memory; the load model keeps all it learned">
+      <Real start="3600" unit="s" displayUnit="ms" min="0"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="learn_settle" valueReference="119" causality="parameter" variability="fixed" description="Model 2 learning: how long the rack must slide in one direction before a sample is learned from">
+      <Real start="0.03" unit="s" displayUnit="ms" min="0"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="learn_residual" valueReference="120" causality="parameter" variability="fixed" description="Model 2 learning: standard deviation of the identification's residual (the load model's misfit where the rack slides)">
+      <Real start="20" unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="learn_confidence_min" valueReference="121" causality="parameter" variability="fixed" description="Model 2 learning: with vehicle signals, the load model serves as a third measurement of F_r where the rack sticks once its fit's confidence (1 - residual / power) reaches this">
+      <Real start="0.9" unit="1" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="sigma_v_load" valueReference="122" causality="parameter" variability="fixed" description="Model 2 learning: measurement noise of the load model's force as a third measurement of F_r where the rack sticks (vehicle signals present)">
+      <Real start="300" unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="friction_scale_start" valueReference="123" causality="parameter" variability="fixed" description="Model 2 learning: friction scale to start from (the friction_scale output of an earlier run to carry it over)">
+      <Real start="1" unit="1" min="0.3" max="3"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="load_k_x_start" valueReference="124" causality="parameter" variability="fixed" description="Model 2 learning: load model's rack-position coefficient to start from (load_k_x of an earlier run)">
+      <Real start="0" unit="N/m"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="load_k_x3_start" valueReference="125" causality="parameter" variability="fixed" description="Model 2 learning: load model's cubic rack-position coefficient to start from (load_k_x3 of an earlier run)">
+      <Real start="0" unit="N/m3"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="load_k_ay_start" valueReference="126" causality="parameter" variability="fixed" description="Model 2 learning: load model's lateral-acceleration coefficient to start from (load_k_ay of an earlier run)">
+      <Real start="0" unit="N.s2/m"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="load_k_yaw_start" valueReference="127" causality="parameter" variability="fixed" description="Model 2 learning: load model's yaw-acceleration coefficient to start from (load_k_yaw of an earlier run)">
+      <Real start="0" unit="N.s2/rad"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="load_b_start" valueReference="128" causality="parameter" variability="fixed" description="Model 2 learning: load model's rack-speed coefficient to start from (load_b of an earlier run)">
+      <Real start="0" unit="N.s/m"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="load_k_x" valueReference="129" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: identified load model, rack-position coefficient">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="load_k_x3" valueReference="130" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: identified load model, cubic rack-position coefficient (the linkage's progression)">
+      <Real unit="N/m3"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="load_k_ay" valueReference="131" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: identified load model, lateral-acceleration coefficient (front axle side force times trail)">
+      <Real unit="N.s2/m"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="load_k_yaw" valueReference="132" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: identified load model, yaw-acceleration coefficient">
+      <Real unit="N.s2/rad"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="load_b" valueReference="133" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: identified load model, rack-speed coefficient (the force in phase with the rack speed)">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="F_r_load" valueReference="134" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: the load model's rack force at the present state and vehicle signals">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="learn_confidence" valueReference="135" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: 1 - residual / power of the identification's fit (smoothed over 10 s of learned samples; 0 until 500 samples were learned from)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="learn_updates" valueReference="136" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: samples learned from so far">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="learn_filter" valueReference="137" causality="parameter" variability="fixed" description="Model 2 learning: time constant of the critically damped second-order low-pass applied alike to every signal of the identification (takes out the bus's noise and steps)">
+      <Real start="0.1" unit="s" displayUnit="ms" min="0"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="load_k_r_start" valueReference="138" causality="parameter" variability="fixed" description="Model 2 learning: load model's yaw-rate coefficient to start from (load_k_r of an earlier run)">
+      <Real start="0" unit="N.s/rad"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="load_k_r" valueReference="139" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: identified load model, yaw-rate coefficient">
+      <Real unit="N.s/rad"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="learn_balance_time" valueReference="140" causality="parameter" variability="fixed" description="Model 2 learning: a sample is learned from only if the rack slid in each direction at least 5 % of this recent time (one way only, friction and load cannot be told apart)">
+      <Real start="5" unit="s" displayUnit="ms" min="0"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="learn_speed" valueReference="141" causality="parameter" variability="fixed" description="Model 2 learning: the rack speed beyond which it slides for the identification (slower, the friction is in its Stribeck range and the estimate's error is not the friction law's)">
+      <Real start="0.0015" unit="m/s" displayUnit="mm/s" min="0"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="load_share" valueReference="142" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: how far the estimate rests on the load model (vehicle path) rather than the steering signals, the DC gain from the load model's force to F_r_est at the present friction slope (0: not used)">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -507,48 +627,68 @@
       <Unknown index="100" dependencies=""/>
       <Unknown index="101" dependencies=""/>
       <Unknown index="102" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="5" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="6" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="7" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="8" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="9" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="10" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="11" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="12" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="13" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="14" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="15" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="16" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="17" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="18" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="19" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="74" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="75" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="76" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="77" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="78" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="79" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="80" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="81" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="82" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="83" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="84" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="85" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="86" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="87" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="88" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="89" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="90" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="91" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="92" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="93" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="94" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="95" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="100" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="101" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="102" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="5" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="6" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="7" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="8" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="9" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="10" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="11" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="12" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="13" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="14" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="15" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="16" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="17" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="18" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="19" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="74" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="75" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="76" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="77" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="78" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="79" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="80" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="81" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="82" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="83" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="84" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="85" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="86" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="87" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="88" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="89" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="90" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="91" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="92" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="93" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="94" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="95" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="100" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="101" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="102" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="130" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="131" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="132" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="133" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="134" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="135" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="136" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="137" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="140" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
+      <Unknown index="143" dependencies="1 2 3 4 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 96 97 98 99 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 138 139 141 142"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

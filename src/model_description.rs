@@ -47,6 +47,9 @@ pub fn unit_definition(unit: &str) -> (BaseUnits, DisplayUnit) {
         "rad/s2" => (&[("rad", 1), ("s", -2)], None),
         "m/s2" => (&[("m", 1), ("s", -2)], None),
         "N.m/s" => (&[("kg", 1), ("m", 2), ("s", -3)], None),
+        "N/m3" => (&[("kg", 1), ("m", -2), ("s", -2)], None),
+        "N.s2/m" => (&[("kg", 1)], None),
+        "N.s2/rad" => (&[("kg", 1), ("m", 1), ("rad", -1)], None),
         "1" => (&[], None),
         other => panic!("unit {other} has no definition in model_description.rs"),
     }

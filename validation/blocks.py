@@ -322,6 +322,37 @@ class SingleTrackVehicle:
 
 
 @dataclass
+class VehicleBus:
+    """The ESC's signals as the EPS ECU gets them over the vehicle bus: v_x, a_y and the yaw
+    rate sampled every `period`, delivered `latency` later and held in between, with sensor
+    noise (issue 23: 10 ms, 20 ms, a_y 0.05 m/s^2, yaw rate 0.002 rad/s). Seeded."""
+    period: float = 0.010
+    latency: float = 0.020
+    noise_a_y: float = 0.05
+    noise_yaw_rate: float = 0.002
+    noise_v_x: float = 0.02
+    seed: int = 11
+    rng: np.random.Generator = field(init=False)
+    _queue: list = field(default_factory=list)
+    _held: tuple = (0.0, 0.0, 0.0)
+    _next: float = 0.0
+
+    def __post_init__(self):
+        self.rng = np.random.default_rng(self.seed)
+
+    def __call__(self, t: float, v_x: float, a_y: float, yaw_rate: float) -> tuple[float, float, float]:
+        """What the observer sees at t, given the vehicle's true signals at t."""
+        if t >= self._next - 1e-9:
+            self._next += self.period
+            noisy = (max(0.0, v_x + self.rng.normal(0.0, self.noise_v_x)) if v_x > 0.0 else 0.0,
+                     a_y + self.rng.normal(0.0, self.noise_a_y), yaw_rate + self.rng.normal(0.0, self.noise_yaw_rate))
+            self._queue.append((t + self.latency, noisy))
+        while self._queue and self._queue[0][0] <= t + 1e-9:
+            self._held = self._queue.pop(0)[1]
+        return self._held
+
+
+@dataclass
 class RackPulse:
     """A half-sine rack-force pulse (pothole or kickback on one wheel): `peak` N for
     `duration` s from `start` s, added to the vehicle's rack force."""

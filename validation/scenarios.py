@@ -12,11 +12,14 @@ import numpy as np
 
 import cosim
 from blocks import (BenchSpring, EcuAssist, LogSweep, MotorLoad, PreviewDriver, RackPulse, SingleTrackVehicle,
-                    SteeringRobot, Sweep)
+                    SteeringRobot, Sweep, VehicleBus)
 
 PLANT_OUTPUTS = ["phi_sw", "omega_sw", "T_sen", "x_r", "v_r", "phi_ro", "omega_ro", "T_em", "F_stop"]
 PLANT_INPUTS = ["T_ha", "T_em_ref", "F_r"]
 OBSERVER_INPUTS = ["T_em", "T_sen", "phi_ro", "omega_ro"]
+# The vehicle bus's signals (optional observer inputs; all 0 on the bench and with
+# `vehicle_signals=False`: steering-only).
+VEHICLE_INPUTS = ["v_x", "a_y", "omega_z"]
 DEG = math.pi / 180.0
 T_EM_MAX = 5.0
 
@@ -92,6 +95,7 @@ class CarRig:
     robot: SteeringRobot = field(default_factory=SteeringRobot)
     ecu: EcuAssist = field(default_factory=EcuAssist)
     injection: Callable[[float], float] | None = None
+    bus: VehicleBus = field(default_factory=VehicleBus)
     vehicle: SingleTrackVehicle = field(init=False)
     recorded: dict = field(default_factory=dict)
     command: float = 0.0
@@ -118,6 +122,8 @@ class CarRig:
         if self.pulse is not None:
             f_r += self.pulse(t)
         self.recorded["a_y"] = self.vehicle.lateral_acceleration()
+        self.recorded["omega_z"] = self.vehicle.state[1]
+        self.recorded["vehicle_signals"] = self.bus(t, self.vehicle.speed, self.recorded["a_y"], self.vehicle.state[1])
         self.recorded["phi_sw_target"] = target
         return t_ha, t_em_ref, f_r
 
@@ -252,18 +258,70 @@ def car_scenarios():
     return [s for s in SCENARIOS.values() if s.is_car]
 
 
+def multisine_angle(t):
+    # A country road at 80 km/h: four sines 0.15-1.1 Hz, about 3 m/s^2 at the peaks, faded in
+    # over 2 s (the learning drive of issue 23, none of the scored manoeuvres).
+    parts = ((6.0, 0.15, 0.0), (3.0, 0.35, 1.3), (2.0, 0.6, 2.1), (1.0, 1.1, 0.7))
+    return min(t / 2.0, 1.0) * DEG * sum(a * math.sin(2 * math.pi * f * t + p) for a, f, p in parts)
+
+
+def bench_multisine(t):
+    # The bench's learning run: motor torque, three sines 0.2-2.3 Hz, 0.7 N m at most.
+    return min(t / 2.0, 1.0) * (0.4 * math.sin(2 * math.pi * 0.2 * t) + 0.2 * math.sin(2 * math.pi * 0.9 * t + 1.0)
+                                + 0.1 * math.sin(2 * math.pi * 2.3 * t + 2.0))
+
+
+# The learning drives (issue 23): 60 s on the same gear before a warm run, whose learned values
+# the warm run starts from (what an ECU keeps across ignition cycles). Not scored.
+WARMUP = {
+    "car": Scenario("warmup_car", "Learning drive: country road at 80 km/h, multi-sine steering, 60 s", 60.0, 20.0,
+                    lambda d: CarRig(80.0, multisine_angle)),
+    "bench": Scenario("warmup_bench", "Learning run on the bench: multi-sine motor torque, 60 s", 60.0, 20.0,
+                      lambda d: FunctionRig(lambda t, y, h: (0.0, bench_multisine(t),
+                                                              BenchSpring().force(y["x_r"], y["v_r"])))),
+}
+# What the observer learned (outputs) and the parameters that start a run from it.
+LEARNED = {"friction_scale": "friction_scale_start", "load_k_x": "load_k_x_start",
+           "load_k_x3": "load_k_x3_start", "load_k_ay": "load_k_ay_start", "load_k_yaw": "load_k_yaw_start",
+           "load_b": "load_b_start", "load_k_r": "load_k_r_start"}
+
+
+def warm_start(scenario: Scenario, duration=None, **kw) -> dict:
+    """The start values of a warm run of `scenario`: the learning drive of its kind (car or
+    bench) on the same plant, sensors and observer parameters, its learned values carried over."""
+    return warm_starts(scenario, duration, **kw)[""]
+
+
+def warm_starts(scenario: Scenario, duration=None, **kw) -> dict:
+    """warm_start for every observer of `steps` (keyword `also`), by label ("" the first)."""
+    drive = WARMUP["car" if scenario.is_car else "bench"]
+    final = {}
+    for _ in steps(drive, duration=duration or drive.duration, final=final, **kw):
+        pass
+    return {label: {LEARNED[name]: value for name, value in values.items()} for label, values in final.items()}
+
+
 # ----------------------------------------------------------------------------------------------
 # The master loop.
 
 def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = None,
-          plant_start=None, observer_start=None, rig=None, also: dict | None = None, fault=None):
+          plant_start=None, observer_start=None, rig=None, also: dict | None = None, fault=None,
+          vehicle_signals: bool = True, final: dict | None = None, steering_only=(), vehicle: dict | None = None):
     """Runs the plant and the observer coupled at step h; yields (t, inputs, plant outputs,
     F_r_est, T_f_est, rig, plant) once per step, before the plant steps. `also` = {label: start
     values}: further observers fed the same signals (one plant run serves several observer
     configurations); their F_r_est goes into rig.recorded["F_r_est " + label]. `fault`
-    (faults.Fault) changes the signals the observers see after the sensor effects."""
+    (faults.Fault) changes the signals the observers see after the sensor effects. The car's
+    vehicle bus (v_x, a_y, yaw rate) reaches the observers unless `vehicle_signals` is False
+    (steering-only; `steering_only`: the labels of `also` observers that get none either);
+    rig.recorded["observer_inputs"] holds all seven inputs. `final` (a dict) receives each
+    observer's learned values (LEARNED's outputs) after the last step, under "" for the first
+    observer and under its label for the others. `vehicle`: the car's parameters other than
+    its defaults (SingleTrackVehicle's names), for a population of cars."""
     duration = duration or scenario.duration
     rig = rig or scenario.rig(duration)
+    if vehicle and hasattr(rig, "vehicle"):
+        rig.vehicle = SingleTrackVehicle(speed=rig.vehicle.speed, mu=rig.vehicle.mu, **vehicle)
     plant = cosim.plant(dict(scenario.plant_start, **(plant_start or {})))
     obs_start = dict(realism.observer_start() if realism else {}, **(observer_start or {}))
     observer = cosim.observer(obs_start)
@@ -294,17 +352,22 @@ def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = N
             if fault is not None:
                 seen = fault.apply(t, {"T_em": t_em_known, "T_sen": t_sen, "phi_ro": phi, "omega_ro": omega})
                 t_em_known, t_sen, phi, omega = (seen[n] for n in ("T_em", "T_sen", "phi_ro", "omega_ro"))
-            rig.recorded["observer_inputs"] = (t_em_known, t_sen, phi, omega)
-            observer.set_reals(OBSERVER_INPUTS, [t_em_known, t_sen, phi, omega])
+            bus = rig.recorded.get("vehicle_signals", (0.0, 0.0, 0.0)) if vehicle_signals else (0.0, 0.0, 0.0)
+            seen = [t_em_known, t_sen, phi, omega, *bus]
+            rig.recorded["observer_inputs"] = tuple(seen)
+            observer.set_reals(OBSERVER_INPUTS + VEHICLE_INPUTS, seen)
             observer.step(h)
             f_est, t_f, rig.recorded["nis"] = observer.get("F_r_est", "T_f_est", "nis")
             rig.recorded["fault_code"] = observer.get_integer("fault_code")
             for label, other in others.items():
-                other.set_reals(OBSERVER_INPUTS, [t_em_known, t_sen, phi, omega])
+                other.set_reals(OBSERVER_INPUTS + VEHICLE_INPUTS, seen[:4] + [0.0] * 3 if label in steering_only else seen)
                 other.step(h)
                 rig.recorded["F_r_est " + label] = other.get("F_r_est")[0]
             yield t, u, y, f_est, t_f, rig, plant
             plant.step(h)
+        if final is not None:
+            for label, o in {"": observer, **others}.items():
+                final[label] = dict(zip(LEARNED, o.get(*LEARNED)))
     finally:
         plant.free()
         observer.free()

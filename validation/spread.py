@@ -1,10 +1,21 @@
 """Parameter-spread study: how good is the rack force estimate across a production population of
 steering gears?
 
-Draws N samples of the plant's parameters from the tolerances in `validation/tolerances.toml`,
-runs the chosen scenarios for each sample with both FMUs coupled as in the validation (the observer
-on its nominal parameters; the extended and the paper's observer fed by one plant run), and writes
-one row per sample and scenario: the sample's factors and the error figures.
+Draws N samples of the plant's and the car's parameters from the tolerances in
+`validation/tolerances.toml`, runs the chosen scenarios for each sample with both FMUs coupled as in
+the validation (the observer on its nominal parameters), and writes one row per sample and
+scenario: the sample's factors and the error figures of five observers fed by one plant run
+(issue 23):
+
+* `extended`: the default, learning the gear from nominal (cold), with the vehicle bus's signals;
+  `extended_2nd`: the same run's second half;
+* `warm`: the same after a 60 s learning drive on the same gear and car (scenarios.WARMUP), its
+  learned values carried over; `warm_steering`: the same without vehicle signals;
+* `fixed`: the extended observer with learning off (the calibrated friction);
+* `paper`: the paper's observer.
+
+The plant sets `worn_gear` and `suv_heavy_rack` run as cases of their own (nominal car), reported
+beside the population.
 
 The engine is Dask distributed: a LocalCluster with one single-threaded worker process per core
 by default, `--scheduler ADDRESS` for an existing cluster (the FMUs and this module's code are
@@ -41,7 +52,12 @@ import scenarios as S  # noqa: E402
 
 ROOT = HERE.parent
 TOLERANCES = HERE / "tolerances.toml"
-OBSERVERS = {"extended": {}, "paper": {"observer_model": 1}}
+# label: (observer start values, warm, steering-only); the first is the primary of the plant run.
+OBSERVERS = {"extended": ({}, False, False), "warm": ({}, True, False), "warm_steering": ({}, True, True),
+             "fixed": ({"learn_gear": False}, False, False), "paper": ({"observer_model": 1}, False, False)}
+# Figures of a row: each observer's, and the cold run's second half.
+FIGURES = [*OBSERVERS, "extended_2nd"]
+PLANT_CASES = ("worn_gear", "suv_heavy_rack")
 MODULES = ["cosim.py", "blocks.py", "figures.py", "scenarios.py", "spread.py"]
 DOCS_PAGE = ROOT / "docs" / "spread.md"
 PERCENTILES_CSV = ROOT / "docs" / "data" / "spread-percentiles.csv"
@@ -58,6 +74,7 @@ class Factor:
     parameters: tuple
     rel: float
     dist: str
+    model: str = "plant"  # or "vehicle": SingleTrackVehicle's parameters
 
 
 def load_tolerances(path: Path = TOLERANCES) -> list[Factor]:
@@ -68,7 +85,10 @@ def load_tolerances(path: Path = TOLERANCES) -> list[Factor]:
         t = table[name]
         if t["dist"] not in ("uniform", "normal"):
             raise ValueError(f"{path}: [{name}] dist must be uniform or normal, not {t['dist']!r}")
-        factors.append(Factor(name, tuple(t["parameters"]), float(t["rel"]), t["dist"]))
+        model = t.get("model", "plant")
+        if model not in ("plant", "vehicle"):
+            raise ValueError(f"{path}: [{name}] model must be plant or vehicle, not {model!r}")
+        factors.append(Factor(name, tuple(t["parameters"]), float(t["rel"]), t["dist"], model))
     return factors
 
 
@@ -99,7 +119,22 @@ def nominal_values(names) -> dict:
 
 
 def plant_start(sample: dict, factors: list[Factor], nominal: dict) -> dict:
-    return {p: nominal[p] * sample[f.name] for f in factors for p in f.parameters}
+    return {p: nominal[p] * sample[f.name] for f in factors if f.model == "plant" for p in f.parameters}
+
+
+def vehicle_values(sample: dict, factors: list[Factor]) -> dict:
+    """The car's parameters of a sample (SingleTrackVehicle's defaults times the factors)."""
+    import dataclasses
+    nominal = {f.name: f.default for f in dataclasses.fields(S.SingleTrackVehicle)}
+    out = {}
+    for f in factors:
+        if f.model != "vehicle":
+            continue
+        for p in f.parameters:
+            if p not in nominal:
+                raise ValueError(f"{TOLERANCES}: [{f.name}] SingleTrackVehicle has no parameter {p}")
+            out[p] = nominal[p] * sample[f.name]
+    return out
 
 
 # ----------------------------------------------------------------------------------------------
@@ -129,13 +164,32 @@ def refusal(start: dict) -> str | None:
         return log.text().strip().splitlines()[-1] if log.messages else str(e)
 
 
+_WARM: dict = {}
+
+
+def warm_starts(task: dict, sc) -> dict:
+    """The learned values of the learning drive of the task's kind (car or bench) on its plant and
+    car, for the observer with vehicle signals ("") and the steering-only one; a worker keeps
+    them for the sample's other scenarios of the same kind (a run is deterministic, so this
+    changes no figure)."""
+    duration = S.WARMUP["car"].short_duration if task["short"] else None
+    key = repr((task["start"], task["vehicle"], sc.is_car, duration))
+    if key not in _WARM:
+        if len(_WARM) > 8:
+            _WARM.clear()
+        _WARM[key] = S.warm_starts(sc, duration=duration, plant_start=task["start"], vehicle=task["vehicle"],
+                                   also={"steering": {}}, steering_only={"steering"})
+    return _WARM[key]
+
+
 def run_one(task: dict, blobs: dict) -> dict:
-    """One sample in one scenario, both observers: a row of the table."""
+    """One sample in one scenario, every observer: a row of the table."""
     use_fmus(blobs)
     sc = S.SCENARIOS[task["scenario"]]
     duration = sc.short_duration if task["short"] else sc.duration
-    row = {"sample": task["sample"], "scenario": task["scenario"], **task["factors"], "status": "ok", "reason": ""}
-    for label in OBSERVERS:
+    row = {"sample": task["sample"], "case": task.get("case", ""), "scenario": task["scenario"], **task["factors"],
+           "status": "ok", "reason": ""}
+    for label in FIGURES:
         row[f"rms_{label}"] = row[f"max_{label}"] = math.nan
     row["flagged_extended"] = -1  # samples the extended observer flagged as not valid (-1: no run)
     why = refusal(task["start"])
@@ -143,14 +197,24 @@ def run_one(task: dict, blobs: dict) -> dict:
         return dict(row, status="refused", reason=why)
     primary, *others = OBSERVERS
     try:
-        rec = S.cosimulate(sc, duration=duration, plant_start=task["start"], observer_start=OBSERVERS[primary],
-                           also={label: OBSERVERS[label] for label in others})
+        warm = warm_starts(task, sc)
+        also = {}
+        for label in others:
+            start, is_warm, steering = OBSERVERS[label]
+            also[label] = dict(start, **(warm["steering" if steering else ""] if is_warm else {}))
+        rec = S.cosimulate(sc, duration=duration, plant_start=task["start"], observer_start=OBSERVERS[primary][0],
+                           also=also, vehicle=task["vehicle"],
+                           steering_only={label for label in others if OBSERVERS[label][2]})
     except Exception as e:
         return dict(row, status="failed", reason=str(e).splitlines()[0])
     for label in OBSERVERS:
         r = rec if label == primary else dict(rec, F_r_est=rec["F_r_est " + label])
         e = F.error_figures(r)
         row[f"rms_{label}"], row[f"max_{label}"] = e["rms_rel"], e["max_rel"]
+    half = len(rec["F_r"]) // 2
+    second = {k: rec[k][half:] for k in ("time", "F_r", "F_r_est")}
+    e = F.error_figures(second, skip=second["time"][0] if len(second["time"]) else 0.0)
+    row["rms_extended_2nd"], row["max_extended_2nd"] = e["rms_rel"], e["max_rel"]
     # The population is fault-free: every flagged sample is a false flag of the plausibility checks.
     row["flagged_extended"] = int(np.count_nonzero(rec["fault_code"]))
     return row
@@ -163,20 +227,32 @@ def peak_memory_mb() -> float:
 # ----------------------------------------------------------------------------------------------
 # The study.
 
-def tasks_for(samples: int, seed: int, scenarios: list[str], short: bool, extra: list[dict] = ()) -> list[dict]:
+def tasks_for(samples: int, seed: int, scenarios: list[str], short: bool, extra: list[dict] = (),
+              cases: tuple = ()) -> list[dict]:
     """Every (sample, scenario) task; `extra` adds samples given as plant start values (a test
-    adds a deliberately invalid one), numbered -1, -2, ..."""
+    adds a deliberately invalid one) and `cases` the named plant parameter sets, numbered -1,
+    -2, ... (nominal car)."""
     factors = load_tolerances()
-    nominal = nominal_values({p for f in factors for p in f.parameters})
+    nominal = nominal_values({p for f in factors if f.model == "plant" for p in f.parameters})
     out = []
     for i in range(samples):
         sample = draw(i, seed, factors)
         start = plant_start(sample, factors, nominal)
-        out += [{"sample": i, "scenario": s, "short": short, "factors": sample, "start": start} for s in scenarios]
-    for j, start in enumerate(extra):
+        vehicle = vehicle_values(sample, factors)
+        out += [{"sample": i, "scenario": s, "short": short, "factors": sample, "start": start, "vehicle": vehicle}
+                for s in scenarios]
+    named = [("", start) for start in extra] + [(name, plant_set(name)) for name in cases]
+    for j, (case, start) in enumerate(named):
         blank = {f.name: math.nan for f in factors}
-        out += [{"sample": -1 - j, "scenario": s, "short": short, "factors": blank, "start": start} for s in scenarios]
+        out += [{"sample": -1 - j, "case": case, "scenario": s, "short": short, "factors": blank, "start": start,
+                 "vehicle": {}} for s in scenarios]
     return out
+
+
+def plant_set(name: str) -> dict:
+    """A packaged parameter set's start values for the plant (target/fmu/parameter-sets)."""
+    import run
+    return run.parameter_set(name, cosim.variable_names("EpsPlant"))
 
 
 def fmu_blobs() -> dict:
@@ -314,16 +390,27 @@ def summary(rows, scenarios, factors, run_info, samples, short, seed, wall):
     runs = sum(1 for r in rows if r["status"] == "ok")
     lines = [f"{samples} samples from `validation/tolerances.toml` (seed {seed}), "
              f"{'short' if short else 'full-length'} scenarios, observer on nominal parameters; "
-             f"RMS of F_r_est - F_r over RMS of F_r, in %.", "",
+             f"RMS of F_r_est - F_r over RMS of F_r, in %. Observers: `extended` the default, learning from "
+             f"nominal (cold) with the vehicle bus's signals, `extended_2nd` its run's second half, `warm` after a "
+             f"60 s learning drive on the same gear and car, `warm_steering` the same without vehicle signals, "
+             f"`fixed` with learning off, `paper` the paper's observer.", "",
              "| scenario | observer | P50 | P95 | P99 | max | refused / failed | factor with the largest rank correlation |",
              "|---|---|---|---|---|---|---|---|"]
+    population = [r for r in rows if r["sample"] >= 0]
     for s in scenarios:
-        mine = [r for r in rows if r["scenario"] == s]
+        mine = [r for r in population if r["scenario"] == s]
         bad = sum(1 for r in mine if r["status"] != "ok")
-        top = top_factor(rows, s, [f.name for f in factors])
-        for label in OBSERVERS:
+        top = top_factor(population, s, [f.name for f in factors])
+        for label in FIGURES:
             p = percentiles([r[f"rms_{label}"] for r in mine])
             lines.append(f"| {s} | {label} | {' | '.join(pct(x) for x in p)} | {bad} | {top if label == 'extended' else ''} |")
+    named = [r for r in rows if r.get("case")]
+    if named:
+        lines += ["", "The plant's parameter sets as cases (nominal car), RMS error in %:", "",
+                  "| case | scenario | " + " | ".join(FIGURES) + " |", "|---|---|" + "---|" * len(FIGURES)]
+        for r in sorted(named, key=lambda r: (r["case"], scenarios.index(r["scenario"]))):
+            lines.append(f"| {r['case']} | {r['scenario']} | " + " | ".join(pct(r[f"rms_{label}"]) for label in FIGURES)
+                         + " |")
     ran = [r for r in rows if r["status"] == "ok"]
     false_flags = [r for r in ran if r["flagged_extended"] > 0]
     lines += ["", f"False flags of the plausibility checks (the extended observer, every sample checked): "
@@ -346,21 +433,24 @@ def plot(out: Path, rows, scenarios, factors):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    f, ax = plt.subplots(figsize=(10, 5))
+    f, ax = plt.subplots(figsize=(13, 5))
     data, labels, pos = [], [], []
+    shown = ("extended", "warm", "warm_steering", "fixed", "paper")
+    step = len(shown) + 1
     for j, s in enumerate(scenarios):
-        for k, label in enumerate(OBSERVERS):
-            v = [100 * r[f"rms_{label}"] for r in rows if r["scenario"] == s and r["status"] == "ok"]
+        for k, label in enumerate(shown):
+            v = [100 * r[f"rms_{label}"] for r in rows if r["scenario"] == s and r["status"] == "ok" and r["sample"] >= 0]
             data.append(v or [np.nan])
-            pos.append(3 * j + k)
+            pos.append(step * j + k)
         labels.append(s)
     parts = ax.boxplot(data, positions=pos, widths=0.8, whis=(1, 99), patch_artist=True)
     for i, box in enumerate(parts["boxes"]):
-        box.set_facecolor(("C0", "C1")[i % 2])
-    ax.set_xticks([3 * j + 0.5 for j in range(len(scenarios))], labels, rotation=30, ha="right")
+        box.set_facecolor(f"C{i % len(shown)}")
+    ax.set_xticks([step * j + (len(shown) - 1) / 2 for j in range(len(scenarios))], labels, rotation=30, ha="right")
     ax.set_yscale("log")
     ax.set_ylabel("RMS error / RMS F_r (%)")
-    ax.set_title("Estimate error across the parameter spread (blue: extended, orange: paper; whiskers P1-P99)")
+    ax.legend([parts["boxes"][k] for k in range(len(shown))], shown, fontsize=8, loc="upper left")
+    ax.set_title("Estimate error across the production population (whiskers P1-P99)")
     ax.grid(alpha=0.3, which="both")
     f.tight_layout()
     f.savefig(out / "error_distribution.png", dpi=110)
@@ -385,11 +475,11 @@ def plot(out: Path, rows, scenarios, factors):
 
 
 def study(samples=200, seed=1, scenarios=None, short=False, engine="dask", workers=None, scheduler=None,
-          out: Path | None = None, extra=(), progress=True, kill_a_worker_after=None):
+          out: Path | None = None, extra=(), progress=True, kill_a_worker_after=None, cases=PLANT_CASES):
     """Runs the study; returns (rows, summary text). Writes the results under `out` if given."""
     scenarios = scenarios or list(S.SCENARIOS)
     factors = load_tolerances()
-    tasks = tasks_for(samples, seed, scenarios, short, list(extra))
+    tasks = tasks_for(samples, seed, scenarios, short, list(extra), cases)
     wall = time.perf_counter()
     if engine == "serial":
         rows, info = run_serial(tasks, progress)
@@ -437,8 +527,8 @@ def write_percentiles(rows, scenarios, samples, seed, path: Path = PERCENTILES_C
     date = datetime.date.today().isoformat()
     lines = ["scenario,observer,p50,p95,p99,max,samples,seed,date"]
     for s in scenarios:
-        mine = [r for r in rows if r["scenario"] == s]
-        for label in OBSERVERS:
+        mine = [r for r in rows if r["scenario"] == s and r["sample"] >= 0]
+        for label in FIGURES:
             p = percentiles([r[f"rms_{label}"] for r in mine])
             lines.append(",".join([s, label, *(f"{100 * x:.2f}" for x in p), str(samples), str(seed), date]))
     path.parent.mkdir(parents=True, exist_ok=True)

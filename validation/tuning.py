@@ -67,7 +67,7 @@ def record(scenario: str, realism: bool, duration: float, h=1e-3, plant_start: d
     """One coupled run: the observer's inputs, F_r and the coupled F_r_est."""
     sc = S.SCENARIOS[scenario]
     n = int(round(duration / h))
-    inputs = np.zeros((n, 4))
+    inputs = np.zeros((n, len(S.OBSERVER_INPUTS + S.VEHICLE_INPUTS)))
     f_r = np.zeros(n)
     f_est = np.zeros(n)
     real = S.Realism(mismatch=realism is True) if realism else None
@@ -89,7 +89,7 @@ def replay(rec: dict, params: dict) -> np.ndarray:
     out = np.zeros(len(rec["F_r"]))
     try:
         for k, row in enumerate(rec["inputs"]):
-            obs.set_reals(S.OBSERVER_INPUTS, row)
+            obs.set_reals(S.OBSERVER_INPUTS + S.VEHICLE_INPUTS, row)
             obs.step(rec["h"])
             out[k] = obs.get("F_r_est")[0]
     except Exception:

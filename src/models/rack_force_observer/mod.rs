@@ -22,6 +22,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod ldo;
+pub mod learn;
 pub mod monitor;
 pub mod motor;
 pub mod two_mass;
@@ -297,8 +298,13 @@ fn extended_design(v: &Values, i_apa: f64, ts: f64) -> Result<TwoMass, String> {
         V::beta_Fr,
         V::beta_dFr,
         V::sigma_v_stick,
+        V::learn_settle,
     ];
     non_negative_parameters(v, &non_negative)?;
+    positive_parameters(
+        v,
+        &[V::learn_memory, V::learn_residual, V::sigma_v_load, V::learn_filter, V::learn_balance_time, V::learn_speed],
+    )?;
     for (s, c) in [(V::F_s_r, V::F_c_r), (V::T_s_ba, V::T_c_ba), (V::T_s_ro, V::T_c_ro)] {
         if v.get(s) < v.get(c) {
             return Err(format!(
@@ -347,7 +353,8 @@ fn extended_design(v: &Values, i_apa: f64, ts: f64) -> Result<TwoMass, String> {
         stick_speed: v.get(V::sigma_v_stick),
     };
     let samples = |t: f64| (t / ts).round().max(1.0) as usize;
-    let adapt = (v.get(V::adapt_friction) != 0.0).then(|| two_mass::Adaptation {
+    let learning = v.get(V::learn_gear) != 0.0;
+    let adapt = (v.get(V::adapt_friction) != 0.0 && !learning).then(|| two_mass::Adaptation {
         gain: v.get(V::adapt_gain),
         window: samples(v.get(V::adapt_window)),
         settle: samples(0.02),
@@ -359,7 +366,33 @@ fn extended_design(v: &Values, i_apa: f64, ts: f64) -> Result<TwoMass, String> {
         max_residual: 0.015,
         max_step: 0.5,
     });
-    TwoMass::design(phys, ts, &weights, adapt).map_err(|e| format!("extended observer (observer_model 2): {e}"))
+    let learning = learning.then(|| {
+        let design = learn::Learning {
+            friction_level: two_mass::TwoMass::nominal_friction_of(&phys, 4.0 * phys.rack.speed_96),
+            settle: (v.get(V::learn_settle) / ts).round(),
+            walk: ts / v.get(V::learn_memory),
+            residual: v.get(V::learn_residual),
+            smoothing: (ts / learn::CONFIDENCE_TIME).min(1.0),
+            filter: 1.0 - (-ts / v.get(V::learn_filter)).exp(),
+            ts,
+            min_updates: 500.0,
+            min_confidence: v.get(V::learn_confidence_min),
+            sliding_speed: v.get(V::learn_speed),
+            balance: (ts / v.get(V::learn_balance_time)).min(1.0),
+        };
+        let start = learn::Coefficients::from([
+            v.get(V::friction_scale_start),
+            v.get(V::load_k_x_start),
+            v.get(V::load_k_x3_start),
+            v.get(V::load_k_ay_start),
+            v.get(V::load_k_yaw_start),
+            v.get(V::load_b_start),
+            v.get(V::load_k_r_start),
+        ]);
+        (design, start, v.get(V::sigma_v_load))
+    });
+    TwoMass::design(phys, ts, &weights, adapt, learning)
+        .map_err(|e| format!("extended observer (observer_model 2): {e}"))
 }
 
 impl RackForceObserver {
@@ -376,6 +409,17 @@ impl RackForceObserver {
             v.set(V::v_r_est, e.x[3]);
             v.set(V::F_f_est, e.rack_friction);
             v.set(V::friction_scale, e.scale);
+            let l = &e.learned;
+            let outputs = [V::load_k_x, V::load_k_x3, V::load_k_ay, V::load_k_yaw, V::load_b, V::load_k_r];
+            for (vr, c) in outputs.into_iter().zip(&l.c.as_slice()[1..]) {
+                v.set(vr, *c);
+            }
+            v.set(V::F_r_load, e.load);
+            v.set(V::learn_updates, l.updates);
+            v.set(V::load_share, e.load_share);
+            let confidence =
+                d.extended.as_ref().and_then(|t| t.learning.as_ref()).map_or(0.0, |p| l.confidence(&p.design));
+            v.set(V::learn_confidence, confidence);
         } else {
             v.set(V::phi_ro_est, self.est.x[0]);
             v.set(V::omega_ro_est, self.est.x[1]);
@@ -461,6 +505,7 @@ impl Model for RackForceObserver {
         let est = &mut self.est;
         let inputs = [v.get(V::T_em), v.get(V::T_sen), v.get(V::phi_ro), v.get(V::omega_ro)];
         let [t_em, t_sen, phi, omega] = inputs;
+        let vehicle = learn::Vehicle { v_x: v.get(V::v_x), a_y: v.get(V::a_y), omega_z: v.get(V::omega_z) };
         if !est.started {
             // Sample 0 is at the first step; the estimate starts at the measured angle and speed.
             est.started = true;
@@ -518,7 +563,7 @@ impl Model for RackForceObserver {
             if let Some(learn) = learn {
                 match &d.extended {
                     Some(t) => {
-                        t.sample(&mut est.two, y, t_motor, t_sen, learn);
+                        t.sample(&mut est.two, y, t_motor, t_sen, learn, &vehicle);
                     }
                     None => {
                         // The compensation at this sample's measured speed (eq. 9a).
@@ -635,6 +680,7 @@ mod tests {
         // from none of the restarted filter's first ones.
         let mut v = Values::from_table(VARIABLES);
         v.set(V::adapt_friction, 1.0);
+        v.set(V::learn_gear, 0.0);
         let mut o = RackForceObserver::default();
         o.configure(&v).unwrap();
         o.initialize(&mut v);

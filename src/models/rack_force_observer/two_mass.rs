@@ -43,6 +43,7 @@
 //!
 use nalgebra::{SMatrix, SVector};
 
+use super::learn::{self, Coefficients, Learned, Learning, Vehicle};
 use crate::models::friction::Friction;
 use crate::numerics::dare::{filter_gain, solve_filter_dare};
 use crate::numerics::poles;
@@ -55,10 +56,15 @@ pub type State = SVector<f64, N>;
 type Ad = SMatrix<f64, N, N>;
 type Bd = SMatrix<f64, N, INPUTS>;
 type Gain = SMatrix<f64, N, 2>;
+/// The gain with the load model's force as a third measurement (`learn`).
+type Gain3 = SMatrix<f64, N, 3>;
 
 /// Slopes of the rack friction (N s/m) at which the model is tabulated: 0 and 21 values from
 /// 1e2 to 1e7, evenly spaced in log.
 pub const SLOPES: usize = 22;
+/// The rack friction's slope (N s/m) from which on the load model is a measurement of F_r: the
+/// rack sticks (below about half of v_96 with the nominal friction).
+pub const STICK_SLOPE: f64 = 1e4;
 
 pub fn slope_grid() -> [f64; SLOPES] {
     let mut s = [0.0; SLOPES];
@@ -115,6 +121,18 @@ pub struct TwoMass {
     s_inv: Box<[SMatrix<f64, 2, 2>; SLOPES]>,
     c: SMatrix<f64, 2, N>,
     pub adapt: Option<Adaptation>,
+    /// Learning the gear: the design, the coefficients to start from, the gains with the load
+    /// model as a third measurement and, per entry, the share of a constant load measurement
+    /// in the estimate (the DC gain from it to F_r).
+    pub learning: Option<LoadPath>,
+}
+
+#[derive(Clone, Debug)]
+pub struct LoadPath {
+    pub design: Learning,
+    pub start: Coefficients,
+    gain: Box<[Gain3; SLOPES]>,
+    share: [f64; SLOPES],
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -157,6 +175,11 @@ pub struct Estimate {
     /// The adaptation: measurements applied so far, and where it stands (see [`Reversal`]).
     pub reversals: f64,
     pub watch: Reversal,
+    /// Learning the gear ([`learn`]); the load model's force of the last sample (N) and the
+    /// share of the estimate that rests on it (0 when it was not used).
+    pub learned: Learned,
+    pub load: f64,
+    pub load_share: f64,
 }
 
 impl Default for Estimate {
@@ -168,6 +191,9 @@ impl Default for Estimate {
             rotor_friction: 0.0,
             reversals: 0.0,
             watch: Reversal::default(),
+            learned: Learned::default(),
+            load: 0.0,
+            load_share: 0.0,
         }
     }
 }
@@ -277,7 +303,15 @@ fn discretise(a: &Ad, b: &Bd, ts: f64) -> (Ad, Bd) {
 }
 
 impl TwoMass {
-    pub fn design(p: Physical, ts: f64, w: &Weights, adapt: Option<Adaptation>) -> Result<TwoMass, String> {
+    /// The tabulated design; with `learning` (its design, start coefficients and the load
+    /// model's noise in N) also the gains with the load model as a third measurement.
+    pub fn design(
+        p: Physical,
+        ts: f64,
+        w: &Weights,
+        adapt: Option<Adaptation>,
+        learning: Option<(Learning, Coefficients, f64)>,
+    ) -> Result<TwoMass, String> {
         let grid = slope_grid();
         let mut c = SMatrix::<f64, 2, N>::zeros();
         c[(0, 0)] = p.i_apa;
@@ -288,6 +322,11 @@ impl TwoMass {
         let mut bd = Box::new([Bd::zeros(); SLOPES]);
         let mut gain = Box::new([Gain::zeros(); SLOPES]);
         let mut s_inv = Box::new([SMatrix::<f64, 2, 2>::zeros(); SLOPES]);
+        let mut gain3 = Box::new([Gain3::zeros(); SLOPES]);
+        let mut share = [0.0; SLOPES];
+        let mut c3 = SMatrix::<f64, 3, N>::zeros();
+        c3.fixed_view_mut::<2, N>(0, 0).copy_from(&c);
+        c3[(2, 4)] = 1.0;
         for (k, s) in grid.iter().enumerate() {
             let (a, b) = continuous(&p, *s, w.decay);
             let (a_d, b_d) = discretise(&a, &b, ts);
@@ -297,17 +336,36 @@ impl TwoMass {
                 .map_err(|e| format!("at a rack friction slope of {s:.3e} N s/m: {e}"))?;
             gain[k] = filter_gain(&c, &r, &pr).ok_or("C P C' + R is singular")?;
             s_inv[k] = (c * pr * c.transpose() + r).try_inverse().ok_or("C P C' + R is singular")?;
+            // The load model measures F_r only where the rack sticks (the steering signals tell
+            // it from friction everywhere else, better than the load model does).
+            if let Some((_, _, noise)) = learning.as_ref().filter(|_| *s >= STICK_SLOPE) {
+                let r3 =
+                    SMatrix::<f64, 3, 3>::from_diagonal(&nalgebra::Vector3::new(r[(0, 0)], r[(1, 1)], noise * noise));
+                let p3 = solve_filter_dare(&a_d, &c3, &q, &r3)
+                    .map_err(|e| format!("with the load model, at a rack friction slope of {s:.3e} N s/m: {e}"))?;
+                let l3 = filter_gain(&c3, &r3, &p3).ok_or("C P C' + R with the load model is singular")?;
+                // The estimate's DC response to the load measurement: x = (I - A (I - L C))^-1 A L y.
+                let closed = Ad::identity() - a_d * (Ad::identity() - l3 * c3);
+                let dc = closed.try_inverse().ok_or("the filter with the load model has a pole at 1")? * a_d * l3;
+                share[k] = dc[(4, 2)];
+                gain3[k] = l3;
+            } else {
+                gain3[k].fixed_view_mut::<N, 2>(0, 0).copy_from(&gain[k]);
+            }
             ad[k] = a_d;
             bd[k] = b_d;
         }
         let ok = ad.iter().all(|m| m.iter().all(|x| x.is_finite()))
             && bd.iter().all(|m| m.iter().all(|x| x.is_finite()))
             && gain.iter().all(|m| m.iter().all(|x| x.is_finite()))
-            && s_inv.iter().all(|m| m.iter().all(|x| x.is_finite()));
+            && s_inv.iter().all(|m| m.iter().all(|x| x.is_finite()))
+            && gain3.iter().all(|m| m.iter().all(|x| x.is_finite()))
+            && share.iter().all(|x| x.is_finite());
         if !ok {
             return Err("the 2-mass design is not finite for these parameters and weights".into());
         }
-        Ok(TwoMass { phys: p, log_slopes: grid.map(f64::ln_1p), ad, bd, gain, s_inv, c, adapt })
+        let learning = learning.map(|(design, start, _)| LoadPath { design, start, gain: gain3, share });
+        Ok(TwoMass { phys: p, log_slopes: grid.map(f64::ln_1p), ad, bd, gain, s_inv, c, adapt, learning })
     }
 
     /// The sliding (slope 0) gain and the poles of the predictor A_d - A_d L C there, for the
@@ -350,8 +408,11 @@ impl TwoMass {
 
     /// The unscaled dry friction (the part theta scales) of rack and rotor side at a rack speed,
     /// as a force at the rack (N): the regressor of the adaptation.
-    fn nominal_friction(&self, v: f64) -> f64 {
-        let p = &self.phys;
+    pub fn nominal_friction(&self, v: f64) -> f64 {
+        Self::nominal_friction_of(&self.phys, v)
+    }
+
+    pub fn nominal_friction_of(p: &Physical, v: f64) -> f64 {
         let dry = |f: &Friction, speed: f64| Friction { viscous: 0.0, ..*f }.eval(speed).0;
         let omega = v * p.i_apa;
         dry(&p.rack, v) + (dry(&p.rotor, omega) + dry(&p.nut, omega / p.i_be) / p.i_be) * p.i_apa
@@ -363,7 +424,15 @@ impl TwoMass {
         x[2] = x[0];
         x[1] = omega / self.phys.i_apa;
         x[3] = x[1];
-        Estimate { x, scale: 1.0, ..Default::default() }
+        match &self.learning {
+            Some(l) => Estimate {
+                x,
+                scale: l.start[learn::FRICTION],
+                learned: Learned::new(l.start, &l.design),
+                ..Default::default()
+            },
+            None => Estimate { x, scale: 1.0, ..Default::default() },
+        }
     }
 
     /// The normalised innovation squared nu' S^-1 nu of y = (phi_ro, omega_ro) against the
@@ -379,12 +448,29 @@ impl TwoMass {
     /// One sample: measurement update with y = (phi_ro, omega_ro) at the gain of the predicted
     /// rack speed, friction at the filtered speeds, time update with the motor torque t_m and
     /// T_sen; the friction adaptation learns from it if `learn`. Returns the filtered state.
-    pub fn sample(&self, e: &mut Estimate, y: [f64; 2], t_m: f64, t_sen: f64, learn: bool) -> State {
+    pub fn sample(&self, e: &mut Estimate, y: [f64; 2], t_m: f64, t_sen: f64, learn: bool, vehicle: &Vehicle) -> State {
         let rack = Self::scaled(&self.phys.rack, e.scale);
         let (k, w) = self.locate(self.rack_slope(&rack, e.x[3]));
-        let gain = self.gain[k] * (1.0 - w) + self.gain[k + 1] * w;
         let innovation = nalgebra::Vector2::new(y[0], y[1]) - self.c * e.x;
-        let xf = e.x + gain * innovation;
+        let xf = match &self.learning {
+            Some(l) => {
+                let yaw_acc = l.design.yaw_acceleration(&e.learned);
+                let phi = learn::regressors(self.nominal_friction(e.x[3]), e.x[2], e.x[3], vehicle, yaw_acc);
+                e.load = l.design.load(&e.learned, &phi);
+                // Only with vehicle signals: without them (the bench, parking, a car that gives
+                // none) the load model of x and v alone is no model of a car's rack force.
+                if learn::present(vehicle) && e.learned.confidence(&l.design) >= l.design.min_confidence {
+                    // The load model's force as a third measurement of F_r.
+                    let gain = l.gain[k] * (1.0 - w) + l.gain[k + 1] * w;
+                    e.load_share = l.share[k] * (1.0 - w) + l.share[k + 1] * w;
+                    e.x + gain * nalgebra::Vector3::new(innovation[0], innovation[1], e.load - e.x[4])
+                } else {
+                    e.load_share = 0.0;
+                    e.x + (self.gain[k] * (1.0 - w) + self.gain[k + 1] * w) * innovation
+                }
+            }
+            None => e.x + (self.gain[k] * (1.0 - w) + self.gain[k + 1] * w) * innovation,
+        };
         let v0 = xf[3];
         let (force, slope) = rack.eval(v0);
         let s = (slope - rack.viscous).max(0.0);
@@ -398,8 +484,13 @@ impl TwoMass {
         e.x = ad * xf + bd * u;
         e.rack_friction = force;
         e.rotor_friction = rotor;
-        match &self.adapt {
-            Some(a) if learn => self.adapt_at_reversal(e, a, &xf),
+        match (&self.learning, &self.adapt) {
+            (Some(l), _) => {
+                let phi = learn::regressors(self.nominal_friction(xf[3]), xf[2], xf[3], vehicle, 0.0);
+                l.design.sample(&mut e.learned, &phi, xf[4], xf[3], e.scale, learn);
+                e.scale = e.learned.scale(&l.design, l.start[learn::FRICTION]);
+            }
+            (None, Some(a)) if learn => self.adapt_at_reversal(e, a, &xf),
             _ => {}
         }
         xf
@@ -411,10 +502,12 @@ impl TwoMass {
     pub fn restart(&self, e: &mut Estimate, phi: f64, omega: f64, force: f64) {
         let scale = e.scale;
         let reversals = e.reversals;
+        let learned = e.learned;
         *e = self.initial(phi, omega);
         e.x[4] = force;
         e.scale = scale;
         e.reversals = reversals;
+        e.learned = Learned { run: 0.0, started: 0.0, ..learned };
     }
 
     /// The adaptation's step at a filtered state (module doc): follows the rack through a
@@ -502,7 +595,7 @@ impl TwoMass {
 }
 
 impl Estimate {
-    pub const WORDS: usize = N + 4 + Reversal::WORDS;
+    pub const WORDS: usize = N + 4 + Reversal::WORDS + Learned::WORDS + 2;
 
     pub fn save(&self, out: &mut Vec<f64>) {
         out.extend(self.x.iter());
@@ -511,6 +604,8 @@ impl Estimate {
         out.extend(w.ring.iter().flatten());
         out.extend([w.head, w.phase, w.direction, w.count, w.run, w.tau]);
         out.extend(w.sums);
+        self.learned.save(out);
+        out.extend([self.load, self.load_share]);
     }
 
     pub fn load(words: &[f64]) -> Result<Estimate, String> {
@@ -520,7 +615,9 @@ impl Estimate {
         let (x, rest) = words.split_at(N);
         let (head, rest) = rest.split_at(4);
         let (ring, rest) = rest.split_at(2 * RING);
-        let (scalars, sums) = rest.split_at(6);
+        let (scalars, rest) = rest.split_at(6);
+        let (sums, rest) = rest.split_at(SUMS);
+        let (learned, load) = rest.split_at(Learned::WORDS);
         let mut watch = Reversal::default();
         for (slot, pair) in watch.ring.iter_mut().zip(ring.chunks_exact(2)) {
             *slot = [pair[0], pair[1]];
@@ -539,6 +636,9 @@ impl Estimate {
             rotor_friction: head[2],
             reversals: head[3],
             watch,
+            learned: Learned::load(learned)?,
+            load: load[0],
+            load_share: load[1],
         })
     }
 }
@@ -590,7 +690,7 @@ mod tests {
             decay: [0.0, 0.0],
             stick_speed: stick,
         };
-        TwoMass::design(phys, 1e-3, &weights, adapt).unwrap()
+        TwoMass::design(phys, 1e-3, &weights, adapt, None).unwrap()
     }
 
     #[test]
@@ -622,7 +722,7 @@ mod tests {
         let nu = nalgebra::Vector2::new(y[0], y[1]) - t.c * e.x;
         let expected = e.x + (t.gain[12] * (1.0 - w) + t.gain[13] * w) * nu;
         let lower = e.x + t.gain[12] * nu;
-        let xf = t.sample(&mut e.clone(), y, 0.2, 0.3, false);
+        let xf = t.sample(&mut e.clone(), y, 0.2, 0.3, false, &Vehicle::default());
         assert_eq!(xf, expected);
         assert!((xf - lower).norm() > 1e-6 * xf.norm(), "the neighbours' gains differ enough to tell");
     }
@@ -636,7 +736,7 @@ mod tests {
         e.x[1] = 0.5 / t.phys.i_apa; // 0.5 rad/s at the rotor, predicted
         e.x[3] = e.x[1];
         let measured = 30.0; // rad/s
-        let xf = t.sample(&mut e, [0.0, measured], 0.0, 0.0, false);
+        let xf = t.sample(&mut e, [0.0, measured], 0.0, 0.0, false, &Vehicle::default());
         let at_estimate = t.rotor_side_friction(1.0, xf[1] * t.phys.i_apa);
         let at_measurement = t.rotor_side_friction(1.0, measured);
         assert_eq!(e.rotor_friction, at_estimate);
@@ -653,7 +753,7 @@ mod tests {
             let mut e = t.initial(0.0, 0.0);
             for k in 0..400 {
                 let s = (k as f64 * 1e-3 * 2.0 * std::f64::consts::PI * 3.0).sin();
-                t.sample(&mut e, [s * 0.5, s * 40.0], 0.3 * s, 0.5 * s, learn);
+                t.sample(&mut e, [s * 0.5, s * 40.0], 0.3 * s, 0.5 * s, learn, &Vehicle::default());
             }
             e
         };

@@ -127,4 +127,34 @@ model_variables! {
     nis_mean_max: Real Parameter Fixed = 2.0e5, "1", "Largest plausible mean of the normalised innovation squared over 20 samples", min = 0.0;
     recovery_time: Real Parameter Fixed = 0.02, "s", "How long every input check must pass after a fault before the observer restarts (its estimate is valid again 0.02 s later)", min = 0.0;
     fault_decay: Real Parameter Fixed = 0.5, "s", "Time constant with which the held estimate decays to 0 while the estimate is not valid", min = 0.0;
+    // Learning the gear (learn.rs, issue 23): appended, so earlier value references stay
+    v_x: Real Input Continuous = 0.0, "m/s", "Vehicle speed from the vehicle bus (optional); below 1 m/s (0: not connected, the bench, parking) the observer is steering-only";
+    a_y: Real Input Continuous = 0.0, "m/s2", "Lateral acceleration from the vehicle bus (optional, used when v_x >= 1 m/s)";
+    omega_z: Real Input Continuous = 0.0, "rad/s", "Yaw rate from the vehicle bus (optional, used when v_x >= 1 m/s)";
+    learn_gear: Boolean Parameter Fixed = 1.0, "", "Model 2: identify the friction level and a load model of the rack force online (recursive least squares where the rack slides) and use the load model where the rack sticks; off: the calibrated friction and no load model";
+    learn_memory: Real Parameter Fixed = 3600.0, "s", "Model 2 learning: memory of the friction level (temperature, wear): its random walk per learned sample is its prior variance times T_s / learn_memory; the load model keeps all it learned", min = 0.0;
+    learn_settle: Real Parameter Fixed = 0.03, "s", "Model 2 learning: how long the rack must slide in one direction before a sample is learned from", min = 0.0;
+    learn_residual: Real Parameter Fixed = 20.0, "N", "Model 2 learning: standard deviation of the identification's residual (the load model's misfit where the rack slides)", min = 0.0;
+    learn_confidence_min: Real Parameter Fixed = 0.9, "1", "Model 2 learning: with vehicle signals, the load model serves as a third measurement of F_r where the rack sticks once its fit's confidence (1 - residual / power) reaches this", min = 0.0, max = 1.0;
+    sigma_v_load: Real Parameter Fixed = 300.0, "N", "Model 2 learning: measurement noise of the load model's force as a third measurement of F_r where the rack sticks (vehicle signals present)", min = 0.0;
+    friction_scale_start: Real Parameter Fixed = 1.0, "1", "Model 2 learning: friction scale to start from (the friction_scale output of an earlier run to carry it over)", min = 0.3, max = 3.0;
+    load_k_x_start: Real Parameter Fixed = 0.0, "N/m", "Model 2 learning: load model's rack-position coefficient to start from (load_k_x of an earlier run)";
+    load_k_x3_start: Real Parameter Fixed = 0.0, "N/m3", "Model 2 learning: load model's cubic rack-position coefficient to start from (load_k_x3 of an earlier run)";
+    load_k_ay_start: Real Parameter Fixed = 0.0, "N.s2/m", "Model 2 learning: load model's lateral-acceleration coefficient to start from (load_k_ay of an earlier run)";
+    load_k_yaw_start: Real Parameter Fixed = 0.0, "N.s2/rad", "Model 2 learning: load model's yaw-acceleration coefficient to start from (load_k_yaw of an earlier run)";
+    load_b_start: Real Parameter Fixed = 0.0, "N.s/m", "Model 2 learning: load model's rack-speed coefficient to start from (load_b of an earlier run)";
+    load_k_x: Real Output Continuous = 0.0, "N/m", "Model 2 learning: identified load model, rack-position coefficient";
+    load_k_x3: Real Output Continuous = 0.0, "N/m3", "Model 2 learning: identified load model, cubic rack-position coefficient (the linkage's progression)";
+    load_k_ay: Real Output Continuous = 0.0, "N.s2/m", "Model 2 learning: identified load model, lateral-acceleration coefficient (front axle side force times trail)";
+    load_k_yaw: Real Output Continuous = 0.0, "N.s2/rad", "Model 2 learning: identified load model, yaw-acceleration coefficient";
+    load_b: Real Output Continuous = 0.0, "N.s/m", "Model 2 learning: identified load model, rack-speed coefficient (the force in phase with the rack speed)";
+    F_r_load: Real Output Continuous = 0.0, "N", "Model 2 learning: the load model's rack force at the present state and vehicle signals";
+    learn_confidence: Real Output Continuous = 0.0, "1", "Model 2 learning: 1 - residual / power of the identification's fit (smoothed over 10 s of learned samples; 0 until 500 samples were learned from)";
+    learn_updates: Real Output Continuous = 0.0, "1", "Model 2 learning: samples learned from so far";
+    learn_filter: Real Parameter Fixed = 0.1, "s", "Model 2 learning: time constant of the critically damped second-order low-pass applied alike to every signal of the identification (takes out the bus's noise and steps)", min = 0.0;
+    load_k_r_start: Real Parameter Fixed = 0.0, "N.s/rad", "Model 2 learning: load model's yaw-rate coefficient to start from (load_k_r of an earlier run)";
+    load_k_r: Real Output Continuous = 0.0, "N.s/rad", "Model 2 learning: identified load model, yaw-rate coefficient";
+    learn_balance_time: Real Parameter Fixed = 5.0, "s", "Model 2 learning: a sample is learned from only if the rack slid in each direction at least 5 % of this recent time (one way only, friction and load cannot be told apart)", min = 0.0;
+    learn_speed: Real Parameter Fixed = 0.0015, "m/s", "Model 2 learning: the rack speed beyond which it slides for the identification (slower, the friction is in its Stribeck range and the estimate's error is not the friction law's)", min = 0.0;
+    load_share: Real Output Continuous = 0.0, "1", "Model 2 learning: how far the estimate rests on the load model (vehicle path) rather than the steering signals, the DC gain from the load model's force to F_r_est at the present friction slope (0: not used)";
 }

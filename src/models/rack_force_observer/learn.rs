@@ -1,0 +1,346 @@
+//! Learning the gear online (`learn_gear`, issue 23): the friction level the observer uses and a
+//! small model of the rack load, identified together by recursive least squares.
+//!
+//! When the friction is wrong by (theta_true - theta) times its unscaled dry law F_nom(v) (rack
+//! and rotor side at the rack, [`super::two_mass`]), the estimate carries that error:
+//! F_r_est = F_r + (theta_true - theta) F_nom(v). So the sum the filter removed and the estimate,
+//!
+//! ```text
+//! y = F_r_est + theta F_nom(v) = theta_true F_nom(v) + F_r
+//! F_r ~ k_x x + k_x3 x^3 + k_ay a_y + k_r omega_z + k_yaw omega_z' + b v   (the load model)
+//! ```
+//!
+//! is linear in theta_true and the load model's coefficients. The friction switches with the
+//! sign of the rack speed; the load model is continuous in x, v and the vehicle signals, so
+//! reversals tell them apart. x and v are the filtered rack position and speed, a_y and the yaw
+//! rate omega_z come from the vehicle bus (absent: v_x below `MIN_SPEED_X`, then their
+//! regressors are 0 and their coefficients stay as they are). The load model is no model of a
+//! vehicle: x^3 is the linkage's progression, a_y and the yaw acceleration stand for the front
+//! axle's side force times the trail (F_yf l = m l_r a_y + I_z omega_z'), the yaw rate the
+//! front slip angle's part l_f omega_z / v_x, and b takes what of the force is in phase with
+//! the rack speed (the tyre's lag and bore torque).
+//!
+//! The regression is filtered: y and every regressor pass the same critically damped
+//! second-order low-pass (time constant `filter`), which keeps the relation (it is linear in the
+//! regressors) and takes out the bus's noise and its 10 ms steps; the yaw acceleration is the
+//! derivative of the yaw rate's filter. Unfiltered, the noise of a_y and of the differentiated
+//! yaw rate biases the fit, and with it the friction (measured on the weave at 100 km/h: a
+//! friction scale of 0.87 on the nominal gear instead of 1.00).
+//!
+//! The recursive least squares is a Kalman filter on the coefficients, updated only where the
+//! rack slides (`settle` samples in one direction after it broke away), where it has slid both
+//! ways in the recent past (each direction at least `MIN_BALANCE` of the time over
+//! `balance`: sliding one way only, as in a ramp steer, friction and load cannot be told apart)
+//! and where the load is below `FORCE_RATIO` times the friction level (parking, where the tyre's
+//! bore torque is a friction of its own many times the gear's). Straight ahead, at standstill
+//! or with the rack stuck nothing is learned, so nothing drifts. Only the friction level walks
+//! (memory `memory`: temperature, wear); the covariance grows only while it learns and never
+//! beyond its prior. The friction scale is bounded to [`SCALE_MIN`, `SCALE_MAX`].
+//!
+//! The load model's prediction is a third measurement of F_r for the filter once its fit is
+//! good (its confidence, 1 - residual / power over the memory, at least `min_confidence`):
+//! where the rack sticks and the steering signals cannot tell F_r from friction, the estimate
+//! rests on it (see `load_share`).
+
+use nalgebra::{SMatrix, SVector};
+
+/// Coefficients: the friction scale and the load model's six.
+pub const K: usize = 7;
+/// Filtered signals: the regressors but the yaw acceleration (the yaw rate filter's
+/// derivative), and y.
+const FILTERS: usize = K;
+/// The yaw rate's place among the filtered signals.
+const FILTERED_YAW_RATE: usize = 5;
+pub type Coefficients = SVector<f64, K>;
+type Cov = SMatrix<f64, K, K>;
+
+pub const FRICTION: usize = 0;
+pub const STIFFNESS: usize = 1;
+pub const PROGRESSION: usize = 2;
+pub const LATERAL: usize = 3;
+pub const YAW: usize = 4;
+pub const DAMPING: usize = 5;
+pub const YAW_RATE: usize = 6;
+
+/// Bounds of the friction scale.
+pub const SCALE_MIN: f64 = 0.3;
+pub const SCALE_MAX: f64 = 3.0;
+/// The least share of the recent time the rack must have slid in each direction.
+pub const MIN_BALANCE: f64 = 0.05;
+/// Time over which the fit's confidence is smoothed (s, of learned samples).
+pub const CONFIDENCE_TIME: f64 = 10.0;
+/// The friction scale's standard deviation below which the learned scale is used.
+pub const MAX_SCALE_SD: f64 = 0.03;
+/// Nothing is learned where the load exceeds this many times the friction level.
+pub const FORCE_RATIO: f64 = 10.0;
+/// Below this vehicle speed (m/s) the vehicle signals are absent: steering-only.
+pub const MIN_SPEED_X: f64 = 1.0;
+/// The regressors' units: x in 10 mm, x^3 in (30 mm)^3, a_y in m/s^2, the yaw acceleration in
+/// rad/s^2, v in 10 mm/s, the yaw rate in 0.1 rad/s; the friction's in its sliding level
+/// `Learning::friction_level`.
+const UNITS: [f64; K] = [1.0, 0.01, 2.7e-5, 1.0, 1.0, 0.01, 0.1];
+/// Prior standard deviation of the load coefficients in N per regressor unit.
+const LOAD_PRIOR: f64 = 1000.0;
+/// Prior standard deviation of the friction scale.
+const SCALE_PRIOR: f64 = 0.5;
+
+/// The design: the parameters after checking.
+#[derive(Clone, Copy, Debug)]
+pub struct Learning {
+    /// The friction's sliding level F_nom(4 v_96) (N): the friction regressor's unit.
+    pub friction_level: f64,
+    /// Samples sliding in one direction before a sample counts.
+    pub settle: f64,
+    /// Random walk of each normalised coefficient per update: prior variance times T_s / memory.
+    pub walk: f64,
+    /// Standard deviation of the fit's residual (N).
+    pub residual: f64,
+    /// Smoothing of the confidence per update (T_s / CONFIDENCE_TIME).
+    pub smoothing: f64,
+    /// The regression filter's gain per sample, 1 - exp(-T_s / filter), and T_s (s).
+    pub filter: f64,
+    pub ts: f64,
+    /// Updates before the friction scale and the load model are used.
+    pub min_updates: f64,
+    pub min_confidence: f64,
+    /// The rack speed beyond which it slides (m/s).
+    pub sliding_speed: f64,
+    /// Smoothing per sample of the share of time sliding each way (T_s / balance time).
+    pub balance: f64,
+}
+
+/// The vehicle signals of one sample (m/s, m/s^2, rad/s).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Vehicle {
+    pub v_x: f64,
+    pub a_y: f64,
+    pub omega_z: f64,
+}
+
+/// What has been learned, and the learning's state.
+#[derive(Clone, Copy, Debug)]
+pub struct Learned {
+    /// Coefficients in physical units: scale (1), k_x (N/m), k_x3 (N/m^3), k_ay (N s^2/m),
+    /// k_yaw (N s^2/rad), b (N s/m).
+    pub c: Coefficients,
+    /// Covariance of the normalised coefficients.
+    pub p: Cov,
+    /// Samples the rack has slid in its direction (signed: + or - direction).
+    pub run: f64,
+    /// Updates so far, the smoothed squared residual and squared load (N^2).
+    pub updates: f64,
+    pub residual: f64,
+    pub power: f64,
+    /// The regression filter's two states per signal (F_nom, x, x^3, a_y, v, omega_z, y) and
+    /// whether it has started.
+    pub filt: [[f64; 2]; FILTERS],
+    pub started: f64,
+    /// The recent share of time sliding in + and in - direction.
+    pub sliding: [f64; 2],
+}
+
+impl Default for Learned {
+    fn default() -> Self {
+        Learned {
+            c: Coefficients::zeros(),
+            p: Cov::zeros(),
+            run: 0.0,
+            updates: 0.0,
+            residual: 0.0,
+            power: 0.0,
+            filt: [[0.0; 2]; FILTERS],
+            started: 0.0,
+            sliding: [0.0; 2],
+        }
+    }
+}
+
+impl Learned {
+    pub const WORDS: usize = K + K * K + 7 + 2 * FILTERS;
+
+    /// The start: the given coefficients with the prior's covariance.
+    pub fn new(start: Coefficients, design: &Learning) -> Learned {
+        let mut p = Cov::zeros();
+        for i in 0..K {
+            p[(i, i)] = prior(design, i).powi(2);
+        }
+        Learned { c: start, p, ..Learned::default() }
+    }
+
+    pub fn save(&self, out: &mut Vec<f64>) {
+        out.extend(self.c.iter());
+        out.extend(self.p.iter());
+        out.extend([self.run, self.updates, self.residual, self.power, self.started, self.sliding[0], self.sliding[1]]);
+        out.extend(self.filt.iter().flatten());
+    }
+
+    pub fn load(words: &[f64]) -> Result<Learned, String> {
+        if words.len() != Self::WORDS || !words.iter().all(|x| x.is_finite()) {
+            return Err(format!("learning state: {} words, expected {} finite ones", words.len(), Self::WORDS));
+        }
+        let (c, rest) = words.split_at(K);
+        let (p, rest) = rest.split_at(K * K);
+        let (s, filt) = rest.split_at(7);
+        let p = Cov::from_column_slice(p);
+        if (0..K).any(|i| p[(i, i)] < 0.0) || s[1] < 0.0 || s[2] < 0.0 || s[3] < 0.0 {
+            return Err("learning state: a negative variance".into());
+        }
+        let mut l = Learned {
+            c: Coefficients::from_column_slice(c),
+            p,
+            run: s[0],
+            updates: s[1],
+            residual: s[2],
+            power: s[3],
+            started: s[4],
+            sliding: [s[5], s[6]],
+            filt: [[0.0; 2]; FILTERS],
+        };
+        for (slot, pair) in l.filt.iter_mut().zip(filt.chunks_exact(2)) {
+            *slot = [pair[0], pair[1]];
+        }
+        Ok(l)
+    }
+
+    /// 1 - residual / power of the fit over the memory, 0 before `min_updates`.
+    pub fn confidence(&self, d: &Learning) -> f64 {
+        if self.updates < d.min_updates || !(self.power > 0.0) {
+            return 0.0;
+        }
+        (1.0 - self.residual / self.power).clamp(0.0, 1.0)
+    }
+
+    /// The friction scale in use: the learned one once it has learned enough and its standard
+    /// deviation is below `MAX_SCALE_SD`.
+    pub fn scale(&self, d: &Learning, start: f64) -> f64 {
+        if self.updates < d.min_updates || self.p[(FRICTION, FRICTION)].sqrt() > MAX_SCALE_SD * d.friction_level {
+            start
+        } else {
+            self.c[FRICTION].clamp(SCALE_MIN, SCALE_MAX)
+        }
+    }
+}
+
+/// Prior standard deviation of normalised coefficient i (N).
+fn prior(d: &Learning, i: usize) -> f64 {
+    if i == FRICTION {
+        SCALE_PRIOR * d.friction_level
+    } else {
+        LOAD_PRIOR
+    }
+}
+
+/// The regressors in physical units: F_nom (N), x, x^3, a_y, omega_z', v, omega_z; without
+/// vehicle signals the vehicle's are 0.
+pub fn regressors(f_nom: f64, x: f64, v: f64, vehicle: &Vehicle, yaw_acc: f64) -> Coefficients {
+    let (a_y, yaw_acc, yaw) = if present(vehicle) { (vehicle.a_y, yaw_acc, vehicle.omega_z) } else { (0.0, 0.0, 0.0) };
+    Coefficients::from([f_nom, x, x * x * x, a_y, yaw_acc, v, yaw])
+}
+
+/// Whether the sample carries vehicle signals.
+pub fn present(vehicle: &Vehicle) -> bool {
+    vehicle.v_x >= MIN_SPEED_X && vehicle.a_y.is_finite() && vehicle.omega_z.is_finite()
+}
+
+impl Learning {
+    /// The normalisation of each coefficient: normalised = physical times it.
+    fn units(&self) -> Coefficients {
+        let mut u = Coefficients::from(UNITS);
+        u[FRICTION] = self.friction_level;
+        u
+    }
+
+    /// The yaw acceleration of the regression filter (rad/s^2): the derivative of its yaw rate.
+    pub fn yaw_acceleration(&self, s: &Learned) -> f64 {
+        let [a, b] = s.filt[FILTERED_YAW_RATE];
+        (a - b) * self.filter / (1.0 - self.filter) / self.ts
+    }
+
+    /// One step of the regression filter over the signals `u`; returns the filtered ones.
+    fn filter(&self, s: &mut Learned, u: &[f64; FILTERS]) -> [f64; FILTERS] {
+        if s.started == 0.0 {
+            s.started = 1.0;
+            for (f, x) in s.filt.iter_mut().zip(u) {
+                *f = [*x, *x];
+            }
+        }
+        let a = self.filter;
+        let mut out = [0.0; FILTERS];
+        for ((f, x), o) in s.filt.iter_mut().zip(u).zip(out.iter_mut()) {
+            f[0] += a * (x - f[0]);
+            f[1] += a * (f[0] - f[1]);
+            *o = f[1];
+        }
+        out
+    }
+
+    /// The load model's force at the regressors (N): the estimate of F_r of the vehicle path.
+    pub fn load(&self, s: &Learned, phi: &Coefficients) -> f64 {
+        (1..K).map(|i| s.c[i] * phi[i]).sum()
+    }
+
+    /// One sample of the rack at the filtered state: filters y = F_r_est + theta F_nom and the
+    /// regressors `phi` (the yaw acceleration is the filter's own), counts the sliding run and,
+    /// where the rack has slid `settle` samples in one direction and `learn` allows, updates
+    /// the fit. `scale` is the friction scale the filter used.
+    pub fn sample(&self, s: &mut Learned, phi: &Coefficients, f_est: f64, v: f64, scale: f64, learn: bool) {
+        let y = f_est + scale * phi[FRICTION];
+        let signals = [phi[FRICTION], phi[STIFFNESS], phi[PROGRESSION], phi[LATERAL], phi[DAMPING], phi[YAW_RATE], y];
+        let f = self.filter(s, &signals);
+        let mut phi = Coefficients::from([f[0], f[1], f[2], f[3], 0.0, f[4], f[5]]);
+        phi[YAW] = self.yaw_acceleration(s);
+        let y = f[6];
+        let sliding = v.abs() > self.sliding_speed;
+        if sliding && v.signum() * s.run >= 0.0 {
+            s.run += v.signum();
+        } else {
+            s.run = if sliding { v.signum() } else { 0.0 };
+        }
+        let ways = [(sliding && v > 0.0) as u8 as f64, (sliding && v < 0.0) as u8 as f64];
+        for (share, way) in s.sliding.iter_mut().zip(ways) {
+            *share += self.balance * (way - *share);
+        }
+        let balanced = s.sliding.iter().all(|share| *share >= MIN_BALANCE);
+        let bounded = (y - s.c[FRICTION] * phi[FRICTION]).abs() < FORCE_RATIO * self.friction_level;
+        if !learn || s.run.abs() <= self.settle || !balanced || !bounded {
+            return;
+        }
+        let units = self.units();
+        let z = phi.component_div(&units);
+        // Kalman update of the normalised coefficients theta_n = c .* units.
+        // Only the friction level walks (temperature, wear): a walk of the load model's
+        // coefficients lets them wander along the directions the data hardly tell apart (the
+        // rack position and a_y rise together), and the friction with them.
+        s.p[(FRICTION, FRICTION)] += self.walk * prior(self, FRICTION).powi(2);
+        let theta = s.c.component_mul(&units);
+        let predicted = z.dot(&theta);
+        let innovation = y - predicted;
+        let pz = s.p * z;
+        let variance = z.dot(&pz) + self.residual * self.residual;
+        let gain = pz / variance;
+        let theta = theta + gain * innovation;
+        s.p -= gain * pz.transpose();
+        s.p = (s.p + s.p.transpose()) * 0.5;
+        // Never beyond the prior: a direction nothing excites keeps what it had.
+        for i in 0..K {
+            let cap = prior(self, i).powi(2);
+            if s.p[(i, i)] > cap {
+                let f = (cap / s.p[(i, i)]).sqrt();
+                for j in 0..K {
+                    s.p[(i, j)] *= f;
+                    s.p[(j, i)] *= f;
+                }
+            }
+        }
+        let c = theta.component_div(&units);
+        // The fit itself is not bounded (a clamped coefficient the covariance still believes it
+        // moves drags the others along); the scale the filter uses is.
+        if c.iter().all(|x| x.is_finite()) {
+            s.c = c;
+        }
+        let load = y - s.c[FRICTION] * phi[FRICTION];
+        s.residual += self.smoothing * (innovation * innovation - s.residual);
+        s.power += self.smoothing * (load * load - s.power);
+        s.updates += 1.0;
+    }
+}
