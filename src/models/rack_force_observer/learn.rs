@@ -344,3 +344,184 @@ impl Learning {
         s.updates += 1.0;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TS: f64 = 1e-3;
+
+    fn design() -> Learning {
+        Learning {
+            friction_level: 300.0,
+            settle: 30.0,
+            walk: TS / 3600.0,
+            residual: 20.0,
+            smoothing: TS / CONFIDENCE_TIME,
+            filter: 1.0 - (-TS / 0.1f64).exp(),
+            ts: TS,
+            min_updates: 500.0,
+            min_confidence: 0.9,
+            sliding_speed: 1.5e-3,
+            balance: TS / 5.0,
+        }
+    }
+
+    /// A dry friction law like the gear's: 300 N sliding, switching within 1 mm/s.
+    fn f_nom(v: f64) -> f64 {
+        300.0 * (2.0 * v / 5e-4).tanh()
+    }
+
+    /// The rack moving as x = a sin(2 pi f t) under a load k x + b v; the estimate carries the
+    /// friction error (theta_true - scale) F_nom(v) (module doc). Returns the learner after `n`
+    /// samples with the filter's scale held at `scale`.
+    fn drive(d: &Learning, s: &mut Learned, n: usize, amplitude: f64, theta_true: f64, scale: f64) {
+        let (k, b) = (9.0e4, 2.9e3);
+        for i in 0..n {
+            let t = i as f64 * TS;
+            let w = 2.0 * std::f64::consts::PI * 0.7;
+            let (x, v) = (amplitude * (w * t).sin(), amplitude * w * (w * t).cos());
+            let load = k * x + b * v;
+            let f_est = load + (theta_true - scale) * f_nom(v);
+            let phi = regressors(f_nom(v), x, v, &Vehicle::default(), 0.0);
+            d.sample(s, &phi, f_est, v, scale, true);
+        }
+    }
+
+    #[test]
+    fn the_friction_level_and_the_load_are_learned_where_the_rack_slides_both_ways() {
+        let d = design();
+        let mut s = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), &d);
+        drive(&d, &mut s, 20_000, 0.01, 1.6, 1.0);
+        assert!((s.c[FRICTION] - 1.6).abs() < 0.01 * 1.6, "scale {}", s.c[FRICTION]);
+        assert!((s.c[STIFFNESS] - 9.0e4).abs() < 0.02 * 9.0e4, "k_x {}", s.c[STIFFNESS]);
+        assert!((s.c[DAMPING] - 2.9e3).abs() < 0.05 * 2.9e3, "b {}", s.c[DAMPING]);
+        assert!(s.confidence(&d) > 0.99, "confidence {}", s.confidence(&d));
+        assert!((s.scale(&d, 1.0) - 1.6).abs() < 0.016);
+        // A scale the filter already uses is part of y: the same truth is learned.
+        let mut t = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), &d);
+        drive(&d, &mut t, 20_000, 0.01, 1.6, 1.3);
+        assert!((t.c[FRICTION] - 1.6).abs() < 0.016, "scale {}", t.c[FRICTION]);
+    }
+
+    #[test]
+    fn a_learned_scale_is_used_only_when_it_is_known_and_then_within_its_bounds() {
+        let d = design();
+        let s = Learned::new(Coefficients::from([1.2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), &d);
+        assert_eq!(s.scale(&d, 1.2), 1.2, "nothing learned yet: the start");
+        let mut s = s;
+        drive(&d, &mut s, 20_000, 0.01, 5.0, 1.0);
+        assert!(s.c[FRICTION] > SCALE_MAX, "the fit itself is not clamped: {}", s.c[FRICTION]);
+        assert_eq!(s.scale(&d, 1.0), SCALE_MAX);
+    }
+
+    #[test]
+    fn nothing_is_learned_while_the_rack_sticks_or_slides_one_way_only() {
+        let d = design();
+        // Stuck right after sliding both ways (the recent past is balanced): below the sliding
+        // speed, with an estimate that says anything.
+        let mut slid = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), &d);
+        drive(&d, &mut slid, 10_000, 0.01, 1.3, 1.0);
+        let mut s = slid;
+        for i in 0..3_000 {
+            let v = 1e-3 * ((i as f64) * 0.01).sin();
+            let phi = regressors(f_nom(v), 0.002, v, &Vehicle::default(), 0.0);
+            d.sample(&mut s, &phi, 500.0 * ((i as f64) * 0.37).sin(), v, 1.0, true);
+        }
+        assert!(s.sliding.iter().all(|share| *share > MIN_BALANCE), "still balanced: {:?}", s.sliding);
+        assert_eq!((s.updates, s.c, s.p), (slid.updates, slid.c, slid.p));
+        let start = Learned::new(Coefficients::from([1.0, 1.0e4, 0.0, 0.0, 0.0, 0.0, 0.0]), &d);
+        let mut s = start;
+        for i in 0..20_000 {
+            let v = 1e-3 * ((i as f64) * 0.01).sin();
+            let phi = regressors(f_nom(v), 0.002, v, &Vehicle::default(), 0.0);
+            d.sample(&mut s, &phi, 500.0 * ((i as f64) * 0.37).sin(), v, 1.0, true);
+        }
+        assert_eq!(s.updates, 0.0);
+        assert_eq!(s.c, start.c);
+        assert_eq!(s.p, start.p);
+        // A ramp: sliding one way for 20 s.
+        let mut s = start;
+        for i in 0..20_000 {
+            let v = 0.01;
+            let x = v * i as f64 * TS;
+            let phi = regressors(f_nom(v), x, v, &Vehicle::default(), 0.0);
+            d.sample(&mut s, &phi, 9.0e4 * x + 300.0, v, 1.0, true);
+        }
+        assert_eq!(s.updates, 0.0, "sliding one way only");
+        assert_eq!(s.c, start.c);
+        // Sliding both ways, but `learn` false (the monitor's verdict).
+        let mut s = start;
+        for i in 0..20_000 {
+            let v = 0.01 * (i as f64 * 0.005).sin();
+            let phi = regressors(f_nom(v), 0.0, v, &Vehicle::default(), 0.0);
+            d.sample(&mut s, &phi, 100.0, v, 1.0, false);
+        }
+        assert_eq!((s.updates, s.c, s.p), (0.0, start.c, start.p));
+    }
+
+    #[test]
+    fn a_frozen_learner_keeps_what_it_learned_and_its_covariance_to_the_bit() {
+        let d = design();
+        let mut s = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), &d);
+        drive(&d, &mut s, 10_000, 0.01, 1.3, 1.0);
+        let (c, p) = (s.c, s.p);
+        // Ten minutes at rest: the rack creeps with sensor noise, never sliding.
+        let mut seed = 1u64;
+        for _ in 0..600_000 {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            let noise = (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+            let v = 4e-4 * noise;
+            let phi = regressors(f_nom(v), 1e-4 * noise, v, &Vehicle::default(), 0.0);
+            let scale = s.scale(&d, 1.0);
+            d.sample(&mut s, &phi, 50.0 * noise, v, scale, true);
+        }
+        assert_eq!(s.c, c);
+        assert_eq!(s.p, p);
+    }
+
+    #[test]
+    fn without_vehicle_signals_their_regressors_are_zero() {
+        let at_rest = Vehicle { v_x: 0.5, a_y: 3.0, omega_z: 0.2 };
+        let phi = regressors(100.0, 0.01, 0.02, &at_rest, 1.5);
+        assert_eq!([phi[LATERAL], phi[YAW], phi[YAW_RATE]], [0.0; 3]);
+        let driving = Vehicle { v_x: 20.0, ..at_rest };
+        let phi = regressors(100.0, 0.01, 0.02, &driving, 1.5);
+        assert_eq!([phi[LATERAL], phi[YAW], phi[YAW_RATE]], [3.0, 1.5, 0.2]);
+        assert!(!present(&Vehicle { a_y: f64::NAN, ..driving }));
+    }
+
+    #[test]
+    fn the_filters_yaw_acceleration_is_the_derivative_of_a_yaw_rate_ramp() {
+        let d = design();
+        let mut s = Learned::new(Coefficients::zeros(), &d);
+        let driving = Vehicle { v_x: 20.0, a_y: 0.0, omega_z: 0.0 };
+        for i in 0..3000 {
+            let omega = 0.5 * i as f64 * TS; // 0.5 rad/s^2
+            let phi = regressors(0.0, 0.0, 0.0, &Vehicle { omega_z: omega, ..driving }, 0.0);
+            d.sample(&mut s, &phi, 0.0, 0.0, 1.0, true);
+        }
+        assert!((d.yaw_acceleration(&s) - 0.5).abs() < 1e-3, "{}", d.yaw_acceleration(&s));
+    }
+
+    #[test]
+    fn the_state_round_trips_and_a_damaged_one_is_refused() {
+        let d = design();
+        let mut s = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), &d);
+        drive(&d, &mut s, 3000, 0.01, 1.3, 1.0);
+        let mut words = Vec::new();
+        s.save(&mut words);
+        assert_eq!(words.len(), Learned::WORDS);
+        let back = Learned::load(&words).unwrap();
+        let mut again = Vec::new();
+        back.save(&mut again);
+        assert_eq!(words, again);
+        let mut bad = words.clone();
+        bad[K] = -1.0; // a negative variance
+        assert!(Learned::load(&bad).is_err());
+        bad = words.clone();
+        bad[3] = f64::NAN;
+        assert!(Learned::load(&bad).is_err());
+        assert!(Learned::load(&words[1..]).is_err());
+    }
+}

@@ -712,6 +712,34 @@ mod tests {
     }
 
     #[test]
+    fn an_observer_started_from_learned_values_uses_them_from_its_first_sample() {
+        let starts = [
+            (V::friction_scale_start, V::friction_scale, 1.7),
+            (V::load_k_x_start, V::load_k_x, 2.5e5),
+            (V::load_k_x3_start, V::load_k_x3, -3.0e7),
+            (V::load_k_ay_start, V::load_k_ay, 310.0),
+            (V::load_k_yaw_start, V::load_k_yaw, 180.0),
+            (V::load_b_start, V::load_b, 4.0e3),
+            (V::load_k_r_start, V::load_k_r, 900.0),
+        ];
+        let mut v = Values::from_table(VARIABLES);
+        for (start, _, x) in starts {
+            v.set(start, x);
+        }
+        let mut o = RackForceObserver::default();
+        o.configure(&v).unwrap();
+        o.initialize(&mut v);
+        for k in 0..10 {
+            o.do_step(&mut v, k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        for (_, output, x) in starts {
+            assert_eq!(v.get(output), x, "{output:?}");
+        }
+        // The friction level the filter uses is the carried one.
+        assert_eq!(o.est.two.scale, 1.7);
+    }
+
+    #[test]
     fn dead_zone_shifts_outside_and_zeroes_inside() {
         assert_eq!(dead_zone(0.05, 0.1), 0.0);
         assert_eq!(dead_zone(-0.1, 0.1), 0.0);
