@@ -58,6 +58,9 @@ OBSERVERS = {"extended": ({}, False, False), "warm": ({}, True, False), "warm_st
 # Figures of a row: each observer's, and the cold run's second half.
 FIGURES = [*OBSERVERS, "extended_2nd"]
 PLANT_CASES = ("worn_gear", "suv_heavy_rack")
+# Short worker logs (run_dask): the memory a worker keeps per task it ran.
+WORKER_LOGS = {"distributed.admin.low-level-log-length": 50, "distributed.admin.log-length": 50,
+               "distributed.scheduler.events-log-length": 50}
 MODULES = ["cosim.py", "blocks.py", "figures.py", "scenarios.py", "spread.py"]
 DOCS_PAGE = ROOT / "docs" / "spread.md"
 PERCENTILES_CSV = ROOT / "docs" / "data" / "spread-percentiles.csv"
@@ -220,6 +223,18 @@ def run_one(task: dict, blobs: dict) -> dict:
     return row
 
 
+def run_sample(group: list[dict], blobs: dict) -> list[dict]:
+    """The tasks of one sample (one Dask task: its learning drives run once)."""
+    return [run_one(t, blobs) for t in group]
+
+
+def by_sample(tasks: list[dict]) -> list[list[dict]]:
+    groups: dict = {}
+    for t in tasks:
+        groups.setdefault(t["sample"], []).append(t)
+    return list(groups.values())
+
+
 def peak_memory_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
@@ -283,7 +298,9 @@ def run_serial(tasks: list[dict], progress=True):
 def run_dask(tasks: list[dict], workers: int | None = None, scheduler: str | None = None, progress=True,
              kill_a_worker_after: int | None = None):
     """The tasks on a Dask cluster. `kill_a_worker_after` = k: once k tasks are done, one worker
-    process is killed (SIGKILL), to prove that Dask re-runs its tasks and the table stays the same."""
+    process is killed (SIGKILL), to prove that Dask re-runs its tasks and the table stays the same.
+    A Dask task is a sample: all its scenarios, so that its learning drives run once."""
+    import dask
     from dask.distributed import Client, LocalCluster, as_completed
     from dask.distributed import progress as progress_bar
 
@@ -295,8 +312,12 @@ def run_dask(tasks: list[dict], workers: int | None = None, scheduler: str | Non
         # them would also load them into the in-process scheduler, i.e. into this process.)
         paths = [str(HERE), *filter(None, os.environ.get("PYTHONPATH", "").split(os.pathsep))]
         os.environ["PYTHONPATH"] = os.pathsep.join(dict.fromkeys(paths))
-        cluster = LocalCluster(n_workers=workers or os.cpu_count(), threads_per_worker=1, processes=True,
-                               dashboard_address=":0", silence_logs=40)
+        # The workers' logs hold records of every task up to their lengths (1,000 and 10,000 entries
+        # by default), which made a worker grow by about 55 kB per task (measured: 65 -> 92 MB over
+        # 240 short tasks, while a serial loop grows by 5 MB in all); 50 entries leave 10 kB.
+        with dask.config.set(WORKER_LOGS):
+            cluster = LocalCluster(n_workers=workers or os.cpu_count(), threads_per_worker=1, processes=True,
+                                   dashboard_address=":0", silence_logs=40)
         client = Client(cluster)
     try:
         if scheduler:
@@ -304,7 +325,7 @@ def run_dask(tasks: list[dict], workers: int | None = None, scheduler: str | Non
             for module in MODULES:
                 client.upload_file(str(HERE / module), load=module == MODULES[-1])
         [blobs] = client.scatter([fmu_blobs()], broadcast=True)
-        futures = client.map(run_one, tasks, blobs=blobs, pure=False)
+        futures = client.map(run_sample, by_sample(tasks), blobs=blobs, pure=False)
         if kill_a_worker_after is not None:
             for k, _ in enumerate(as_completed(futures)):
                 if k + 1 >= kill_a_worker_after:
@@ -314,7 +335,7 @@ def run_dask(tasks: list[dict], workers: int | None = None, scheduler: str | Non
         if progress:
             progress_bar(futures)
             print()
-        rows = client.gather(futures)
+        rows = [row for group in client.gather(futures) for row in group]
         memory = list(client.run(peak_memory_mb).values())
         n = len(client.scheduler_info()["workers"])
     finally:

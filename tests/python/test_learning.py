@@ -1,0 +1,71 @@
+"""The observer that learns its gear (issue 23), coupled to the plant: on a worn gear it finds the
+friction level from nominal and the estimate follows, a learning drive's values carried over
+start a run where the drive ended, and straight ahead with sensor noise and the vehicle bus
+nothing it learned moves. (The laws themselves: learn.rs's unit tests.)"""
+import numpy as np
+import pytest
+
+import cosim
+import figures as F
+import run as R
+import scenarios as S
+
+
+LEARNED = list(S.LEARNED)
+
+
+def plant(name):
+    return R.parameter_set(name, cosim.variable_names("EpsPlant")) if name != "nominal" else {}
+
+
+def learned_after(sc, duration, **kw):
+    final = {}
+    rec = S.cosimulate(sc, duration=duration, final=final, **kw)
+    return rec, final[""]
+
+
+def second_half(rec):
+    h = len(rec["F_r"]) // 2
+    part = {k: rec[k][h:] for k in ("time", "F_r", "F_r_est")}
+    return F.error_figures(part, skip=part["time"][0])["rms_rel"]
+
+
+@pytest.mark.parametrize("gear,scale,within", [("worn_gear", 2.0, 0.10), ("nominal", 1.0, 0.03)])
+def test_the_friction_level_is_learned_from_nominal_in_the_car(gear, scale, within):
+    # 30 s of the car's sweep from nominal (cold): 1.83 on the worn gear (measured 2026-12-17),
+    # 1.98 after the 60 s learning drive (the next test).
+    sc = S.SCENARIOS["car_sine_sweep_70"]
+    rec, learned = learned_after(sc, 30.0, plant_start=plant(gear))
+    assert abs(learned["friction_scale"] - scale) < within * scale, learned
+    fixed = S.cosimulate(sc, duration=30.0, plant_start=plant(gear), observer_start={"learn_gear": False})
+    if gear == "worn_gear":
+        # The calibrated friction is 86 % off there; learning brings the second half below 10 %.
+        assert second_half(rec) < 0.10 < 0.5 < second_half(fixed)
+    else:
+        # On the nominal gear learning costs, but at most 1.5 points (measured 1.85 % against 0.71 %
+        # with the calibrated friction, 2026-12-17: the load model's misfit where the rack sticks).
+        assert second_half(rec) < second_half(fixed) + 0.015
+
+
+def test_a_learning_drives_values_start_the_next_run_where_it_ended():
+    sc = S.SCENARIOS["car_sine_sweep_70"]
+    worn = plant("worn_gear")
+    warm = S.warm_start(sc, plant_start=worn)
+    assert abs(warm["friction_scale_start"] - 2.0) < 0.1, warm
+    rec, learned = learned_after(sc, 6.0, plant_start=worn, observer_start=warm)
+    cold = S.cosimulate(sc, duration=6.0, plant_start=worn)
+    assert F.error_figures(rec)["rms_rel"] < 0.5 * F.error_figures(cold)["rms_rel"]
+    assert abs(learned["friction_scale"] - warm["friction_scale_start"]) < 0.05
+
+
+def test_straight_ahead_with_sensor_noise_moves_nothing_learned():
+    # 120 s at 100 km/h, the wheel held at the centre: the sensors' noise and quantisation and the
+    # bus's noise reach the observer, the rack does not slide. Started warm from a learning drive.
+    straight = S.Scenario("straight_100", "Straight ahead at 100 km/h", 120.0, 120.0,
+                          lambda d: S.CarRig(100.0, S.hold_straight))
+    warm = S.warm_start(S.SCENARIOS["car_sine_sweep_70"])
+    rec, learned = learned_after(straight, 120.0, realism=S.Realism(mismatch=False), observer_start=warm)
+    for name, start in S.LEARNED.items():
+        before, after = warm[start], learned[name]
+        assert abs(after - before) <= 0.01 * max(abs(before), 1e-9), (name, before, after)
+    assert np.isfinite(rec["F_r_est"]).all()
