@@ -146,14 +146,27 @@ fn accuracy_table(out: &mut Report, dead_time: f64, tolerances: &[f64]) {
     }
 }
 
-fn observer_step_ns(model: f64, adapt: bool, checks: bool, steps: usize) -> f64 {
+/// One configuration of the observer for the bench.
+#[derive(Clone, Copy)]
+struct ObserverCase {
+    model: f64,
+    learn: bool,
+    vehicle: bool,
+    adapt: bool,
+    checks: bool,
+    name: &'static str,
+}
+
+fn observer_step_ns(c: ObserverCase, steps: usize) -> f64 {
     use rack_force_observer::variables::V;
     let mut i = Instance::new(&rack_force_observer::INFO, "bench", Box::new(Quiet), false);
     i.setup_experiment(None, 0.0, None);
     i.enter_initialization_mode();
-    set(&mut i, VarType::Integer, V::observer_model, model);
-    set(&mut i, VarType::Boolean, V::adapt_friction, if adapt { 1.0 } else { 0.0 });
-    set(&mut i, VarType::Boolean, V::fault_detection, if checks { 1.0 } else { 0.0 });
+    let flag = |b: bool| if b { 1.0 } else { 0.0 };
+    set(&mut i, VarType::Integer, V::observer_model, c.model);
+    set(&mut i, VarType::Boolean, V::learn_gear, flag(c.learn));
+    set(&mut i, VarType::Boolean, V::adapt_friction, flag(c.adapt));
+    set(&mut i, VarType::Boolean, V::fault_detection, flag(c.checks));
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
     let h = 1e-3;
     let clock = Instant::now();
@@ -166,6 +179,12 @@ fn observer_step_ns(model: f64, adapt: bool, checks: bool, steps: usize) -> f64 
         // A torque sensor that moves with the rotor: a constant one is flagged as frozen, and
         // the bench would time the fault path (no filter update) instead of the estimator.
         set(&mut i, VarType::Real, V::T_sen, 1.2 * (6.0 * t).cos() + 0.1 * (23.0 * t).sin());
+        if c.vehicle {
+            // The vehicle bus: 20 m/s, a_y and yaw rate following the steering.
+            set(&mut i, VarType::Real, V::v_x, 20.0);
+            set(&mut i, VarType::Real, V::a_y, 2.0 * (6.0 * t - 0.3).sin());
+            set(&mut i, VarType::Real, V::omega_z, 0.1 * (6.0 * t - 0.4).sin());
+        }
         assert_eq!(i.do_step(t, h), Status::Ok);
     }
     let elapsed = clock.elapsed().as_secs_f64() * 1e9 / steps as f64;
@@ -203,16 +222,24 @@ fn write_docs(report: &Report) {
 fn observer_lines(out: &mut Report) {
     // The rotor swings at about 1 Hz with 20 mm/s at the rack: the adaptation sees a reversal
     // every half second.
-    for (model, adapt, checks, name) in [
-        (1.0, false, true, "paper's, sec. 3"),
-        (2.0, false, true, "extended"),
-        (2.0, true, true, "extended, adapt_friction on"),
-        (2.0, false, false, "extended, fault_detection off"),
+    let case = |model, learn, vehicle, adapt, checks, name| ObserverCase { model, learn, vehicle, adapt, checks, name };
+    let mut paper = None;
+    for c in [
+        case(1.0, false, false, false, true, "paper's, sec. 3"),
+        case(2.0, true, true, false, true, "extended, learning its gear with vehicle signals (the default in a car)"),
+        case(2.0, true, false, false, true, "extended, learning its gear, steering-only"),
+        case(2.0, false, false, false, true, "extended, learning off"),
+        case(2.0, false, false, true, true, "extended, learning off, adapt_friction on"),
+        case(2.0, true, true, false, false, "extended, learning with vehicle signals, fault_detection off"),
     ] {
-        observer_step_ns(model, adapt, checks, 10_000);
-        let ns = observer_step_ns(model, adapt, checks, 1_000_000);
+        observer_step_ns(c, 10_000);
+        let ns = observer_step_ns(c, 1_000_000);
+        let ratio = *paper.get_or_insert(ns);
         out.line(format!(
-            "RackForceObserver, observer_model {model} ({name}): {ns:.0} ns per 1 ms step (set 3 inputs + fmi2DoStep, in process); ECU budget 1 ms: {:.0}x.",
+            "RackForceObserver, observer_model {} ({}): {ns:.0} ns per 1 ms step (set the inputs + fmi2DoStep, in process), {:.2}x the paper's; ECU budget 1 ms: {:.0}x.",
+            c.model,
+            c.name,
+            ns / ratio,
             1e6 / ns
         ));
         out.line("");

@@ -244,6 +244,20 @@ def extended_rows(scenario, duration):
                  run(observer_start={k: v for k, v in mismatch.items() if k in FRICTION_MISMATCH})))
     rows.append(("inertia mismatch only",
                  run(observer_start={k: v for k, v in mismatch.items() if k not in FRICTION_MISMATCH})))
+    # Learning the gear (issue 23): the nominal row learns cold with the vehicle bus's signals.
+    fixed = {"learn_gear": False}
+    rows.append(("learning off (the calibrated friction)", run(observer_start=fixed)))
+    rows.append(("steering-only (no vehicle signals), cold", run(vehicle_signals=False)))
+    warm = S.warm_start(sc)
+    rows.append(("warm: after the 60 s learning drive, with vehicle signals", run(observer_start=warm)))
+    rows.append(("warm, steering-only", run(observer_start=S.warm_start(sc, vehicle_signals=False),
+                                          vehicle_signals=False)))
+    friction = {k: v for k, v in mismatch.items() if k in FRICTION_MISMATCH}
+    rows.append(("friction and damping mismatch only, learning off", run(observer_start=dict(friction, **fixed))))
+    rows.append(("friction and damping mismatch only, warm",
+                 run(observer_start=dict(friction, **S.warm_start(sc, observer_start=friction)))))
+    rows.append(("sensors + mismatch, warm", run(realism=S.Realism(), observer_start=S.warm_start(
+        sc, realism=S.Realism(), observer_start=mismatch))))
     return rows
 
 

@@ -496,7 +496,7 @@ def plot(out: Path, rows, scenarios, factors):
 
 
 def study(samples=200, seed=1, scenarios=None, short=False, engine="dask", workers=None, scheduler=None,
-          out: Path | None = None, extra=(), progress=True, kill_a_worker_after=None, cases=PLANT_CASES):
+          out: Path | None = None, extra=(), progress=True, kill_a_worker_after=None, cases=()):
     """Runs the study; returns (rows, summary text). Writes the results under `out` if given."""
     scenarios = scenarios or list(S.SCENARIOS)
     factors = load_tolerances()
@@ -585,7 +585,7 @@ def main(argv=None):
     if a.write_docs and (a.short or scenarios):
         ap.error("--write-docs needs the full study: every scenario at full length")
     rows, text = study(a.samples, a.seed, scenarios, a.short, "serial" if a.serial else "dask", a.workers,
-                       a.scheduler, a.out)
+                       a.scheduler, a.out, cases=PLANT_CASES)
     print(text)
     print(f"results in {a.out}")
     if a.write_docs:

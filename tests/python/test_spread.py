@@ -43,7 +43,7 @@ def test_summary_and_plots_are_written(both):
     (_, out), _ = both
     text = (out / "summary.md").read_text()
     for s in SCENARIOS:
-        for observer in spread.OBSERVERS:
+        for observer in spread.FIGURES:
             assert f"| {s} | {observer} |" in text
     assert "| P50 | P95 | P99 | max |" in text and "refused" in text
     for name in ["error_distribution.png", "sensitivity.png", "spread.csv"]:
@@ -70,14 +70,17 @@ def test_a_killed_worker_s_tasks_are_rerun_and_the_table_stays_the_same(both, tm
     assert (tmp_path / "spread.csv").read_text() == (out_serial / "spread.csv").read_text()
 
 
-# Sample 3 of seed 1, drawn on 2026-12-17 (numpy 2.4.6's PCG64 from default_rng([seed, index])):
-# a draw that depends on anything but (seed, index, tolerances) changes these.
+# Sample 3 of seed 1, drawn on 2026-12-17 (numpy 2.4.6's PCG64 from default_rng([seed, index]); the
+# car's tolerances of issue 23 included): a draw that depends on anything but (seed, index,
+# tolerances) changes these.
 PINNED = {"ball_screw_stiffness": 0.9917381483614433, "belt_stiffness": 1.012164569633504,
           "column_friction": 0.9735727653444255, "motor_dead_time": 1.1648052883232858,
           "motor_time_constant": 1.134728557349344, "nut_friction": 0.7576357613001671,
           "rack_friction": 1.001592462686757, "rack_mass": 1.0193239166991275, "rotor_friction": 1.0594238572792352,
           "rotor_inertia": 0.9441033637969071, "torsion_bar_stiffness": 0.9847374068130594,
-          "viscous_damping": 1.1368347582255967, "wheel_inertia": 0.9787992037472449}
+          "vehicle_front_cornering_stiffness": 1.0684173791127982, "vehicle_mass": 0.9787992037472449,
+          "vehicle_rear_cornering_stiffness": 0.9903581661429702, "vehicle_trail": 1.0257025461500886,
+          "viscous_damping": 1.2068419709964777, "wheel_inertia": 0.9553756143102902}
 
 
 def test_a_pinned_sample_draws_the_stored_factors_in_this_process_and_in_a_dask_worker():

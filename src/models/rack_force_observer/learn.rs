@@ -28,19 +28,23 @@
 //! friction scale of 0.87 on the nominal gear instead of 1.00).
 //!
 //! The recursive least squares is a Kalman filter on the coefficients, updated only where the
-//! rack slides (`settle` samples in one direction after it broke away), where it has slid both
+//! rack slides faster than `sliding_speed` (slower, the friction is in its Stribeck range, where
+//! the estimate's error is not the friction law's) for `settle` samples in one direction, where it has slid both
 //! ways in the recent past (each direction at least `MIN_BALANCE` of the time over
 //! `balance`: sliding one way only, as in a ramp steer, friction and load cannot be told apart)
 //! and where the load is below `FORCE_RATIO` times the friction level (parking, where the tyre's
 //! bore torque is a friction of its own many times the gear's). Straight ahead, at standstill
 //! or with the rack stuck nothing is learned, so nothing drifts. Only the friction level walks
-//! (memory `memory`: temperature, wear); the covariance grows only while it learns and never
-//! beyond its prior. The friction scale is bounded to [`SCALE_MIN`, `SCALE_MAX`].
+//! (its random walk `walk`: temperature, wear; a walk of the load's coefficients lets them
+//! wander along the directions the data hardly tell apart, and the friction with them); the
+//! covariance grows only while it learns and never beyond its prior. The fit is not clamped;
+//! the scale the filter uses is, to [`SCALE_MIN`, `SCALE_MAX`], and only once `min_updates`
+//! samples were learned and its standard deviation is below [`MAX_SCALE_SD`].
 //!
-//! The load model's prediction is a third measurement of F_r for the filter once its fit is
-//! good (its confidence, 1 - residual / power over the memory, at least `min_confidence`):
-//! where the rack sticks and the steering signals cannot tell F_r from friction, the estimate
-//! rests on it (see `load_share`).
+//! With vehicle signals the load model's force is a third measurement of F_r where the rack
+//! sticks once the fit is good (its confidence, 1 - residual / power, at least
+//! `min_confidence`; [`super::two_mass`] tabulates the gains): there the steering signals cannot
+//! tell F_r from friction and the estimate rests on it (`load_share`).
 
 use nalgebra::{SMatrix, SVector};
 
@@ -91,7 +95,8 @@ pub struct Learning {
     pub friction_level: f64,
     /// Samples sliding in one direction before a sample counts.
     pub settle: f64,
-    /// Random walk of each normalised coefficient per update: prior variance times T_s / memory.
+    /// Random walk of the friction's normalised coefficient per update, relative to its prior
+    /// variance (T_s / learn_memory).
     pub walk: f64,
     /// Standard deviation of the fit's residual (N).
     pub residual: f64,
@@ -121,7 +126,7 @@ pub struct Vehicle {
 #[derive(Clone, Copy, Debug)]
 pub struct Learned {
     /// Coefficients in physical units: scale (1), k_x (N/m), k_x3 (N/m^3), k_ay (N s^2/m),
-    /// k_yaw (N s^2/rad), b (N s/m).
+    /// k_yaw (N s^2/rad), b (N s/m), k_r (N s/rad).
     pub c: Coefficients,
     /// Covariance of the normalised coefficients.
     pub p: Cov,

@@ -41,6 +41,12 @@
 //! friction error d; theta += gain d. Reversals with a gap longer than MAX_GAP, or whose windows
 //! are cut short, give no measurement, and sliding alone never moves theta.
 //!
+//! Learning the gear (`learn_gear`, [`super::learn`], which replaces the adaptation when on):
+//! theta is the identified friction level, and with vehicle signals the identified load model's
+//! force is a third measurement of F_r (row e_F of C, noise sigma_v_load) at the table's entries
+//! where the rack sticks (slope from `STICK_SLOPE` on); each entry also holds the share of a
+//! constant load measurement in the estimate, the DC gain [(I - A (I - L C))^-1 A L]_(F, load).
+//!
 use nalgebra::{SMatrix, SVector};
 
 use super::learn::{self, Coefficients, Learned, Learning, Vehicle};

@@ -88,7 +88,7 @@ model_variables! {
     v_r_est: Real Output Continuous = 0.0, "m/s", "Estimated rack speed (model 1: rotor speed / i_APA)";
     x_r_est: Real Output Continuous = 0.0, "m", "Estimated rack position (model 1: rotor angle / i_APA)";
     F_f_est: Real Output Continuous = 0.0, "N", "Model 2: rack friction force at the estimated rack speed (eq. 5, scaled); model 1: T_f_est i_APA";
-    friction_scale: Real Output Continuous = 0.0, "1", "Friction level in use relative to the parameters (1 unless adapt_friction)";
+    friction_scale: Real Output Continuous = 0.0, "1", "Friction level in use relative to the parameters: learned (learn_gear; carry it over as friction_scale_start), adapted (adapt_friction), else 1";
     L2_xm_phi: Real CalculatedParameter Fixed = 0.0, "m/rad", "Model 2 Kalman gain while sliding: rotor-side position row, angle measurement";
     L2_vm_phi: Real CalculatedParameter Fixed = 0.0, "m/(s.rad)", "Model 2 Kalman gain while sliding: rotor-side speed row, angle measurement";
     L2_xr_phi: Real CalculatedParameter Fixed = 0.0, "m/rad", "Model 2 Kalman gain while sliding: rack position row, angle measurement";
