@@ -324,12 +324,9 @@ def run_case(task):
     duration = sc.short_duration if short else sc.duration
     kw = dict(kw)
     ecu = kw.pop("ecu", None)
-    if kw.pop("warm", False):
-        # After the 60 s learning drive on the same gear, its learned values carried over.
-        same = {k: kw[k] for k in ("plant_start", "realism", "vehicle_signals", "observer_start") if k in kw}
-        if "realism" in same:
-            same["realism"] = S.Realism(mismatch=same["realism"].mismatch)
-        warm = S.warm_start(sc, duration=S.WARMUP["car"].short_duration if short else None, h=h, **same)
+    warm = kw.pop("warm", None)
+    if warm is not None:
+        # The values of the learning drive on the same gear (run_warm, once per kind and case).
         kw["observer_start"] = dict(kw.get("observer_start") or {}, **warm)
     rig = sc.rig(duration)
     if ecu is not None:
@@ -362,6 +359,27 @@ def run_case(task):
                               ST.linear_loop(op, ST.FREQUENCIES, p, ST.LOAD_STIFFNESS[0]))
     cosim.cleanup()
     return rows, extras
+
+
+def warm_key(sc: S.Scenario, kw: dict):
+    """What a warm case's learning drive depends on: the kind of rig and the case's plant, sensor
+    effects, vehicle signals and observer (not the scenario: one drive serves every car scenario)."""
+    real = kw.get("realism")
+    return ("car" if sc.is_car else "bench", repr(sorted((kw.get("plant_start") or {}).items())),
+            None if real is None else real.mismatch, kw.get("vehicle_signals", True),
+            repr(sorted((kw.get("observer_start") or {}).items())))
+
+
+def run_warm(task):
+    """The learning drive of a warm case (after it, the learned values carried over)."""
+    scenario, kw, h, short = task
+    same = {k: kw[k] for k in ("plant_start", "vehicle_signals", "observer_start") if k in kw}
+    if kw.get("realism") is not None:
+        same["realism"] = S.Realism(mismatch=kw["realism"].mismatch)
+    sc = S.SCENARIOS[scenario]
+    values = S.warm_start(sc, duration=S.WARMUP["car"].short_duration if short else None, h=h, **same)
+    cosim.cleanup()
+    return values
 
 
 def pct(x, digits=2):
@@ -630,6 +648,16 @@ def main(argv=None):
         # The longest tasks first, so that the workers finish together.
         order = sorted(range(len(tasks)), key=lambda i: -S.SCENARIOS[tasks[i][0]].duration)
         with multiprocessing.get_context("spawn").Pool(min(jobs, len(tasks))) as pool:
+            # The learning drives of the warm cases first, one per kind of rig and case.
+            drives = {}
+            for name, _, kw, *_ in tasks:
+                if kw.get("warm"):
+                    drives.setdefault(warm_key(S.SCENARIOS[name], kw), (name, kw, args.step, args.short))
+            learned = dict(zip(drives, pool.map(run_warm, list(drives.values()), chunksize=1)))
+            print(f"learning drives: {len(learned)} done", flush=True)
+            for i, (name, label, kw, *rest) in enumerate(tasks):
+                if kw.get("warm"):
+                    tasks[i] = (name, label, dict(kw, warm=learned[warm_key(S.SCENARIOS[name], kw)]), *rest)
             for done, result in enumerate(pool.imap(run_case, [tasks[i] for i in order]), 1):
                 i = order[done - 1]
                 print(f"[{done}/{len(tasks)}] {tasks[i][0]}: {tasks[i][1]}", flush=True)
