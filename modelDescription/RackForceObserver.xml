@@ -346,7 +346,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="friction_scale" valueReference="76" causality="output" variability="continuous" initial="calculated" description="Friction level in use relative to the parameters (1 unless adapt_friction)">
+    <ScalarVariable name="friction_scale" valueReference="76" causality="output" variability="continuous" initial="calculated" description="Friction level in use relative to the parameters: learned (learn_gear; carry it over as friction_scale_start), adapted (adapt_friction), else 1">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 78 -->
@@ -515,7 +515,7 @@
     </ScalarVariable>
     <!-- index 119 -->
     <ScalarVariable name="learn_memory" valueReference="118" causality="parameter" variability="fixed" description="Model 2 learning: memory of the friction level (temperature, wear): its random walk per learned sample is its prior variance times T_s / learn_memory; the load model keeps all it learned">
-      <Real start="3600" unit="s" displayUnit="ms" min="0"/>
+      <Real start="100000" unit="s" displayUnit="ms" min="0"/>
     </ScalarVariable>
     <!-- index 120 -->
     <ScalarVariable name="learn_settle" valueReference="119" causality="parameter" variability="fixed" description="Model 2 learning: how long the rack must slide in one direction before a sample is learned from">
@@ -526,7 +526,7 @@
       <Real start="20" unit="N" min="0"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="learn_confidence_min" valueReference="121" causality="parameter" variability="fixed" description="Model 2 learning: with vehicle signals, the load model serves as a third measurement of F_r where the rack sticks once its fit's confidence (1 - residual / power) reaches this">
+    <ScalarVariable name="learn_confidence_min" valueReference="121" causality="parameter" variability="fixed" description="Model 2 learning: with vehicle signals the load model serves as a third measurement of F_r where the rack sticks once learn_confidence reaches this">
       <Real start="0.9" unit="1" min="0" max="1"/>
     </ScalarVariable>
     <!-- index 123 -->
@@ -582,7 +582,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="learn_confidence" valueReference="135" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: 1 - residual / power of the identification's fit (smoothed over 10 s of learned samples; 0 until 500 samples were learned from)">
+    <ScalarVariable name="learn_confidence" valueReference="135" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: 1 - misfit / power of the load model and friction on the unfiltered samples learned from (smoothed over 10 s of them; 0 until 500 samples); the learned friction is used from 0.6 on">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 137 -->

@@ -73,8 +73,15 @@ pub const SCALE_MAX: f64 = 3.0;
 pub const MIN_BALANCE: f64 = 0.05;
 /// Time over which the fit's confidence is smoothed (s, of learned samples).
 pub const CONFIDENCE_TIME: f64 = 10.0;
+/// The confidence from which on the learned friction is used (measured: 0.2-0.26 on the
+/// bench's force sweep, whose rack force no load model of x and v describes; 0.9 and more in the
+/// car and on the bench's torque sweep, from the first seconds on a worn gear).
+pub const FRICTION_CONFIDENCE: f64 = 0.6;
 /// The friction scale's standard deviation below which the learned scale is used.
 pub const MAX_SCALE_SD: f64 = 0.03;
+/// Samples whose innovation exceeds GATE standard deviations of its predicted spread are not
+/// learned from.
+pub const GATE: f64 = 4.0;
 /// Nothing is learned where the load exceeds this many times the friction level.
 pub const FORCE_RATIO: f64 = 10.0;
 /// Below this vehicle speed (m/s) the vehicle signals are absent: steering-only.
@@ -215,10 +222,15 @@ impl Learned {
         (1.0 - self.residual / self.power).clamp(0.0, 1.0)
     }
 
-    /// The friction scale in use: the learned one once it has learned enough and its standard
-    /// deviation is below `MAX_SCALE_SD`.
+    /// The friction scale in use: the learned one once it has learned enough, its standard
+    /// deviation is below `MAX_SCALE_SD` and the fit explains the load (its confidence at least
+    /// `FRICTION_CONFIDENCE`: where the load model cannot describe the rack force, as on a force
+    /// sweep, its misfit would pass for friction).
     pub fn scale(&self, d: &Learning, start: f64) -> f64 {
-        if self.updates < d.min_updates || self.p[(FRICTION, FRICTION)].sqrt() > MAX_SCALE_SD * d.friction_level {
+        if self.updates < d.min_updates
+            || self.p[(FRICTION, FRICTION)].sqrt() > MAX_SCALE_SD * d.friction_level
+            || self.confidence(d) < FRICTION_CONFIDENCE
+        {
             start
         } else {
             self.c[FRICTION].clamp(SCALE_MIN, SCALE_MAX)
@@ -292,8 +304,13 @@ impl Learning {
         let y = f_est + scale * phi[FRICTION];
         let signals = [phi[FRICTION], phi[STIFFNESS], phi[PROGRESSION], phi[LATERAL], phi[DAMPING], phi[YAW_RATE], y];
         let f = self.filter(s, &signals);
+        // The unfiltered sample as the fit sees it: its misfit is the confidence's measure (the
+        // filtered one misses whatever the filter takes out, such as a fast force sweep).
+        let mut raw = *phi;
+        raw[YAW] = self.yaw_acceleration(s);
+        let raw_y = y;
         let mut phi = Coefficients::from([f[0], f[1], f[2], f[3], 0.0, f[4], f[5]]);
-        phi[YAW] = self.yaw_acceleration(s);
+        phi[YAW] = raw[YAW];
         let y = f[6];
         let sliding = v.abs() > self.sliding_speed;
         if sliding && v.signum() * s.run >= 0.0 {
@@ -322,6 +339,11 @@ impl Learning {
         let innovation = y - predicted;
         let pz = s.p * z;
         let variance = z.dot(&pz) + self.residual * self.residual;
+        if innovation * innovation > GATE * GATE * variance {
+            // Far beyond what the fit and its uncertainty allow: a load the model cannot
+            // describe (a force sweep's inertial forces), not a measurement of the friction.
+            return;
+        }
         let gain = pz / variance;
         let theta = theta + gain * innovation;
         s.p -= gain * pz.transpose();
@@ -343,8 +365,9 @@ impl Learning {
         if c.iter().all(|x| x.is_finite()) {
             s.c = c;
         }
-        let load = y - s.c[FRICTION] * phi[FRICTION];
-        s.residual += self.smoothing * (innovation * innovation - s.residual);
+        let misfit = raw_y - s.c.dot(&raw);
+        let load = raw_y - s.c[FRICTION] * raw[FRICTION];
+        s.residual += self.smoothing * (misfit * misfit - s.residual);
         s.power += self.smoothing * (load * load - s.power);
         s.updates += 1.0;
     }

@@ -132,10 +132,10 @@ model_variables! {
     a_y: Real Input Continuous = 0.0, "m/s2", "Lateral acceleration from the vehicle bus (optional, used when v_x >= 1 m/s)";
     omega_z: Real Input Continuous = 0.0, "rad/s", "Yaw rate from the vehicle bus (optional, used when v_x >= 1 m/s)";
     learn_gear: Boolean Parameter Fixed = 1.0, "", "Model 2: identify the friction level and a load model of the rack force online (recursive least squares where the rack slides) and use the load model where the rack sticks; off: the calibrated friction and no load model";
-    learn_memory: Real Parameter Fixed = 3600.0, "s", "Model 2 learning: memory of the friction level (temperature, wear): its random walk per learned sample is its prior variance times T_s / learn_memory; the load model keeps all it learned", min = 0.0;
+    learn_memory: Real Parameter Fixed = 1.0e5, "s", "Model 2 learning: memory of the friction level (temperature, wear): its random walk per learned sample is its prior variance times T_s / learn_memory; the load model keeps all it learned", min = 0.0;
     learn_settle: Real Parameter Fixed = 0.03, "s", "Model 2 learning: how long the rack must slide in one direction before a sample is learned from", min = 0.0;
     learn_residual: Real Parameter Fixed = 20.0, "N", "Model 2 learning: standard deviation of the identification's residual (the load model's misfit where the rack slides)", min = 0.0;
-    learn_confidence_min: Real Parameter Fixed = 0.9, "1", "Model 2 learning: with vehicle signals, the load model serves as a third measurement of F_r where the rack sticks once its fit's confidence (1 - residual / power) reaches this", min = 0.0, max = 1.0;
+    learn_confidence_min: Real Parameter Fixed = 0.9, "1", "Model 2 learning: with vehicle signals the load model serves as a third measurement of F_r where the rack sticks once learn_confidence reaches this", min = 0.0, max = 1.0;
     sigma_v_load: Real Parameter Fixed = 300.0, "N", "Model 2 learning: measurement noise of the load model's force as a third measurement of F_r where the rack sticks (vehicle signals present)", min = 0.0;
     friction_scale_start: Real Parameter Fixed = 1.0, "1", "Model 2 learning: friction scale to start from (the friction_scale output of an earlier run to carry it over)", min = 0.3, max = 3.0;
     load_k_x_start: Real Parameter Fixed = 0.0, "N/m", "Model 2 learning: load model's rack-position coefficient to start from (load_k_x of an earlier run)";
@@ -149,7 +149,7 @@ model_variables! {
     load_k_yaw: Real Output Continuous = 0.0, "N.s2/rad", "Model 2 learning: identified load model, yaw-acceleration coefficient";
     load_b: Real Output Continuous = 0.0, "N.s/m", "Model 2 learning: identified load model, rack-speed coefficient (the force in phase with the rack speed)";
     F_r_load: Real Output Continuous = 0.0, "N", "Model 2 learning: the load model's rack force at the present state and vehicle signals";
-    learn_confidence: Real Output Continuous = 0.0, "1", "Model 2 learning: 1 - residual / power of the identification's fit (smoothed over 10 s of learned samples; 0 until 500 samples were learned from)";
+    learn_confidence: Real Output Continuous = 0.0, "1", "Model 2 learning: 1 - misfit / power of the load model and friction on the unfiltered samples learned from (smoothed over 10 s of them; 0 until 500 samples); the learned friction is used from 0.6 on";
     learn_updates: Real Output Continuous = 0.0, "1", "Model 2 learning: samples learned from so far";
     learn_filter: Real Parameter Fixed = 0.1, "s", "Model 2 learning: time constant of the critically damped second-order low-pass applied alike to every signal of the identification (takes out the bus's noise and steps)", min = 0.0;
     load_k_r_start: Real Parameter Fixed = 0.0, "N.s/rad", "Model 2 learning: load model's yaw-rate coefficient to start from (load_k_r of an earlier run)";
