@@ -274,9 +274,9 @@ def bench_multisine(t):
 # The learning drives (issue 23): 60 s on the same gear before a warm run, whose learned values
 # the warm run starts from (what an ECU keeps across ignition cycles). Not scored.
 WARMUP = {
-    "car": Scenario("warmup_car", "Learning drive: country road at 80 km/h, multi-sine steering, 60 s", 60.0, 20.0,
+    "car": Scenario("warmup_car", "Learning drive: country road at 80 km/h, multi-sine steering, 60 s", 60.0, 6.0,
                     lambda d: CarRig(80.0, multisine_angle)),
-    "bench": Scenario("warmup_bench", "Learning run on the bench: multi-sine motor torque, 60 s", 60.0, 20.0,
+    "bench": Scenario("warmup_bench", "Learning run on the bench: multi-sine motor torque, 60 s", 60.0, 6.0,
                       lambda d: FunctionRig(lambda t, y, h: (0.0, bench_multisine(t),
                                                               BenchSpring().force(y["x_r"], y["v_r"])))),
 }
