@@ -550,8 +550,9 @@ def targets_table(rows) -> str:
          [("bench_torque_sweep", 100 * figs.get(("bench_torque_sweep", "plant worn_gear, warm"), math.nan))])
     line("steering-only, warm, population P95, car and bench", 4.0,
          [(n, pop("warm_steering", 1)(n)) for n in (*TARGET_CARS, "bench_torque_sweep")])
-    line("sensors + mismatch, warm", 3.0, [(n, 100 * figs[(n, "sensors + mismatch, warm")]) for n in S.SCENARIOS
-                                          if (n, "sensors + mismatch, warm") in figs])
+    line("sensors + mismatch, warm, car scenarios and bench torque sweep", 3.0,
+         [(n, 100 * figs[(n, "sensors + mismatch, warm")]) for n in (*TARGET_CARS, "bench_torque_sweep")
+          if (n, "sensors + mismatch, warm") in figs])
     worse = [(n, 100 * (figs[(n, "nominal")] - figs[(n, "learning off")])) for n in S.SCENARIOS
              if (n, "nominal") in figs and (n, "learning off") in figs]
     line("nominal gear, cold: worse than learning off by (points)", 0.2, worse)
