@@ -63,7 +63,7 @@ def test_its_accuracy_on_the_family_is_what_docs_plant_md_states():
 
 def extremes():
     """The spread's tolerances all at their lower and all at their upper limits."""
-    factors = spread.load_tolerances()
+    factors = [f for f in spread.load_tolerances() if f.model == "plant"]
     nominal = spread.nominal_values({p for f in factors for p in f.parameters})
     return [spread.plant_start({f.name: 1.0 + sign * f.rel for f in factors}, factors, nominal) for sign in (-1, 1)]
 
