@@ -232,8 +232,10 @@ fn observer_lines(out: &mut Report) {
         case(2.0, false, false, true, true, "extended, learning off, adapt_friction on"),
         case(2.0, true, true, false, false, "extended, learning with vehicle signals, fault_detection off"),
     ] {
+        // The fastest of three: this VM's neighbours slow single runs by up to 1.8x (measured:
+        // the paper's observer at 148 and at 267 ns in two runs of the same build).
         observer_step_ns(c, 10_000);
-        let ns = observer_step_ns(c, 1_000_000);
+        let ns = (0..3).map(|_| observer_step_ns(c, 300_000)).fold(f64::INFINITY, f64::min);
         let ratio = *paper.get_or_insert(ns);
         out.line(format!(
             "RackForceObserver, observer_model {} ({}): {ns:.0} ns per 1 ms step (set the inputs + fmi2DoStep, in process), {:.2}x the paper's; ECU budget 1 ms: {:.0}x.",
