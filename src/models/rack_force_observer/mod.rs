@@ -51,6 +51,18 @@ pub static INFO: ModelInfo = ModelInfo {
     non_finite_inputs: &[V::T_em as u32, V::T_sen as u32, V::phi_ro as u32, V::omega_ro as u32],
 };
 
+/// The learned coefficients in learn.rs's order: the parameter a run starts from and the output
+/// that reports it (carry the one over into the other).
+const LEARNED: [(V, V); learn::K] = [
+    (V::friction_scale_start, V::friction_scale),
+    (V::load_k_x_start, V::load_k_x),
+    (V::load_k_x3_start, V::load_k_x3),
+    (V::load_k_ay_start, V::load_k_ay),
+    (V::load_k_yaw_start, V::load_k_yaw),
+    (V::load_b_start, V::load_b),
+    (V::load_k_r_start, V::load_k_r),
+];
+
 /// Most samples one fmi2DoStep processes (a communication step of 1e8 T_s is an error).
 const MAX_SAMPLES_PER_STEP: f64 = 1e8;
 
@@ -380,15 +392,7 @@ fn extended_design(v: &Values, i_apa: f64, ts: f64) -> Result<TwoMass, String> {
             sliding_speed: v.get(V::learn_speed),
             balance: (ts / v.get(V::learn_balance_time)).min(1.0),
         };
-        let start = learn::Coefficients::from([
-            v.get(V::friction_scale_start),
-            v.get(V::load_k_x_start),
-            v.get(V::load_k_x3_start),
-            v.get(V::load_k_ay_start),
-            v.get(V::load_k_yaw_start),
-            v.get(V::load_b_start),
-            v.get(V::load_k_r_start),
-        ]);
+        let start = learn::Coefficients::from(LEARNED.map(|(start, _)| v.get(start)));
         (design, start, v.get(V::sigma_v_load))
     });
     TwoMass::design(phys, ts, &weights, adapt, learning)
@@ -410,9 +414,9 @@ impl RackForceObserver {
             v.set(V::F_f_est, e.rack_friction);
             v.set(V::friction_scale, e.scale);
             let l = &e.learned;
-            let outputs = [V::load_k_x, V::load_k_x3, V::load_k_ay, V::load_k_yaw, V::load_b, V::load_k_r];
-            for (vr, c) in outputs.into_iter().zip(&l.c.as_slice()[1..]) {
-                v.set(vr, *c);
+            // The friction scale in use (above), not the fit's own.
+            for ((_, output), c) in LEARNED.iter().zip(l.c.iter()).skip(1) {
+                v.set(*output, *c);
             }
             v.set(V::F_r_load, e.load);
             v.set(V::learn_updates, l.updates);
