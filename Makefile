@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all examples docs planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo test test-rust test-python bench error-budget tune model-descriptions panic-probe memcheck memcheck-short mutants clean
+.PHONY: all examples docs planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo docs-check test test-rust test-python bench error-budget tune model-descriptions panic-probe memcheck memcheck-short mutants clean
 
 all: demo
 
@@ -32,6 +32,11 @@ demo: fmus
 	$(PY) validation/run.py all --write-docs
 
 test: fmus test-rust memcheck-short test-python
+
+# The full staleness check of the validation's tables: reruns `validation/run.py all` (about 4 min)
+# and compares every generated table; make test compares the sources' fingerprint only.
+docs-check: fmus
+	EPS_DOCS_RERUN=1 $(PY) -m pytest tests/python/test_validation_suite.py -q -k readme_validation_tables
 
 # The test-only library with a model that panics on purpose (never packaged).
 panic-probe: setup

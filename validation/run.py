@@ -25,6 +25,7 @@ import cosim
 import faults as FAULTS
 import figures as F
 import scenarios as S
+import sources as SOURCES
 import stability as ST
 from blocks import EcuAssist
 
@@ -720,7 +721,9 @@ def main(argv=None):
         if args.write_docs:
             import shutil
             shutil.copyfile(args.out / "headline.png", ROOT / "docs" / "img" / "headline.png")
-            print("wrote docs/validation.md, the headline table of README.md and docs/img/headline.png")
+            SOURCES.write()
+            print("wrote docs/validation.md, the headline table of README.md, docs/img/headline.png and the "
+                  "sources' fingerprint (docs/data/validation-sources.txt)")
     return 0
 
 

@@ -2,6 +2,7 @@
 and clear errors for misuse of the command line."""
 import json
 import math
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -135,10 +136,39 @@ def test_measured_loop_gain_through_the_fmu_matches_the_linearised_chain():
     assert np.max(np.abs(small[band] / measured[band] - 1.0)) < 0.02
 
 
+def test_validation_tables_come_from_these_sources():
+    # A staleness check: the tables of docs/validation.md, docs/observer.md and the README were
+    # written (`make demo`) from the sources as they are now. The fingerprint covers the Rust of
+    # both FMUs and the harness (validation/sources.py); `make docs-check` reruns everything.
+    import sources
+    recorded = sources.recorded()
+    assert recorded is not None, "docs/data/validation-sources.txt is missing: run `make demo`"
+    assert recorded == sources.fingerprint(), (
+        "the validation's sources changed since the tables were written: run `make demo` "
+        "(validation/run.py all --write-docs) and commit the tables with the change")
+
+
+def test_the_fingerprint_sees_a_change_in_the_observer(tmp_path):
+    # The fingerprint must move when the code behind a figure does (a copy of the tree, one byte of
+    # the observer's core or the FMU's observer changed).
+    import shutil
+    import sources
+    for p in sources.files():
+        dst = tmp_path / p.relative_to(ROOT)
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(p, dst)
+    before = sources.fingerprint(tmp_path)
+    target = next(p for p in sources.files(tmp_path) if "rack_force_observer" in p.as_posix() or "rfo-core" in p.as_posix())
+    target.write_text(target.read_text() + "\n")
+    assert sources.fingerprint(tmp_path) != before, target
+
+
+@pytest.mark.skipif(os.environ.get("EPS_DOCS_RERUN") != "1",
+                    reason="the full rerun (about 4 min) is `make docs-check`; make test checks the fingerprint")
 def test_readme_validation_tables_are_current():
     # A staleness check, not a test of correctness: the tables of docs/validation.md and the
     # README's headline table are `validation/run.py all` (full length, every case) verbatim; this
-    # reruns it (about 70 s on two cores) and fails when any differs.
+    # reruns it (about 4 min on two cores) and fails when any differs.
     out = subprocess.run([*RUN, "all", "--check-docs", "--out", str(ROOT / "target" / "readme-check")],
                          capture_output=True, text=True)
     assert out.returncode == 0, out.stderr[-2000:]
