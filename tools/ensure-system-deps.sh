@@ -4,7 +4,8 @@
 # binutils (nm, for the export test) and valgrind (make memcheck); and for the other platforms the
 # FMUs carry: the MinGW-w64 GCC (win64) and the AArch64 GNU cross GCC with its libc (aarch64-linux),
 # Wine and qemu-user, which run the replay tests of those binaries, and the two rust targets
-# (rustup). Debian/Ubuntu packages; runs apt-get only when something is missing. Without apt-get
+# (rustup); for the ECU core: gcc-arm-none-eabi with newlib, qemu-system-arm and the rust target
+# thumbv7em-none-eabihf. Debian/Ubuntu packages; runs apt-get only when something is missing. Without apt-get
 # the cross tools are reported and skipped (`make fmus` then builds the host's binary only; the
 # platform tests fail and say why); the host's build dependencies are required.
 set -euo pipefail
@@ -73,12 +74,18 @@ command -v wine >/dev/null 2>&1 || cross+=(wine64)
 command -v qemu-aarch64 >/dev/null 2>&1 || cross+=(qemu-user)
 command -v aarch64-linux-gnu-gcc >/dev/null 2>&1 || cross+=(gcc-aarch64-linux-gnu)
 [ -e /usr/aarch64-linux-gnu/lib/libc.so ] || cross+=(libc6-dev-arm64-cross)
+# The observer core on the ECU targets (make ecu, and its short form in make test): the bare-metal
+# Arm GCC with newlib (semihosting) links ecu/run.c, qemu-system-arm runs it on the MPS2 boards.
+command -v qemu-system-arm >/dev/null 2>&1 || cross+=(qemu-system-arm)
+command -v arm-none-eabi-gcc >/dev/null 2>&1 || cross+=(gcc-arm-none-eabi)
+compgen -G '/usr/lib/arm-none-eabi/newlib/thumb/v7e-m+dp/hard/librdimon_nano.a' >/dev/null ||
+    cross+=(libnewlib-arm-none-eabi)
 
 add_rust_targets() {
     command -v rustup >/dev/null 2>&1 || { echo "setup: no rustup; the win64 and aarch64-linux binaries are skipped" >&2; return 0; }
     local installed
     installed=$(rustup target list --installed)
-    for t in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu; do
+    for t in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu thumbv7em-none-eabihf; do
         grep -qx "$t" <<<"$installed" || { echo "setup: rustup target add $t"; rustup target add "$t" >/dev/null; }
     done
 }

@@ -16,7 +16,10 @@ RECORD = ROOT / "docs" / "data" / "validation-sources.txt"
 # the build script, the locked dependencies) and the harness with its data. The spread's
 # percentiles enter the targets table.
 PATTERNS = ("src/**/*.rs", "rfo-core/src/**/*.rs", "rfo-core/Cargo.toml", "build.rs", "Cargo.toml", "Cargo.lock",
-            "validation/*.py", "validation/*.toml", "docs/data/spread-percentiles.csv")
+            *(f"validation/{m}.py" for m in ("run", "cosim", "blocks", "faults", "figures", "scenarios", "stability")),
+            "docs/data/spread-percentiles.csv")
+# The harness's modules above are what run.py imports (a test holds the list to it); the other
+# scripts of validation/ (spread, tuning, ecu, ...) write no table of make demo.
 
 
 def files(root: Path = ROOT) -> list[Path]:

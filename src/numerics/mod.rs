@@ -1,7 +1,6 @@
-//! Numerical methods shared by the models: a stiff integrator, a Riccati solver, the poles of
-//! an error dynamics.
+//! Numerical methods of the plant: a stiff integrator and its LU solver. The Riccati solver and
+//! the poles of an error dynamics are the observer's, in its core ([`rfo_core::dare`],
+//! [`rfo_core::poles`]).
 
-pub mod dare;
 pub mod lu;
-pub mod poles;
 pub mod rosenbrock;

@@ -163,6 +163,16 @@ def test_the_fingerprint_sees_a_change_in_the_observer(tmp_path):
     assert sources.fingerprint(tmp_path) != before, target
 
 
+def test_the_fingerprint_covers_every_module_run_py_imports():
+    out = subprocess.run([sys.executable, "-c", "import sys, run; print('\\n'.join(m.__file__ or '' for m in "
+                          "list(sys.modules.values()) if getattr(m, '__file__', None)))"],
+                         cwd=ROOT / "validation", capture_output=True, text=True, check=True)
+    import sources
+    covered = {p.resolve() for p in sources.files()}
+    local = {Path(f).resolve() for f in out.stdout.split() if Path(f).resolve().parent == ROOT / "validation"}
+    assert local and local - {ROOT / "validation" / "sources.py"} <= covered, sorted(local - covered)
+
+
 @pytest.mark.skipif(os.environ.get("EPS_DOCS_RERUN") != "1",
                     reason="the full rerun (about 4 min) is `make docs-check`; make test checks the fingerprint")
 def test_readme_validation_tables_are_current():

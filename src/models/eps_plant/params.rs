@@ -3,7 +3,7 @@
 // NaN-aware checks: `!(x > 0.0)` also refuses NaN, which `x <= 0.0` would let through.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::friction::Friction;
+use super::friction::{self, Friction};
 use super::variables::V;
 use crate::fmi::Values;
 
@@ -176,7 +176,7 @@ impl Params {
                 v.get(V::i_li2)
             ));
         }
-        let friction = |c, s, vs, v96, b| Friction::from_values(v, [c, s, vs, v96, b]);
+        let friction = |c, s, vs, v96, b| friction::from_values(v, [c, s, vs, v96, b]);
         let (i_pi, i_sc, i_be) = (v.get(V::i_pi), v.get(V::i_sc), v.get(V::i_be));
         let params = Params {
             model_order: order as usize,

@@ -197,7 +197,7 @@ impl<const N: usize> Blocks<N> {
 
 /// eq. 2e solved exactly: T_em a time t after it was `start`, with the delayed reference held.
 fn motor_torque(start: f64, reference: f64, tau: f64, t: f64) -> f64 {
-    reference + (start - reference) * (-t / tau).exp()
+    reference + (start - reference) * rfo_core::math::exp(-t / tau)
 }
 
 impl<'a, const N: usize> ChainOde<'a, N> {

@@ -1,6 +1,7 @@
 //! Poles of a discrete error dynamics e+ = M e, reported as frequencies |ln z| / (2 pi T_s):
 //! `frequencies(balance(&m).complex_eigenvalues().as_slice(), ts)`.
 
+use crate::math;
 use nalgebra::{Complex, SMatrix};
 
 /// A diagonal similarity of `m` by powers of two that evens out its row and column norms
@@ -53,10 +54,11 @@ pub fn balance<const N: usize>(m: &SMatrix<f64, N, N>) -> SMatrix<f64, N, N> {
 pub fn frequencies<const N: usize>(eigenvalues: &[Complex<f64>], ts: f64) -> [f64; N] {
     let mut out = [0.0; N];
     for (f, z) in out.iter_mut().zip(eigenvalues) {
-        *f =
-            (z.norm().max(f64::MIN_POSITIVE).ln().powi(2) + z.arg().powi(2)).sqrt() / (2.0 * std::f64::consts::PI * ts);
+        *f = math::sqrt(
+            math::sq(math::ln(math::hypot(z.re, z.im).max(f64::MIN_POSITIVE))) + math::sq(math::atan2(z.im, z.re)),
+        ) / (2.0 * core::f64::consts::PI * ts);
     }
-    out.sort_by(f64::total_cmp);
+    out.sort_unstable_by(f64::total_cmp);
     out
 }
 

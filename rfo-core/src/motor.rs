@@ -2,6 +2,9 @@
 //! delayed by whole samples, then the first-order lag solved exactly. The torque handed to the
 //! 1-mass model is the lag's mean over the sample, the input that a zero-order-hold model needs.
 
+use crate::error::{Error, Kind};
+use crate::math;
+
 /// Longest dead time the delay line holds, in samples.
 pub const MAX_DELAY_SAMPLES: usize = 64;
 
@@ -27,17 +30,21 @@ impl Default for MotorState {
     }
 }
 
+/// No dead time, no lag.
+impl Default for MotorPath {
+    fn default() -> Self {
+        MotorPath { delay: 0, decay: 0.0, mean: 1.0 }
+    }
+}
+
 impl MotorPath {
-    pub fn new(dead_time: f64, tau: f64, ts: f64) -> Result<Self, String> {
-        let delay = (dead_time / ts).round();
+    pub fn new(dead_time: f64, tau: f64, ts: f64) -> Result<Self, Error> {
+        let delay = math::round(dead_time / ts);
         if delay as usize >= MAX_DELAY_SAMPLES {
-            return Err(format!(
-                "dead time T_t = {dead_time} s is {delay} samples; at most {} are held",
-                MAX_DELAY_SAMPLES - 1
-            ));
+            return Err(Error::new(Kind::DeadTime { dead_time, samples: delay, max: MAX_DELAY_SAMPLES - 1 }));
         }
         let (decay, mean) = if tau > 0.0 {
-            let a = (-ts / tau).exp();
+            let a = math::exp(-ts / tau);
             (a, tau / ts * (1.0 - a))
         } else {
             (0.0, 1.0)
@@ -64,14 +71,19 @@ impl MotorPath {
         mean
     }
 
-    pub fn load(&self, words: &[f64]) -> Result<MotorState, String> {
+    pub fn load(&self, words: &[f64]) -> Result<MotorState, Error> {
         if words.len() != MAX_DELAY_SAMPLES + 2 {
-            return Err(format!("observer motor state: {} words, expected {}", words.len(), MAX_DELAY_SAMPLES + 2));
+            return Err(Error::new(Kind::StateLength {
+                what: "observer motor state",
+                words: words.len(),
+                expected: MAX_DELAY_SAMPLES + 2,
+                finite: false,
+            }));
         }
         let mut s = MotorState::default();
         s.line.copy_from_slice(&words[..MAX_DELAY_SAMPLES]);
         let head = words[MAX_DELAY_SAMPLES];
-        if !(head >= 0.0 && (head as usize) < MAX_DELAY_SAMPLES && head.fract() == 0.0) {
+        if !(head >= 0.0 && (head as usize) < MAX_DELAY_SAMPLES && math::fract(head) == 0.0) {
             return Err("observer motor state: invalid delay-line position".into());
         }
         s.head = head as usize;
@@ -81,8 +93,8 @@ impl MotorPath {
 }
 
 impl MotorState {
-    pub fn save(&self, out: &mut Vec<f64>) {
-        out.extend_from_slice(&self.line);
+    pub fn save(&self, out: &mut impl Extend<f64>) {
+        out.extend(self.line);
         out.extend([self.head as f64, self.torque]);
     }
 }

@@ -32,6 +32,8 @@
 //!
 //! No allocation, no `std`: plain f64 arithmetic on fixed arrays.
 
+use crate::math;
+
 /// Samples in the consistency, noise and innovation windows.
 pub const WINDOW: usize = 20;
 /// rad/s: the speed above which the rotor counts as moving (a frozen torque signal is implausible).
@@ -61,7 +63,7 @@ pub const CHECKS: [(u32, &str); 7] = [
 ];
 
 /// The monitor's parameters (the FMU's names in the docs of each field).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Limits {
     /// `fault_detection`: false turns every check off (the estimate is always valid).
     pub on: bool,
@@ -231,7 +233,7 @@ impl MonitorState {
         let mut next = || words.next().unwrap_or(f64::NAN);
         // A count in [0, max], whole.
         let count = |x: f64, max: f64| -> Result<f64, &'static str> {
-            if x >= 0.0 && x <= max && x.fract() == 0.0 {
+            if x >= 0.0 && x <= max && math::fract(x) == 0.0 {
                 Ok(x)
             } else {
                 Err("the monitor's state holds an invalid count or flag")
@@ -243,7 +245,7 @@ impl MonitorState {
             *x = next();
         }
         s.have_last = count(next(), 1.0)? == 1.0;
-        s.last_sample = count(next(), 2f64.powi(53))? as u64;
+        s.last_sample = count(next(), math::powi(2f64, 53))? as u64;
         s.t_sen_before = next();
         s.have_before = count(next(), 1.0)? == 1.0;
         for ring in [&mut s.discrepancy, &mut s.roughness, &mut s.speeds, &mut s.nis] {
@@ -273,7 +275,7 @@ impl MonitorState {
         };
         s.code = count(next(), 127.0)? as u32;
         s.episode = count(next(), 127.0)? as u32;
-        s.fault_samples = count(next(), 2f64.powi(53))? as u64;
+        s.fault_samples = count(next(), math::powi(2f64, 53))? as u64;
         s.held = next();
         s.last_t_em = next();
         if !(s.held.is_finite() && s.last_t_em.is_finite()) {
@@ -310,7 +312,7 @@ impl MonitorState {
 }
 
 /// The monitor: its limits. Stateless; the state is [`MonitorState`].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Monitor {
     pub limits: Limits,
     pub ts: f64,
@@ -360,7 +362,7 @@ impl Monitor {
                 let median = 0.5 * (sorted[WINDOW / 2 - 1] + sorted[WINDOW / 2]);
                 // White noise of standard deviation sigma has a second difference of sqrt(6)
                 // sigma, whose absolute value has the median 0.6745 sqrt(6) sigma.
-                if median / (0.6745 * 6f64.sqrt()) > l.t_sen_noise {
+                if median / (0.6745 * math::sqrt(6f64)) > l.t_sen_noise {
                     code |= NOISY;
                 }
             }

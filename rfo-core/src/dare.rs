@@ -9,6 +9,8 @@
 
 use nalgebra::SMatrix;
 
+use crate::error::{Error, Kind};
+
 /// Steady-state predictor covariance `P` of `x+ = A x + w`, `y = C x + v` with
 /// `cov(w) = Q`, `cov(v) = R`.
 pub fn solve_filter_dare<const N: usize, const M: usize>(
@@ -16,7 +18,7 @@ pub fn solve_filter_dare<const N: usize, const M: usize>(
     c: &SMatrix<f64, M, N>,
     q: &SMatrix<f64, N, N>,
     r: &SMatrix<f64, M, M>,
-) -> Result<SMatrix<f64, N, N>, String> {
+) -> Result<SMatrix<f64, N, N>, Error> {
     let r_inv = r.try_inverse().ok_or("the measurement-noise matrix R is singular")?;
     let identity = SMatrix::<f64, N, N>::identity();
     // Dual of the control-form doubling: A0 = A', G0 = C' R^-1 C, H0 = Q.
@@ -38,7 +40,7 @@ pub fn solve_filter_dare<const N: usize, const M: usize>(
         if change <= 1e-15 * hk.norm() {
             let residual = filter_dare_residual(a, c, q, r, &hk);
             if residual > 1e-9 * hk.norm().max(q.norm()) {
-                return Err(format!("the Riccati solution does not satisfy the equation (residual {residual:e})"));
+                return Err(Error::new(Kind::RiccatiResidual(residual)));
             }
             if !is_stabilising(a, c, r, &hk) {
                 return Err("the Riccati solution is not stabilising: a mode that does not decay is either not seen by the measurements (the pair (A, C) is not detectable) or driven by no process noise (a weight near zero on a state that integrates)".into());
@@ -125,7 +127,7 @@ mod tests {
         // set of weights: the doubling runs to a relative change of 1e-15, so the residual sits at
         // rounding (measured at most 1.5e-16 of |P|). With the convergence test loosened to 1e-4
         // the small weights stop one doubling early: 1.2e-14 of |P|, which the bound catches.
-        use crate::models::rack_force_observer::ldo::{discretise, OneMass};
+        use crate::ldo::{discretise, OneMass};
         use nalgebra::{Matrix2x3, Matrix3};
         let (ad, _) = discretise(&OneMass { inertia: 2.6766e-4, damping: 1.1246e-4, i_apa: 2468.4 }, 1e-3);
         let c = Matrix2x3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0);

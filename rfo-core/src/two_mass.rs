@@ -47,12 +47,15 @@
 //! where the rack sticks (slope from `STICK_SLOPE` on); each entry also holds the share of a
 //! constant load measurement in the estimate, the DC gain [(I - A (I - L C))^-1 A L]_(F, load).
 //!
+use crate::math;
 use nalgebra::{SMatrix, SVector};
 
-use super::learn::{self, Coefficients, Learned, Learning, Vehicle};
-use crate::models::friction::Friction;
-use crate::numerics::dare::{filter_gain, solve_filter_dare};
-use crate::numerics::poles;
+use crate::dare::{filter_gain, solve_filter_dare};
+use crate::error::{Error, Kind};
+use crate::expm::expm;
+use crate::friction::Friction;
+use crate::learn::{self, Coefficients, Learned, Learning, Vehicle};
+use crate::poles;
 
 pub const N: usize = 6;
 /// Inputs of the discretised model: motor torque, T_sen, rack friction force, rotor-side
@@ -75,13 +78,13 @@ pub const STICK_SLOPE: f64 = 1e4;
 pub fn slope_grid() -> [f64; SLOPES] {
     let mut s = [0.0; SLOPES];
     for (k, v) in s.iter_mut().enumerate().skip(1) {
-        *v = 10f64.powf(2.0 + 5.0 * (k - 1) as f64 / (SLOPES - 2) as f64);
+        *v = math::pow(10.0, 2.0 + 5.0 * (k - 1) as f64 / (SLOPES - 2) as f64);
     }
     s
 }
 
 /// The physical parameters of the 2-mass model (the plant's names and units).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 pub struct Physical {
     pub i_apa: f64,
     pub i_pi: f64,
@@ -119,26 +122,26 @@ pub struct Weights {
 pub struct TwoMass {
     pub phys: Physical,
     log_slopes: [f64; SLOPES],
-    ad: Box<[Ad; SLOPES]>,
-    bd: Box<[Bd; SLOPES]>,
-    gain: Box<[Gain; SLOPES]>,
+    ad: [Ad; SLOPES],
+    bd: [Bd; SLOPES],
+    gain: [Gain; SLOPES],
     /// The inverse of each entry's innovation covariance S = C P C' + R (the monitor's
     /// normalised innovation squared).
-    s_inv: Box<[SMatrix<f64, 2, 2>; SLOPES]>,
+    s_inv: [SMatrix<f64, 2, 2>; SLOPES],
     c: SMatrix<f64, 2, N>,
     pub adapt: Option<Adaptation>,
-    /// Learning the gear: the design, the coefficients to start from, the gains with the load
-    /// model as a third measurement and, per entry, the share of a constant load measurement
-    /// in the estimate (the DC gain from it to F_r).
+    /// Learning the gear: the design and the coefficients to start from.
     pub learning: Option<LoadPath>,
+    /// With learning, per entry: the gains with the load model as a third measurement and the
+    /// share of a constant load measurement in the estimate (the DC gain from it to F_r).
+    load_gain: [Gain3; SLOPES],
+    load_share: [f64; SLOPES],
 }
 
-#[derive(Clone, Debug)]
+#[derive(Clone, Copy, Debug)]
 pub struct LoadPath {
     pub design: Learning,
     pub start: Coefficients,
-    gain: Box<[Gain3; SLOPES]>,
-    share: [f64; SLOPES],
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -268,7 +271,7 @@ impl Reversal {
         let r = nalgebra::Vector4::new(self.sums[10], self.sums[11], self.sums[12], self.sums[13]);
         let beta = n.cholesky()?.solve(&r);
         // At the least-squares solution the residual's sum of squares is sum(y^2) - beta' r.
-        let residual = ((self.sums[14] - beta.dot(&r)).max(0.0) / samples).sqrt();
+        let residual = math::sqrt((self.sums[14] - beta.dot(&r)).max(0.0) / samples);
         (beta[3].is_finite() && residual.is_finite()).then_some((beta[3], residual))
     }
 }
@@ -300,12 +303,12 @@ fn continuous(p: &Physical, slope: f64, decay: [f64; 2]) -> (Ad, Bd) {
 }
 
 /// Zero-order-hold discretisation over ts by the exponential of the augmented matrix.
-fn discretise(a: &Ad, b: &Bd, ts: f64) -> (Ad, Bd) {
+fn discretise(a: &Ad, b: &Bd, ts: f64) -> Result<(Ad, Bd), Error> {
     let mut m = SMatrix::<f64, { N + INPUTS }, { N + INPUTS }>::zeros();
     m.fixed_view_mut::<N, N>(0, 0).copy_from(&(a * ts));
     m.fixed_view_mut::<N, INPUTS>(0, N).copy_from(&(b * ts));
-    let e = m.exp();
-    (e.fixed_view::<N, N>(0, 0).into_owned(), e.fixed_view::<N, INPUTS>(0, N).into_owned())
+    let e = expm(&m).ok_or("the 2-mass model's discretisation is not finite for these parameters")?;
+    Ok((e.fixed_view::<N, N>(0, 0).into_owned(), e.fixed_view::<N, INPUTS>(0, N).into_owned()))
 }
 
 impl TwoMass {
@@ -317,29 +320,56 @@ impl TwoMass {
         w: &Weights,
         adapt: Option<Adaptation>,
         learning: Option<(Learning, Coefficients, f64)>,
-    ) -> Result<TwoMass, String> {
+    ) -> Result<TwoMass, Error> {
+        let mut t = TwoMass::empty();
+        t.design_into(p, ts, w, adapt, learning)?;
+        Ok(t)
+    }
+
+    /// A design of zeros, to be designed in place (an ECU's static storage).
+    pub fn empty() -> TwoMass {
+        TwoMass {
+            phys: Physical::default(),
+            log_slopes: [0.0; SLOPES],
+            ad: [Ad::zeros(); SLOPES],
+            bd: [Bd::zeros(); SLOPES],
+            gain: [Gain::zeros(); SLOPES],
+            s_inv: [SMatrix::<f64, 2, 2>::zeros(); SLOPES],
+            c: SMatrix::<f64, 2, N>::zeros(),
+            adapt: None,
+            learning: None,
+            load_gain: [Gain3::zeros(); SLOPES],
+            load_share: [0.0; SLOPES],
+        }
+    }
+
+    /// [`TwoMass::design`] into `self`, table entry by table entry: no copy of the tables on the
+    /// stack (they are 17 kB). On an error `self` is left partly designed; design it again.
+    pub fn design_into(
+        &mut self,
+        p: Physical,
+        ts: f64,
+        w: &Weights,
+        adapt: Option<Adaptation>,
+        learning: Option<(Learning, Coefficients, f64)>,
+    ) -> Result<(), Error> {
         let grid = slope_grid();
         let mut c = SMatrix::<f64, 2, N>::zeros();
         c[(0, 0)] = p.i_apa;
         c[(1, 1)] = p.i_apa;
         let q = SMatrix::<f64, N, N>::from_diagonal(&SVector::from_fn(|i, _| w.process[i] * w.process[i]));
-        let r = SMatrix::<f64, 2, 2>::new(w.measurement[0].powi(2), 0.0, 0.0, w.measurement[1].powi(2));
-        let mut ad = Box::new([Ad::zeros(); SLOPES]);
-        let mut bd = Box::new([Bd::zeros(); SLOPES]);
-        let mut gain = Box::new([Gain::zeros(); SLOPES]);
-        let mut s_inv = Box::new([SMatrix::<f64, 2, 2>::zeros(); SLOPES]);
-        let mut gain3 = Box::new([Gain3::zeros(); SLOPES]);
-        let mut share = [0.0; SLOPES];
+        let r = SMatrix::<f64, 2, 2>::new(math::powi(w.measurement[0], 2), 0.0, 0.0, math::powi(w.measurement[1], 2));
+        let (ad, bd, gain, s_inv) = (&mut self.ad, &mut self.bd, &mut self.gain, &mut self.s_inv);
+        let (gain3, share) = (&mut self.load_gain, &mut self.load_share);
         let mut c3 = SMatrix::<f64, 3, N>::zeros();
         c3.fixed_view_mut::<2, N>(0, 0).copy_from(&c);
         c3[(2, 4)] = 1.0;
         for (k, s) in grid.iter().enumerate() {
             let (a, b) = continuous(&p, *s, w.decay);
-            let (a_d, b_d) = discretise(&a, &b, ts);
+            let (a_d, b_d) = discretise(&a, &b, ts)?;
             let mut q = q;
-            q[(3, 3)] += (ts * (s * w.stick_speed).min(p.rack.stiction) / p.rack_mass).powi(2);
-            let pr = solve_filter_dare(&a_d, &c, &q, &r)
-                .map_err(|e| format!("at a rack friction slope of {s:.3e} N s/m: {e}"))?;
+            q[(3, 3)] += math::powi(ts * (s * w.stick_speed).min(p.rack.stiction) / p.rack_mass, 2);
+            let pr = solve_filter_dare(&a_d, &c, &q, &r).map_err(|e| e.at_slope(*s, false))?;
             gain[k] = filter_gain(&c, &r, &pr).ok_or("C P C' + R is singular")?;
             s_inv[k] = (c * pr * c.transpose() + r).try_inverse().ok_or("C P C' + R is singular")?;
             // The load model measures F_r only where the rack sticks (the steering signals tell
@@ -347,8 +377,7 @@ impl TwoMass {
             if let Some((_, _, noise)) = learning.as_ref().filter(|_| *s >= STICK_SLOPE) {
                 let r3 =
                     SMatrix::<f64, 3, 3>::from_diagonal(&nalgebra::Vector3::new(r[(0, 0)], r[(1, 1)], noise * noise));
-                let p3 = solve_filter_dare(&a_d, &c3, &q, &r3)
-                    .map_err(|e| format!("with the load model, at a rack friction slope of {s:.3e} N s/m: {e}"))?;
+                let p3 = solve_filter_dare(&a_d, &c3, &q, &r3).map_err(|e| e.at_slope(*s, true))?;
                 let l3 = filter_gain(&c3, &r3, &p3).ok_or("C P C' + R with the load model is singular")?;
                 // The estimate's DC response to the load measurement: x = (I - A (I - L C))^-1 A L y.
                 let closed = Ad::identity() - a_d * (Ad::identity() - l3 * c3);
@@ -370,8 +399,12 @@ impl TwoMass {
         if !ok {
             return Err("the 2-mass design is not finite for these parameters and weights".into());
         }
-        let learning = learning.map(|(design, start, _)| LoadPath { design, start, gain: gain3, share });
-        Ok(TwoMass { phys: p, log_slopes: grid.map(f64::ln_1p), ad, bd, gain, s_inv, c, adapt, learning })
+        self.learning = learning.map(|(design, start, _)| LoadPath { design, start });
+        self.phys = p;
+        self.log_slopes = grid.map(math::ln_1p);
+        self.c = c;
+        self.adapt = adapt;
+        Ok(())
     }
 
     /// The sliding (slope 0) gain and the poles of the predictor A_d - A_d L C there, for the
@@ -387,7 +420,7 @@ impl TwoMass {
 
     /// Index and weight of a slope in the table (linear in log(1 + s)).
     fn locate(&self, slope: f64) -> (usize, f64) {
-        let z = slope.max(0.0).ln_1p();
+        let z = math::ln_1p(slope.max(0.0));
         let mut k = 0;
         while k + 2 < SLOPES && self.log_slopes[k + 1] < z {
             k += 1;
@@ -467,8 +500,8 @@ impl TwoMass {
                 // none) the load model of x and v alone is no model of a car's rack force.
                 if learn::present(vehicle) && e.learned.confidence(&l.design) >= l.design.min_confidence {
                     // The load model's force as a third measurement of F_r.
-                    let gain = l.gain[k] * (1.0 - w) + l.gain[k + 1] * w;
-                    e.load_share = l.share[k] * (1.0 - w) + l.share[k + 1] * w;
+                    let gain = self.load_gain[k] * (1.0 - w) + self.load_gain[k + 1] * w;
+                    e.load_share = self.load_share[k] * (1.0 - w) + self.load_share[k + 1] * w;
                     e.x + gain * nalgebra::Vector3::new(innovation[0], innovation[1], e.load - e.x[4])
                 } else {
                     e.load_share = 0.0;
@@ -603,20 +636,25 @@ impl TwoMass {
 impl Estimate {
     pub const WORDS: usize = N + 4 + Reversal::WORDS + Learned::WORDS + 2;
 
-    pub fn save(&self, out: &mut Vec<f64>) {
-        out.extend(self.x.iter());
+    pub fn save(&self, out: &mut impl Extend<f64>) {
+        out.extend(self.x.iter().copied());
         out.extend([self.scale, self.rack_friction, self.rotor_friction, self.reversals]);
         let w = &self.watch;
-        out.extend(w.ring.iter().flatten());
+        out.extend(w.ring.iter().flatten().copied());
         out.extend([w.head, w.phase, w.direction, w.count, w.run, w.tau]);
         out.extend(w.sums);
         self.learned.save(out);
         out.extend([self.load, self.load_share]);
     }
 
-    pub fn load(words: &[f64]) -> Result<Estimate, String> {
+    pub fn load(words: &[f64]) -> Result<Estimate, Error> {
         if words.len() != Self::WORDS || !words.iter().all(|x| x.is_finite()) {
-            return Err(format!("2-mass observer state: {} words, expected {} finite ones", words.len(), Self::WORDS));
+            return Err(Error::new(Kind::StateLength {
+                what: "2-mass observer state",
+                words: words.len(),
+                expected: Self::WORDS,
+                finite: true,
+            }));
         }
         let (x, rest) = words.split_at(N);
         let (head, rest) = rest.split_at(4);
@@ -629,7 +667,7 @@ impl Estimate {
             *slot = [pair[0], pair[1]];
         }
         let index = scalars[0];
-        if !(0.0..RING as f64).contains(&index) || index.fract() != 0.0 || !(0.0..=4.0).contains(&scalars[1]) {
+        if !(0.0..RING as f64).contains(&index) || math::fract(index) != 0.0 || !(0.0..=4.0).contains(&scalars[1]) {
             return Err("2-mass observer state: the adaptation's ring index or phase is out of range".into());
         }
         [watch.head, watch.phase, watch.direction, watch.count, watch.run, watch.tau] =

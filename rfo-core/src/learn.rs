@@ -46,7 +46,10 @@
 //! `min_confidence`; [`super::two_mass`] tabulates the gains): there the steering signals cannot
 //! tell F_r from friction and the estimate rests on it (`load_share`).
 
+use crate::math;
 use nalgebra::{SMatrix, SVector};
+
+use crate::error::{Error, Kind};
 
 /// Coefficients: the friction scale and the load model's six.
 pub const K: usize = 7;
@@ -174,21 +177,26 @@ impl Learned {
     pub fn new(start: Coefficients, design: &Learning) -> Learned {
         let mut p = Cov::zeros();
         for i in 0..K {
-            p[(i, i)] = prior(design, i).powi(2);
+            p[(i, i)] = math::powi(prior(design, i), 2);
         }
         Learned { c: start, p, ..Learned::default() }
     }
 
-    pub fn save(&self, out: &mut Vec<f64>) {
-        out.extend(self.c.iter());
-        out.extend(self.p.iter());
+    pub fn save(&self, out: &mut impl Extend<f64>) {
+        out.extend(self.c.iter().copied());
+        out.extend(self.p.iter().copied());
         out.extend([self.run, self.updates, self.residual, self.power, self.started, self.sliding[0], self.sliding[1]]);
-        out.extend(self.filt.iter().flatten());
+        out.extend(self.filt.iter().flatten().copied());
     }
 
-    pub fn load(words: &[f64]) -> Result<Learned, String> {
+    pub fn load(words: &[f64]) -> Result<Learned, Error> {
         if words.len() != Self::WORDS || !words.iter().all(|x| x.is_finite()) {
-            return Err(format!("learning state: {} words, expected {} finite ones", words.len(), Self::WORDS));
+            return Err(Error::new(Kind::StateLength {
+                what: "learning state",
+                words: words.len(),
+                expected: Self::WORDS,
+                finite: true,
+            }));
         }
         let (c, rest) = words.split_at(K);
         let (p, rest) = rest.split_at(K * K);
@@ -228,7 +236,7 @@ impl Learned {
     /// sweep, its misfit would pass for friction).
     pub fn scale(&self, d: &Learning, start: f64) -> f64 {
         if self.updates < d.min_updates
-            || self.p[(FRICTION, FRICTION)].sqrt() > MAX_SCALE_SD * d.friction_level
+            || math::sqrt(self.p[(FRICTION, FRICTION)]) > MAX_SCALE_SD * d.friction_level
             || self.confidence(d) < FRICTION_CONFIDENCE
         {
             start
@@ -333,7 +341,7 @@ impl Learning {
         // Only the friction level walks (temperature, wear): a walk of the load model's
         // coefficients lets them wander along the directions the data hardly tell apart (the
         // rack position and a_y rise together), and the friction with them.
-        s.p[(FRICTION, FRICTION)] += self.walk * prior(self, FRICTION).powi(2);
+        s.p[(FRICTION, FRICTION)] += self.walk * math::powi(prior(self, FRICTION), 2);
         let theta = s.c.component_mul(&units);
         let predicted = z.dot(&theta);
         let innovation = y - predicted;
@@ -350,9 +358,9 @@ impl Learning {
         s.p = (s.p + s.p.transpose()) * 0.5;
         // Never beyond the prior: a direction nothing excites keeps what it had.
         for i in 0..K {
-            let cap = prior(self, i).powi(2);
+            let cap = math::powi(prior(self, i), 2);
             if s.p[(i, i)] > cap {
-                let f = (cap / s.p[(i, i)]).sqrt();
+                let f = math::sqrt(cap / s.p[(i, i)]);
                 for j in 0..K {
                     s.p[(i, j)] *= f;
                     s.p[(j, i)] *= f;

@@ -1,14 +1,16 @@
 //! The linear disturbance observer of sec. 3.3 on the compensated 1-mass model (eq. 9b-15),
 //! discretised exactly (zero-order hold) at the sample period, with its gain from LQE.
 
+use crate::math;
 use nalgebra::{Matrix1x3, Matrix2x3, Matrix3, Matrix3x2, SMatrix, Vector3};
 
-use crate::numerics::dare::{filter_gain, solve_filter_dare};
-use crate::numerics::poles;
+use crate::dare::{filter_gain, solve_filter_dare};
+use crate::error::Error;
+use crate::poles;
 
 /// Continuous model of eq. 13 with the state x = [phi_4, omega_4, F_r]:
 /// phi' = omega, J omega' = u - b omega - F_r / i_APA, F_r' = 0 (eq. 12).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 pub struct OneMass {
     /// J_1m, kg m^2 (eq. 8a)
     pub inertia: f64,
@@ -24,14 +26,19 @@ pub struct OneMass {
 pub fn discretise(m: &OneMass, ts: f64) -> (Matrix3<f64>, Vector3<f64>) {
     let a = m.damping / m.inertia;
     let x = a * ts;
-    let e = (-x).exp();
+    let e = math::exp(-x);
     let (g1, g2) = if x.abs() < 1e-2 {
         // Series of the same expressions; truncation below 1e-16 relative for |a T| < 0.01.
-        let g1 = ts * (1.0 - x / 2.0 + x * x / 6.0 - x.powi(3) / 24.0 + x.powi(4) / 120.0 - x.powi(5) / 720.0);
-        let g2 = ts * ts * (0.5 - x / 6.0 + x * x / 24.0 - x.powi(3) / 120.0 + x.powi(4) / 720.0 - x.powi(5) / 5040.0);
+        let g1 = ts
+            * (1.0 - x / 2.0 + x * x / 6.0 - math::powi(x, 3) / 24.0 + math::powi(x, 4) / 120.0
+                - math::powi(x, 5) / 720.0);
+        let g2 = ts
+            * ts
+            * (0.5 - x / 6.0 + x * x / 24.0 - math::powi(x, 3) / 120.0 + math::powi(x, 4) / 720.0
+                - math::powi(x, 5) / 5040.0);
         (g1, g2)
     } else {
-        let one_minus_e = -(-x).exp_m1();
+        let one_minus_e = -math::exp_m1(-x);
         (one_minus_e / a, (x - one_minus_e) / (a * a))
     };
     let ij = m.i_apa * m.inertia;
@@ -41,15 +48,16 @@ pub fn discretise(m: &OneMass, ts: f64) -> (Matrix3<f64>, Vector3<f64>) {
 }
 
 /// Measurement model: angle and speed, or angle only.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum Sensors {
+    #[default]
     AngleAndSpeed,
     AngleOnly,
 }
 
 /// The observer's matrices and gain. The gain has two columns; with the angle only the speed
 /// column is zero.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 pub struct Ldo {
     pub ad: Matrix3<f64>,
     pub bd: Vector3<f64>,
@@ -69,21 +77,26 @@ pub struct Weights {
 }
 
 impl Ldo {
-    pub fn design(m: &OneMass, ts: f64, w: &Weights, sensors: Sensors) -> Result<Ldo, String> {
+    pub fn design(m: &OneMass, ts: f64, w: &Weights, sensors: Sensors) -> Result<Ldo, Error> {
         let (ad, bd) = discretise(m, ts);
         let q = Matrix3::from_diagonal(&w.process.map(|s| s * s));
         let singular = "C P C' + R is singular";
         let (gain, s_inv) = match sensors {
             Sensors::AngleAndSpeed => {
                 let c = Matrix2x3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0);
-                let r = SMatrix::<f64, 2, 2>::new(w.measurement[0].powi(2), 0.0, 0.0, w.measurement[1].powi(2));
+                let r = SMatrix::<f64, 2, 2>::new(
+                    math::powi(w.measurement[0], 2),
+                    0.0,
+                    0.0,
+                    math::powi(w.measurement[1], 2),
+                );
                 let p = solve_filter_dare(&ad, &c, &q, &r)?;
                 let s_inv = (c * p * c.transpose() + r).try_inverse().ok_or(singular)?;
                 (filter_gain(&c, &r, &p).ok_or(singular)?, s_inv)
             }
             Sensors::AngleOnly => {
                 let c = Matrix1x3::new(1.0, 0.0, 0.0);
-                let r = SMatrix::<f64, 1, 1>::new(w.measurement[0].powi(2));
+                let r = SMatrix::<f64, 1, 1>::new(math::powi(w.measurement[0], 2));
                 let p = solve_filter_dare(&ad, &c, &q, &r)?;
                 let l = filter_gain(&c, &r, &p).ok_or(singular)?;
                 let s = (c * p * c.transpose() + r)[(0, 0)];

@@ -1,0 +1,141 @@
+/* The observer core on a Cortex-M under QEMU (semihosting): reads the parameters and a recorded
+ * run's inputs from the host's files, steps the core through the C API once per sample, writes
+ * every sample's rfo_outputs back, and prints what it measured: the storage, the stack's
+ * high-water mark (a painted stack) and the instructions of rfo_init and of the steps (QEMU's
+ * -icount shift=0 makes its clock count instructions; SysTick counts that clock, and a loop of
+ * known length calibrates instructions per tick).
+ *
+ * Usage (QEMU's -append): run PARAMS INPUTS OUTPUTS
+ *   PARAMS  an rfo_params, raw
+ *   INPUTS  a double n, then n rfo_inputs, raw
+ *   OUTPUTS written: n rfo_outputs, raw */
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "rfo.h"
+
+extern uint32_t __stack_bottom, __stack_top;
+extern volatile uint32_t systick_wraps;
+
+#define PAINT 0xC5A5C5A5u
+#define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
+#define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
+#define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
+
+static rfo_observer observer; /* the instance's static RAM */
+
+static uint64_t ticks(void) {
+    uint32_t wraps, value;
+    do {
+        wraps = systick_wraps;
+        value = SYST_CVR;
+    } while (wraps != systick_wraps);
+    return (uint64_t)wraps * 0x1000000u + (0xFFFFFFu - value);
+}
+
+/* Paints the free stack below the caller's frame (with a margin for this function's own). */
+static void __attribute__((noinline)) paint(void) {
+    uint32_t here;
+    uint32_t *p = &__stack_bottom;
+    uint32_t *limit = (uint32_t *)((uintptr_t)&here - 256);
+    while (p < limit) *p++ = PAINT;
+}
+
+/* Bytes of stack used since the last paint. */
+static uint32_t high_water(void) {
+    uint32_t *p = &__stack_bottom;
+    while (p < &__stack_top && *p == PAINT) p++;
+    return (uint32_t)((uintptr_t)&__stack_top - (uintptr_t)p);
+}
+
+/* 2 instructions per iteration (subs, bne). */
+static void __attribute__((noinline)) known_loop(uint32_t n) {
+    __asm volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
+}
+
+static int read_all(const char *path, void *buf, size_t size) {
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        fprintf(stderr, "rfo-ecu: cannot open %s\n", path);
+        return -1;
+    }
+    size_t got = fread(buf, 1, size, f);
+    fclose(f);
+    if (got != size) fprintf(stderr, "rfo-ecu: %s holds %u bytes, expected %u\n", path, (unsigned)got, (unsigned)size);
+    return got == size ? 0 : -1;
+}
+
+int main(void) {
+    SYST_RVR = 0xFFFFFFu;
+    SYST_CVR = 0;
+    SYST_CSR = 7; /* processor clock, interrupt on wrap, on */
+    while (SYST_CVR == 0) {
+    } /* counting: the first reload is done */
+    const uint32_t loops = 1000000;
+    uint64_t t0 = ticks();
+    known_loop(loops);
+    uint64_t calibration = ticks() - t0;
+    if (calibration == 0) {
+        fprintf(stderr, "rfo-ecu: SysTick does not count (run QEMU with -icount shift=0)\n");
+        return 2;
+    }
+
+    /* The file names come from the host's environment of this run (fixed names in the cwd). */
+    static rfo_params params;
+    if (read_all("params.bin", &params, sizeof params)) {
+        fprintf(stderr, "rfo-ecu: cannot read params.bin\n");
+        return 2;
+    }
+    FILE *in = fopen("inputs.bin", "rb");
+    FILE *out = fopen("outputs.bin", "wb");
+    double count;
+    if (!in || !out || fread(&count, sizeof count, 1, in) != 1) {
+        fprintf(stderr, "rfo-ecu: cannot open inputs.bin / outputs.bin\n");
+        return 2;
+    }
+    char message[160];
+    paint();
+    t0 = ticks();
+    int32_t rc = rfo_init(&observer, &params, message, sizeof message);
+    uint64_t init_ticks = ticks() - t0;
+    uint32_t init_stack = high_water();
+    if (rc != RFO_OK) {
+        fprintf(stderr, "rfo-ecu: rfo_init: %d %s\n", (int)rc, message);
+        return 2;
+    }
+    paint();
+    uint64_t step_ticks = 0, worst = 0;
+    uint32_t n = (uint32_t)count, events = 0;
+    for (uint32_t k = 0; k < n; k++) {
+        rfo_inputs u;
+        rfo_outputs y;
+        if (fread(&u, sizeof u, 1, in) != 1) {
+            fprintf(stderr, "rfo-ecu: inputs.bin ends at sample %u of %u\n", (unsigned)k, (unsigned)n);
+            return 2;
+        }
+        t0 = ticks();
+        rc = rfo_step(&observer, &u, &y);
+        uint64_t dt = ticks() - t0;
+        step_ticks += dt;
+        if (dt > worst) worst = dt;
+        if (rc < 0) {
+            fprintf(stderr, "rfo-ecu: rfo_step at sample %u: %d\n", (unsigned)k, (int)rc);
+            return 2;
+        }
+        events += rc == RFO_EVENT;
+        fwrite(&y, sizeof y, 1, out);
+    }
+    uint32_t step_stack = high_water();
+    fclose(in);
+    fclose(out);
+    /* One line for the host to parse, integers only (the host scales the ticks to instructions:
+     * calibration_instructions per calibration_ticks). */
+    printf("rfo-ecu: samples %lu events %lu observer_bytes %lu static_bytes %lu stack_init %lu stack_step %lu "
+           "calibration_instructions %lu calibration_ticks %lu init_ticks %lu step_ticks %lu step_ticks_max %lu\n",
+           (unsigned long)n, (unsigned long)events, (unsigned long)rfo_observer_size(),
+           (unsigned long)sizeof observer, (unsigned long)init_stack, (unsigned long)step_stack,
+           (unsigned long)(2 * loops), (unsigned long)calibration, (unsigned long)init_ticks,
+           (unsigned long)step_ticks, (unsigned long)worst);
+    return 0;
+}

@@ -1,0 +1,178 @@
+//! The observers' parameters: one `f64` each, with the FMU's names and nominal values. An ECU
+//! fills a [`Params`] (a C struct of doubles, `rfo.h`); the FMU copies its parameter values into
+//! one. The names are the RackForceObserver's variable names, and a test of the FMU holds every
+//! nominal value to its variable's start value.
+
+/// Declares [`P`] (one variant per parameter), [`Params`] and [`Params::NOMINAL`] from one list.
+macro_rules! params {
+    ($( $(#[$doc:meta])* $name:ident = $nominal:expr, $unit:expr; )*) => {
+        /// A parameter's name (its `Debug` is the variable's name).
+        #[allow(non_camel_case_types)]
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub enum P {
+            $($name,)*
+        }
+
+        /// Every parameter, in declaration order (the C struct's field order).
+        #[allow(non_snake_case)]
+        #[repr(C)]
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Params {
+            $($(#[$doc])* pub $name: f64,)*
+        }
+
+        impl P {
+            pub const ALL: &'static [P] = &[$(P::$name,)*];
+
+            pub fn name(self) -> &'static str {
+                match self {
+                    $(P::$name => stringify!($name),)*
+                }
+            }
+
+            /// The unit, as in the modelDescription.
+            pub fn unit(self) -> &'static str {
+                match self {
+                    $(P::$name => $unit,)*
+                }
+            }
+        }
+
+        impl Params {
+            /// The nominal gear and the tuned weights (the FMU's start values).
+            pub const NOMINAL: Params = Params { $($name: $nominal,)* };
+
+            pub fn get(&self, p: P) -> f64 {
+                match p {
+                    $(P::$name => self.$name,)*
+                }
+            }
+
+            pub fn set(&mut self, p: P, value: f64) {
+                match p {
+                    $(P::$name => self.$name = value,)*
+                }
+            }
+        }
+    };
+}
+
+params! {
+    // Physical parameters, same names and defaults as EpsPlant
+    m_r = 5.0, "kg";
+    J_wh = 2.0, "kg.m2";
+    i_li0 = 8.6, "rad/m";
+    J_ba = 7.0e-4, "kg.m2";
+    i_sc = 897.6, "rad/m";
+    J_ro = 1.5e-4, "kg.m2";
+    i_be = 2.75, "1";
+    i_pi = 125.66, "rad/m";
+    // 1-mass friction and damping referred to the rotor (sec. 3.1-3.2)
+    T_c_1m = 0.119206, "N.m";
+    T_s_1m = 0.176991, "N.m";
+    omega_s_1m = 12.34, "rad/s";
+    omega_96_1m = 1.234, "rad/s";
+    b_1m = 1.1246e-4, "N.m.s/rad";
+    omega_dz = 0.1, "rad/s";
+    // Motor torque path known to the ECU (eq. 2e): the observer delays and lags its T_em input
+    tau_em = 1.0e-3, "s";
+    T_t = 1.0e-3, "s";
+    friction_compensation = 1.0, "";
+    // Linear disturbance observer (sec. 3.3)
+    T_s = 1e-3, "s";
+    angle_only = 0.0, "";
+    sigma_w_phi = 1e-6, "rad";
+    sigma_w_omega = 1e-3, "rad/s";
+    sigma_w_F = 1.0, "N";
+    sigma_v_phi = 5e-5, "rad";
+    sigma_v_omega = 0.05, "rad/s";
+    // Added after the first release (appended, so earlier value references stay): the extended observer
+    observer_model = 2.0, "";
+    c_sc = 5.0e7, "N/m";
+    b_sc = 8.7e3, "N.s/m";
+    c_be = 1.0e4, "N.m/rad";
+    b_be = 0.3, "N.m.s/rad";
+    F_c_r = 200.0, "N";
+    F_s_r = 300.0, "N";
+    v_s_r = 5.0e-3, "m/s";
+    v_96_r = 5.0e-4, "m/s";
+    b_r = 300.0, "N.s/m";
+    T_c_ba = 0.05, "N.m";
+    T_s_ba = 0.07, "N.m";
+    omega_s_ba = 4.5, "rad/s";
+    omega_96_ba = 0.45, "rad/s";
+    b_ba = 1.0e-4, "N.m.s/rad";
+    T_c_ro = 0.02, "N.m";
+    T_s_ro = 0.03, "N.m";
+    omega_s_ro = 12.0, "rad/s";
+    omega_96_ro = 1.2, "rad/s";
+    b_ro = 5.0e-5, "N.m.s/rad";
+    sigma_w_xm = 3.9e-9, "m";
+    sigma_w_vm = 4.9e-6, "m/s";
+    sigma_w_xr = 3.1e-10, "m";
+    sigma_w_vr = 5.5e-5, "m/s";
+    sigma_w_Fr = 2.75, "N";
+    sigma_w_dFr = 1000.0, "N/s";
+    sigma_v_omega_2 = 0.177, "rad/s";
+    adapt_friction = 0.0, "";
+    adapt_gain = 0.1, "1";
+    adapt_window = 0.02, "s";
+    sigma_v_phi_2 = 5.9e-5, "rad";
+    beta_Fr = 0.0, "1/s";
+    beta_dFr = 15.0, "1/s";
+    sigma_v_stick = 5.3e-4, "m/s";
+    // Plausibility of the signals (monitor.rs): appended, so earlier value references stay
+    fault_detection = 1.0, "";
+    T_em_range = 10.0, "N.m";
+    T_sen_range = 20.0, "N.m";
+    omega_ro_range = 700.0, "rad/s";
+    consistency_bound = 0.01, "rad";
+    T_sen_rate_max = 2000.0, "N.m/s";
+    T_sen_noise_max = 0.1, "N.m";
+    frozen_time = 0.02, "s";
+    nis_max = 1.0e6, "1";
+    nis_mean_max = 2.0e5, "1";
+    recovery_time = 0.02, "s";
+    fault_decay = 0.5, "s";
+    // Learning the gear (learn.rs, issue 23): appended, so earlier value references stay
+    learn_gear = 1.0, "";
+    learn_memory = 1.0e5, "s";
+    learn_settle = 0.03, "s";
+    learn_residual = 20.0, "N";
+    learn_confidence_min = 0.9, "1";
+    sigma_v_load = 300.0, "N";
+    friction_scale_start = 1.0, "1";
+    load_k_x_start = 0.0, "N/m";
+    load_k_x3_start = 0.0, "N/m3";
+    load_k_ay_start = 0.0, "N.s2/m";
+    load_k_yaw_start = 0.0, "N.s2/rad";
+    load_b_start = 0.0, "N.s/m";
+    learn_filter = 0.1, "s";
+    load_k_r_start = 0.0, "N.s/rad";
+    learn_balance_time = 5.0, "s";
+    learn_speed = 0.0015, "m/s";
+}
+
+impl Default for Params {
+    fn default() -> Params {
+        Params::NOMINAL
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_parameter_reads_and_writes_its_own_field() {
+        let mut p = Params::NOMINAL;
+        for (i, &q) in P::ALL.iter().enumerate() {
+            p.set(q, i as f64 + 0.5);
+        }
+        for (i, &q) in P::ALL.iter().enumerate() {
+            assert_eq!(p.get(q), i as f64 + 0.5, "{q:?}");
+            assert_eq!(q.name(), format!("{q:?}"));
+        }
+        assert_eq!(core::mem::size_of::<Params>(), 8 * P::ALL.len());
+    }
+}

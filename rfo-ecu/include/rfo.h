@@ -1,0 +1,161 @@
+/* rfo.h: the C API of the rack force observer core (rfo-core) for ECU integrators.
+ * Generated from rfo-ecu/src/capi.rs by its tests (RFO_WRITE_HEADER=1 cargo test -p rfo-ecu
+ * rewrites it; the test fails when it differs). Units SI; see docs/ecu.md.
+ *
+ * Use: static rfo_observer obs; rfo_params p; rfo_params_nominal(&p); adjust p;
+ * rfo_init(&obs, &p, msg, sizeof msg); then every T_s: rfo_step(&obs, &in, &out).
+ * No allocation; every function refuses null pointers (RFO_NULL_POINTER) and
+ * rfo_step an observer never initialised (RFO_NOT_INITIALISED). */
+#ifndef RFO_H
+#define RFO_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Bytes of an observer's storage (rfo_observer_size() tells what this target uses). */
+#define RFO_OBSERVER_BYTES 24576
+
+#define RFO_OK (0) /* done */
+#define RFO_EVENT (1) /* rfo_step: a fault episode began or ended at this sample */
+#define RFO_NULL_POINTER (-1) /* a pointer argument is null */
+#define RFO_NOT_INITIALISED (-2) /* rfo_step before a successful rfo_init */
+#define RFO_BAD_PARAMETERS (-3) /* rfo_init refused the parameters (see its message) */
+#define RFO_NOT_FINITE (-4) /* rfo_step: the estimate is no longer finite; re-initialise */
+
+/* The parameters: the RackForceObserver FMU's, same names, units and nominal values. */
+typedef struct rfo_params {
+    double m_r; /* kg */
+    double J_wh; /* kg.m2 */
+    double i_li0; /* rad/m */
+    double J_ba; /* kg.m2 */
+    double i_sc; /* rad/m */
+    double J_ro; /* kg.m2 */
+    double i_be; /* 1 */
+    double i_pi; /* rad/m */
+    double T_c_1m; /* N.m */
+    double T_s_1m; /* N.m */
+    double omega_s_1m; /* rad/s */
+    double omega_96_1m; /* rad/s */
+    double b_1m; /* N.m.s/rad */
+    double omega_dz; /* rad/s */
+    double tau_em; /* s */
+    double T_t; /* s */
+    double friction_compensation; /* 0 or 1, or a count */
+    double T_s; /* s */
+    double angle_only; /* 0 or 1, or a count */
+    double sigma_w_phi; /* rad */
+    double sigma_w_omega; /* rad/s */
+    double sigma_w_F; /* N */
+    double sigma_v_phi; /* rad */
+    double sigma_v_omega; /* rad/s */
+    double observer_model; /* 0 or 1, or a count */
+    double c_sc; /* N/m */
+    double b_sc; /* N.s/m */
+    double c_be; /* N.m/rad */
+    double b_be; /* N.m.s/rad */
+    double F_c_r; /* N */
+    double F_s_r; /* N */
+    double v_s_r; /* m/s */
+    double v_96_r; /* m/s */
+    double b_r; /* N.s/m */
+    double T_c_ba; /* N.m */
+    double T_s_ba; /* N.m */
+    double omega_s_ba; /* rad/s */
+    double omega_96_ba; /* rad/s */
+    double b_ba; /* N.m.s/rad */
+    double T_c_ro; /* N.m */
+    double T_s_ro; /* N.m */
+    double omega_s_ro; /* rad/s */
+    double omega_96_ro; /* rad/s */
+    double b_ro; /* N.m.s/rad */
+    double sigma_w_xm; /* m */
+    double sigma_w_vm; /* m/s */
+    double sigma_w_xr; /* m */
+    double sigma_w_vr; /* m/s */
+    double sigma_w_Fr; /* N */
+    double sigma_w_dFr; /* N/s */
+    double sigma_v_omega_2; /* rad/s */
+    double adapt_friction; /* 0 or 1, or a count */
+    double adapt_gain; /* 1 */
+    double adapt_window; /* s */
+    double sigma_v_phi_2; /* rad */
+    double beta_Fr; /* 1/s */
+    double beta_dFr; /* 1/s */
+    double sigma_v_stick; /* m/s */
+    double fault_detection; /* 0 or 1, or a count */
+    double T_em_range; /* N.m */
+    double T_sen_range; /* N.m */
+    double omega_ro_range; /* rad/s */
+    double consistency_bound; /* rad */
+    double T_sen_rate_max; /* N.m/s */
+    double T_sen_noise_max; /* N.m */
+    double frozen_time; /* s */
+    double nis_max; /* 1 */
+    double nis_mean_max; /* 1 */
+    double recovery_time; /* s */
+    double fault_decay; /* s */
+    double learn_gear; /* 0 or 1, or a count */
+    double learn_memory; /* s */
+    double learn_settle; /* s */
+    double learn_residual; /* N */
+    double learn_confidence_min; /* 1 */
+    double sigma_v_load; /* N */
+    double friction_scale_start; /* 1 */
+    double load_k_x_start; /* N/m */
+    double load_k_x3_start; /* N/m3 */
+    double load_k_ay_start; /* N.s2/m */
+    double load_k_yaw_start; /* N.s2/rad */
+    double load_b_start; /* N.s/m */
+    double learn_filter; /* s */
+    double load_k_r_start; /* N.s/rad */
+    double learn_balance_time; /* s */
+    double learn_speed; /* m/s */
+} rfo_params;
+
+typedef struct rfo_inputs {
+    double T_em; /* N.m: motor torque the ECU commands */
+    double T_sen; /* N.m: torque sensor */
+    double phi_ro; /* rad: rotor angle */
+    double omega_ro; /* rad/s: rotor speed */
+    double v_x; /* m/s: vehicle speed (0: no vehicle signals) */
+    double a_y; /* m/s^2: lateral acceleration */
+    double omega_z; /* rad/s: yaw rate */
+} rfo_inputs;
+
+typedef struct rfo_outputs {
+    double F_r_est; /* N: the rack force estimate */
+    double phi_ro_est; /* rad */
+    double omega_ro_est; /* rad/s */
+    double T_f_est; /* N.m: friction removed, at the rotor */
+    double x_r_est; /* m */
+    double v_r_est; /* m/s */
+    double F_f_est; /* N: rack friction */
+    double learned[7]; /* friction_scale, load_k_x, load_k_x3, load_k_ay, load_k_yaw, load_b, load_k_r */
+    double F_r_load; /* N: the load model's prediction */
+    double learn_updates; /* samples learned from */
+    double load_share; /* 1: the vehicle path's share */
+    double learn_confidence; /* 1 */
+    double nis; /* 1: normalised innovation squared */
+    uint32_t estimate_valid; /* 1 while the checks trust the estimate */
+    uint32_t fault_code; /* the checks that fired in the current episode (bits) */
+} rfo_outputs;
+
+/* An observer's storage, owned by the caller (static RAM on an ECU). */
+typedef struct rfo_observer {
+    uint64_t words[RFO_OBSERVER_BYTES / 8];
+} rfo_observer;
+
+int32_t rfo_params_nominal(rfo_params *out);
+uint32_t rfo_observer_size(void);
+int32_t rfo_init(rfo_observer *storage, const rfo_params *params, char *message, size_t message_len);
+int32_t rfo_step(rfo_observer *storage, const rfo_inputs *inputs, rfo_outputs *outputs);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* RFO_H */

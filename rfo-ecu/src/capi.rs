@@ -1,0 +1,397 @@
+//! The exported functions of `rfo.h`, pinned to its prototypes. See the header for the contract.
+
+use core::fmt::Write;
+use core::mem::{align_of, size_of, MaybeUninit};
+
+use rfo_core::learn::{Vehicle, K};
+use rfo_core::{Inputs, Observer, Params};
+
+/// Bytes of an `rfo_observer` (the header's RFO_OBSERVER_BYTES); the build fails on a target
+/// where the observer does not fit.
+pub const OBSERVER_BYTES: usize = 24576;
+
+/// Written into a storage that holds an initialised observer.
+const MAGIC: u64 = 0x5246_4f5f_4f42_5331; // "RFO_OBS1"
+
+/// The caller's storage: a marker word, then the observer.
+#[repr(C, align(8))]
+pub struct RfoObserver {
+    bytes: [MaybeUninit<u8>; OBSERVER_BYTES],
+}
+
+#[repr(C)]
+struct Slot {
+    magic: u64,
+    observer: Observer,
+}
+
+const _: () = assert!(size_of::<Slot>() <= OBSERVER_BYTES, "RFO_OBSERVER_BYTES is too small for this target");
+const _: () = assert!(align_of::<Slot>() <= 8);
+
+/// One sample's signals (rfo_inputs): SI units, v_x = 0 for no vehicle signals.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RfoInputs {
+    pub t_em: f64,
+    pub t_sen: f64,
+    pub phi_ro: f64,
+    pub omega_ro: f64,
+    pub v_x: f64,
+    pub a_y: f64,
+    pub omega_z: f64,
+}
+
+/// What a sample tells (rfo_outputs), the FMU's outputs of the same names.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RfoOutputs {
+    pub f_r_est: f64,
+    pub phi_ro_est: f64,
+    pub omega_ro_est: f64,
+    pub t_f_est: f64,
+    pub x_r_est: f64,
+    pub v_r_est: f64,
+    pub f_f_est: f64,
+    /// friction_scale, load_k_x, load_k_x3, load_k_ay, load_k_yaw, load_b, load_k_r
+    pub learned: [f64; K],
+    pub f_r_load: f64,
+    pub learn_updates: f64,
+    pub load_share: f64,
+    pub learn_confidence: f64,
+    pub nis: f64,
+    pub estimate_valid: u32,
+    pub fault_code: u32,
+}
+
+/// Return codes.
+pub const RFO_OK: i32 = 0;
+/// rfo_step: the monitor began or ended a fault episode at this sample (outputs are written).
+pub const RFO_EVENT: i32 = 1;
+pub const RFO_NULL_POINTER: i32 = -1;
+pub const RFO_NOT_INITIALISED: i32 = -2;
+pub const RFO_BAD_PARAMETERS: i32 = -3;
+/// rfo_step: the estimate is no longer finite (re-initialise).
+pub const RFO_NOT_FINITE: i32 = -4;
+
+/// A message into the caller's buffer, cut to fit, always terminated.
+struct Message<'a> {
+    buf: &'a mut [u8],
+    len: usize,
+}
+
+impl Write for Message<'_> {
+    fn write_str(&mut self, s: &str) -> core::fmt::Result {
+        let room = self.buf.len().saturating_sub(1 + self.len);
+        let n = s.len().min(room);
+        self.buf[self.len..self.len + n].copy_from_slice(&s.as_bytes()[..n]);
+        self.len += n;
+        Ok(())
+    }
+}
+
+/// The nominal parameters.
+///
+/// # Safety
+/// `out` is null or points to an `rfo_params`.
+#[no_mangle]
+pub unsafe extern "C" fn rfo_params_nominal(out: *mut Params) -> i32 {
+    match out.as_mut() {
+        Some(p) => {
+            *p = Params::NOMINAL;
+            RFO_OK
+        }
+        None => RFO_NULL_POINTER,
+    }
+}
+
+/// Bytes the observer needs on this target (at most RFO_OBSERVER_BYTES).
+#[no_mangle]
+pub extern "C" fn rfo_observer_size() -> u32 {
+    size_of::<Slot>() as u32
+}
+
+/// Designs the observer into `storage`; on refusal writes why into `message` (may be null).
+///
+/// # Safety
+/// `storage` is null or points to an `rfo_observer`; `params` is null or points to an
+/// `rfo_params`; `message` is null or points to `message_len` writable bytes.
+#[no_mangle]
+pub unsafe extern "C" fn rfo_init(
+    storage: *mut RfoObserver,
+    params: *const Params,
+    message: *mut u8,
+    message_len: usize,
+) -> i32 {
+    let (Some(storage), Some(params)) = (storage.as_mut(), params.as_ref()) else {
+        return RFO_NULL_POINTER;
+    };
+    let slot = storage.bytes.as_mut_ptr().cast::<Slot>();
+    // The observer is designed where it lives: its tables (17 kB) are never a value on the
+    // stack. A refused init leaves the storage marked not initialised.
+    slot.write(Slot { magic: 0, observer: Observer::empty() });
+    let slot = &mut *slot;
+    match slot.observer.configure(params) {
+        Ok(()) => {
+            slot.magic = MAGIC;
+            RFO_OK
+        }
+        Err(e) => {
+            if !message.is_null() && message_len > 0 {
+                let buf = core::slice::from_raw_parts_mut(message, message_len);
+                let mut m = Message { buf, len: 0 };
+                let _ = write!(m, "{e}");
+                m.buf[m.len] = 0;
+            }
+            RFO_BAD_PARAMETERS
+        }
+    }
+}
+
+/// One sample period: the checks, the filter, the outputs.
+///
+/// # Safety
+/// `storage` is null or points to an `rfo_observer` (initialised by rfo_init or not); `inputs`
+/// and `outputs` are null or point to their structs.
+#[no_mangle]
+pub unsafe extern "C" fn rfo_step(
+    storage: *mut RfoObserver,
+    inputs: *const RfoInputs,
+    outputs: *mut RfoOutputs,
+) -> i32 {
+    let (Some(storage), Some(u), Some(out)) = (storage.as_mut(), inputs.as_ref(), outputs.as_mut()) else {
+        return RFO_NULL_POINTER;
+    };
+    let slot = storage.bytes.as_mut_ptr().cast::<Slot>();
+    if core::ptr::addr_of!((*slot).magic).read() != MAGIC {
+        return RFO_NOT_INITIALISED;
+    }
+    let o = &mut (*slot).observer;
+    let inputs = Inputs {
+        t_em: u.t_em,
+        t_sen: u.t_sen,
+        phi_ro: u.phi_ro,
+        omega_ro: u.omega_ro,
+        vehicle: Vehicle { v_x: u.v_x, a_y: u.a_y, omega_z: u.omega_z },
+    };
+    let (y, event) = o.step(&inputs);
+    *out = RfoOutputs {
+        f_r_est: y.f_r_est,
+        phi_ro_est: y.phi_ro_est,
+        omega_ro_est: y.omega_ro_est,
+        t_f_est: y.t_f_est,
+        x_r_est: y.x_r_est,
+        v_r_est: y.v_r_est,
+        f_f_est: y.f_f_est,
+        learned: y.learned,
+        f_r_load: y.f_r_load,
+        learn_updates: y.learn_updates,
+        load_share: y.load_share,
+        learn_confidence: y.learn_confidence,
+        nis: y.nis,
+        estimate_valid: y.estimate_valid as u32,
+        fault_code: y.fault_code,
+    };
+    if !o.design.finite(&o.est) {
+        RFO_NOT_FINITE
+    } else if event.is_some() {
+        RFO_EVENT
+    } else {
+        RFO_OK
+    }
+}
+
+/// The C declarations of this module, for `include/rfo.h` (written and held current by a test).
+#[cfg(test)]
+pub mod header {
+    use super::*;
+    use core::mem::offset_of;
+    use rfo_core::P;
+    use std::string::String;
+
+    /// (C name, Rust offset, unit and meaning) of each field, in the C order.
+    fn inputs() -> Vec<(&'static str, usize, &'static str)> {
+        vec![
+            ("T_em", offset_of!(RfoInputs, t_em), "N.m: motor torque the ECU commands"),
+            ("T_sen", offset_of!(RfoInputs, t_sen), "N.m: torque sensor"),
+            ("phi_ro", offset_of!(RfoInputs, phi_ro), "rad: rotor angle"),
+            ("omega_ro", offset_of!(RfoInputs, omega_ro), "rad/s: rotor speed"),
+            ("v_x", offset_of!(RfoInputs, v_x), "m/s: vehicle speed (0: no vehicle signals)"),
+            ("a_y", offset_of!(RfoInputs, a_y), "m/s^2: lateral acceleration"),
+            ("omega_z", offset_of!(RfoInputs, omega_z), "rad/s: yaw rate"),
+        ]
+    }
+
+    fn outputs() -> Vec<(&'static str, usize, &'static str)> {
+        vec![
+            ("F_r_est", offset_of!(RfoOutputs, f_r_est), "N: the rack force estimate"),
+            ("phi_ro_est", offset_of!(RfoOutputs, phi_ro_est), "rad"),
+            ("omega_ro_est", offset_of!(RfoOutputs, omega_ro_est), "rad/s"),
+            ("T_f_est", offset_of!(RfoOutputs, t_f_est), "N.m: friction removed, at the rotor"),
+            ("x_r_est", offset_of!(RfoOutputs, x_r_est), "m"),
+            ("v_r_est", offset_of!(RfoOutputs, v_r_est), "m/s"),
+            ("F_f_est", offset_of!(RfoOutputs, f_f_est), "N: rack friction"),
+            (
+                "learned[7]",
+                offset_of!(RfoOutputs, learned),
+                "friction_scale, load_k_x, load_k_x3, load_k_ay, load_k_yaw, load_b, load_k_r",
+            ),
+            ("F_r_load", offset_of!(RfoOutputs, f_r_load), "N: the load model's prediction"),
+            ("learn_updates", offset_of!(RfoOutputs, learn_updates), "samples learned from"),
+            ("load_share", offset_of!(RfoOutputs, load_share), "1: the vehicle path's share"),
+            ("learn_confidence", offset_of!(RfoOutputs, learn_confidence), "1"),
+            ("nis", offset_of!(RfoOutputs, nis), "1: normalised innovation squared"),
+        ]
+    }
+
+    fn fields(out: &mut String, name: &str, ty: &str, list: &[(&str, usize, &str)], tail: &[(&str, &str, &str)]) {
+        let _ = writeln!(out, "typedef struct {name} {{");
+        let mut offset = 0;
+        for (field, at, doc) in list {
+            assert_eq!(*at, offset, "{name}.{field}: the C order is not the Rust order");
+            let _ = writeln!(out, "    {ty} {field}; /* {doc} */");
+            offset += if field.ends_with("[7]") { 7 * 8 } else { 8 };
+        }
+        for (t, field, doc) in tail {
+            let _ = writeln!(out, "    {t} {field}; /* {doc} */");
+        }
+        let _ = writeln!(out, "}} {name};\n");
+    }
+
+    pub fn text() -> String {
+        let mut h = String::new();
+        h.push_str(
+            "/* rfo.h: the C API of the rack force observer core (rfo-core) for ECU integrators.\n \
+             * Generated from rfo-ecu/src/capi.rs by its tests (RFO_WRITE_HEADER=1 cargo test -p rfo-ecu\n \
+             * rewrites it; the test fails when it differs). Units SI; see docs/ecu.md.\n \
+             *\n \
+             * Use: static rfo_observer obs; rfo_params p; rfo_params_nominal(&p); adjust p;\n \
+             * rfo_init(&obs, &p, msg, sizeof msg); then every T_s: rfo_step(&obs, &in, &out).\n \
+             * No allocation; every function refuses null pointers (RFO_NULL_POINTER) and\n \
+             * rfo_step an observer never initialised (RFO_NOT_INITIALISED). */\n\
+             #ifndef RFO_H\n#define RFO_H\n\n#include <stddef.h>\n#include <stdint.h>\n\n\
+             #ifdef __cplusplus\nextern \"C\" {\n#endif\n\n",
+        );
+        let _ = writeln!(h, "/* Bytes of an observer's storage (rfo_observer_size() tells what this target uses). */");
+        let _ = writeln!(h, "#define RFO_OBSERVER_BYTES {OBSERVER_BYTES}\n");
+        for (name, value, doc) in [
+            ("RFO_OK", RFO_OK, "done"),
+            ("RFO_EVENT", RFO_EVENT, "rfo_step: a fault episode began or ended at this sample"),
+            ("RFO_NULL_POINTER", RFO_NULL_POINTER, "a pointer argument is null"),
+            ("RFO_NOT_INITIALISED", RFO_NOT_INITIALISED, "rfo_step before a successful rfo_init"),
+            ("RFO_BAD_PARAMETERS", RFO_BAD_PARAMETERS, "rfo_init refused the parameters (see its message)"),
+            ("RFO_NOT_FINITE", RFO_NOT_FINITE, "rfo_step: the estimate is no longer finite; re-initialise"),
+        ] {
+            let _ = writeln!(h, "#define {name} ({value}) /* {doc} */");
+        }
+        h.push('\n');
+        let _ = writeln!(h, "/* The parameters: the RackForceObserver FMU's, same names, units and nominal values. */");
+        let _ = writeln!(h, "typedef struct rfo_params {{");
+        // Params is repr(C) of f64 in P::ALL's order (rfo-core's test checks its size).
+        for &p in P::ALL {
+            let unit = if p.unit().is_empty() { "0 or 1, or a count" } else { p.unit() };
+            let _ = writeln!(h, "    double {}; /* {} */", p.name(), unit);
+        }
+        let _ = writeln!(h, "}} rfo_params;\n");
+        fields(&mut h, "rfo_inputs", "double", &inputs(), &[]);
+        fields(
+            &mut h,
+            "rfo_outputs",
+            "double",
+            &outputs(),
+            &[
+                ("uint32_t", "estimate_valid", "1 while the checks trust the estimate"),
+                ("uint32_t", "fault_code", "the checks that fired in the current episode (bits)"),
+            ],
+        );
+        assert_eq!(offset_of!(RfoOutputs, estimate_valid), 8 * (outputs().len() + 6));
+        h.push_str("/* An observer's storage, owned by the caller (static RAM on an ECU). */\n");
+        h.push_str("typedef struct rfo_observer {\n    uint64_t words[RFO_OBSERVER_BYTES / 8];\n} rfo_observer;\n\n");
+        h.push_str(
+            "int32_t rfo_params_nominal(rfo_params *out);\n\
+             uint32_t rfo_observer_size(void);\n\
+             int32_t rfo_init(rfo_observer *storage, const rfo_params *params, char *message, size_t message_len);\n\
+             int32_t rfo_step(rfo_observer *storage, const rfo_inputs *inputs, rfo_outputs *outputs);\n\n\
+             #ifdef __cplusplus\n}\n#endif\n\n#endif /* RFO_H */\n",
+        );
+        h
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    #[test]
+    fn the_header_is_current() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("include").join("rfo.h");
+        let text = header::text();
+        if std::env::var_os("RFO_WRITE_HEADER").is_some() {
+            std::fs::write(&path, &text).unwrap();
+        }
+        let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(on_disk == text, "include/rfo.h is stale: RFO_WRITE_HEADER=1 cargo test -p rfo-ecu");
+    }
+
+    fn nominal_observer() -> Box<RfoObserver> {
+        // SAFETY (test): a zeroed storage is a valid RfoObserver (bytes).
+        let mut storage: Box<RfoObserver> = Box::new(unsafe { core::mem::zeroed() });
+        let mut p = Params::NOMINAL;
+        assert_eq!(unsafe { rfo_params_nominal(&mut p) }, RFO_OK);
+        assert_eq!(unsafe { rfo_init(&mut *storage, &p, core::ptr::null_mut(), 0) }, RFO_OK);
+        storage
+    }
+
+    #[test]
+    fn the_api_refuses_null_pointers_uninitialised_storage_and_bad_parameters_with_a_message() {
+        let mut storage: Box<RfoObserver> = Box::new(unsafe { core::mem::zeroed() });
+        let (mut out, inputs) = (RfoOutputs::default(), RfoInputs::default());
+        unsafe {
+            assert_eq!(rfo_params_nominal(core::ptr::null_mut()), RFO_NULL_POINTER);
+            assert_eq!(rfo_init(core::ptr::null_mut(), &Params::NOMINAL, core::ptr::null_mut(), 0), RFO_NULL_POINTER);
+            assert_eq!(rfo_step(&mut *storage, &inputs, &mut out), RFO_NOT_INITIALISED);
+            assert_eq!(rfo_step(&mut *storage, core::ptr::null(), &mut out), RFO_NULL_POINTER);
+            let mut p = Params::NOMINAL;
+            p.T_s = -1.0;
+            let mut message = [0u8; 20];
+            assert_eq!(rfo_init(&mut *storage, &p, message.as_mut_ptr(), message.len()), RFO_BAD_PARAMETERS);
+            let text = std::ffi::CStr::from_bytes_until_nul(&message).unwrap().to_str().unwrap();
+            assert_eq!(text, "parameter T_s = -1 "); // "... must be positive", cut to the buffer
+                                                     // A refused init leaves the storage not initialised, even after a good one.
+            let mut good = nominal_observer();
+            assert_eq!(rfo_init(&mut *good, &p, core::ptr::null_mut(), 0), RFO_BAD_PARAMETERS);
+            assert_eq!(rfo_step(&mut *good, &inputs, &mut out), RFO_NOT_INITIALISED);
+        }
+        assert!(rfo_observer_size() as usize <= OBSERVER_BYTES);
+    }
+
+    #[test]
+    fn the_api_steps_what_the_core_steps_bit_for_bit() {
+        let mut storage = nominal_observer();
+        let mut core = Observer::new(&Params::NOMINAL).unwrap();
+        for k in 0..3000 {
+            let t = k as f64 * 1e-3;
+            let u = RfoInputs {
+                t_em: 0.3 * (9.0 * t).sin(),
+                t_sen: 1.5 * (3.0 * t).cos(),
+                phi_ro: -30.0 / 7.0 * (7.0 * t).cos(),
+                omega_ro: 30.0 * (7.0 * t).sin(),
+                v_x: 20.0,
+                a_y: 2.0 * (7.0 * t).sin(),
+                omega_z: 0.1 * (7.0 * t).sin(),
+            };
+            let mut out = RfoOutputs::default();
+            assert_eq!(unsafe { rfo_step(&mut *storage, &u, &mut out) }, RFO_OK, "sample {k}");
+            let inputs = Inputs {
+                t_em: u.t_em,
+                t_sen: u.t_sen,
+                phi_ro: u.phi_ro,
+                omega_ro: u.omega_ro,
+                vehicle: Vehicle { v_x: u.v_x, a_y: u.a_y, omega_z: u.omega_z },
+            };
+            let (y, _) = core.step(&inputs);
+            assert_eq!(out.f_r_est.to_bits(), y.f_r_est.to_bits(), "sample {k}");
+            assert_eq!(out.learned.map(f64::to_bits), y.learned.map(f64::to_bits), "sample {k}");
+        }
+    }
+}
