@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all examples docs planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo docs-check test test-rust test-python bench error-budget tune model-descriptions panic-probe memcheck memcheck-short mutants clean
+.PHONY: all examples docs planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo docs-check ecu test test-rust test-python bench error-budget tune model-descriptions panic-probe memcheck memcheck-short mutants clean
 
 all: demo
 
@@ -74,6 +74,13 @@ spread: fmus
 # Runs per second of a 10-sample study on 1 and 2 workers (README).
 spread-scaling: fmus
 	$(PY) validation/spread.py --samples 10 --scaling --write-docs
+
+# The observer's core on the ECU targets (rfo-core, its C API rfo-ecu, ecu/run.c): built for a
+# Cortex-M7 and a Cortex-M4F, run under qemu-system-arm on a recorded car and bench run and compared
+# bit for bit with linux64 and the FMU; prints footprint, stack and instructions per sample.
+# ECU_DOCS=1 writes the table into docs/ecu.md and the README; make test runs a short form.
+ecu: fmus
+	$(PY) validation/ecu.py $(if $(ECU_DOCS),--write-docs)
 
 # The C host of examples/c (dlopen, no FMI header); tests/python/test_examples.py runs it.
 examples: target/examples/host

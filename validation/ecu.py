@@ -177,15 +177,27 @@ def main(argv=None) -> int:
                      f"{fig['stack_init']:.0f} / {fig['stack_step']:.0f} | {fig['observer_bytes']:.0f} | "
                      f"{library_flash(cpu)} |")
     table = "\n".join(lines)
+    # The README's: one row per target, the car record's figures, the bench's bit-identity too.
+    short = ["| target | outputs bit-identical with linux64 and the FMU | instructions per sample | at 300 MHz "
+             "| rfo_init | instance RAM | stack, init / step | library flash |", "|---|---|---|---|---|---|---|---|"]
+    for cpu in cpus:
+        mine = [r for r in rows if r[1] == cpu]
+        car = next((r for r in mine if r[0] == "car"), mine[0])
+        fig = car[5]
+        same = "yes" if all(r[3] == 0 for r in mine) else "no"
+        short.append(f"| {cpu.upper()} ({BOARDS[cpu][0]}), f64 | {same} ({sum(r[2] for r in mine)} samples) | "
+                     f"{fig['step_instructions_mean']:.0f} | {fig['step_instructions_mean'] / CLOCK_HZ * 1e6:.0f} us | "
+                     f"{fig['init_instructions'] / 1e6:.1f} M instructions | {fig['observer_bytes'] / 1024:.1f} kB | "
+                     f"{fig['stack_init'] / 1024:.0f} / {fig['stack_step'] / 1024:.1f} kB | {library_flash(cpu) / 1024:.0f} kB |")
     print()
     print(table)
     if args.write_docs:
-        for path in (ROOT / "docs" / "ecu.md", ROOT / "README.md"):
+        for path, content in ((ROOT / "docs" / "ecu.md", table), (ROOT / "README.md", "\n".join(short))):
             text = path.read_text()
             head, rest = text.split(DOCS_BEGIN, 1)
             _, tail = rest.split(DOCS_END, 1)
-            path.write_text(f"{head}{DOCS_BEGIN}\n{table}\n{DOCS_END}{tail}")
-        print("wrote the table into docs/ecu.md and README.md")
+            path.write_text(f"{head}{DOCS_BEGIN}\n{content}\n{DOCS_END}{tail}")
+        print("wrote the tables into docs/ecu.md and README.md")
     if not ok:
         print("error: a target or the FMU differs from the host's core", file=sys.stderr)
         return 1

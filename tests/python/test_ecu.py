@@ -1,0 +1,29 @@
+"""The observer's core on the ECU targets (issue 26): it builds for a Cortex-M without std, and on
+a Cortex-M7 under qemu-system-arm it computes the same bits as on linux64 and as the FMU
+(`make ecu` runs the long form with both records and the Cortex-M4F)."""
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_the_core_and_its_c_api_build_for_a_cortex_m_without_std():
+    # thumbv7em-none-eabihf has no std: a use of std (or of an allocating crate) in rfo-core or
+    # rfo-ecu fails this build.
+    out = subprocess.run(["cargo", "build", "--quiet", "-p", "rfo-core", "-p", "rfo-ecu", "--target",
+                          "thumbv7em-none-eabihf", "--target-dir", str(ROOT / "target" / "ecu" / "no-std-check")],
+                         cwd=ROOT, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr[-3000:]
+
+
+def test_the_cortex_m7_core_is_bit_identical_with_linux64_and_the_fmu():
+    out = subprocess.run([sys.executable, str(ROOT / "validation" / "ecu.py"), "--short"], cwd=ROOT,
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
+    assert "host core vs FMU: 0 samples differ in F_r_est" in out.stdout, out.stdout
+    assert "car on m7: 0 samples differ from the host" in out.stdout, out.stdout
+    # The table's row, with the instructions counted (not zero: the calibration worked).
+    row = next(line for line in out.stdout.splitlines() if line.startswith("| car | m7"))
+    mean = float(row.split("|")[5].split("/")[0])
+    assert 500 < mean < 1e6, row
