@@ -5,10 +5,12 @@
  * -icount shift=0 makes its clock count instructions; SysTick counts that clock, and a loop of
  * known length calibrates instructions per tick).
  *
- * Usage (QEMU's -append): run PARAMS INPUTS OUTPUTS
- *   PARAMS  an rfo_params, raw
- *   INPUTS  a double n, then n rfo_inputs, raw
- *   OUTPUTS written: n rfo_outputs, raw */
+ * The files, in QEMU's working directory:
+ *   params.bin   an rfo_params, raw
+ *   inputs.bin   a double n, then n rfo_inputs, raw
+ *   outputs.bin  written: n rfo_outputs, raw
+ * Built with -DRFO_TABLES and a generated rfo_tables.c, the observer uses gain tables computed on
+ * the host (rfo_init_tables) instead of designing them (rfo_init). */
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
@@ -23,7 +25,20 @@ extern volatile uint32_t systick_wraps;
 #define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
 #define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
 
-static rfo_observer observer; /* the instance's static RAM */
+/* The instance's static RAM: designed on the target by rfo_init, or (RFO_TABLES) around gain
+   tables computed on the host and linked in as a constant (rfo_tables.c, in flash). */
+#ifdef RFO_TABLES
+extern const rfo_tables rfo_tables_data;
+static rfo_observer_flash observer;
+#define INIT(p, m, n) rfo_init_tables(&observer, (p), &rfo_tables_data, (m), (n))
+#define STEP(u, y) rfo_step_tables(&observer, (u), (y))
+#define SIZE() rfo_observer_flash_size()
+#else
+static rfo_observer observer;
+#define INIT(p, m, n) rfo_init(&observer, (p), (m), (n))
+#define STEP(u, y) rfo_step(&observer, (u), (y))
+#define SIZE() rfo_observer_size()
+#endif
 
 static uint64_t ticks(void) {
     uint32_t wraps, value;
@@ -97,11 +112,11 @@ int main(void) {
     char message[160];
     paint();
     t0 = ticks();
-    int32_t rc = rfo_init(&observer, &params, message, sizeof message);
+    int32_t rc = INIT(&params, message, sizeof message);
     uint64_t init_ticks = ticks() - t0;
     uint32_t init_stack = high_water();
     if (rc != RFO_OK) {
-        fprintf(stderr, "rfo-ecu: rfo_init: %d %s\n", (int)rc, message);
+        fprintf(stderr, "rfo-ecu: init: %d %s\n", (int)rc, message);
         return 2;
     }
     paint();
@@ -115,7 +130,7 @@ int main(void) {
             return 2;
         }
         t0 = ticks();
-        rc = rfo_step(&observer, &u, &y);
+        rc = STEP(&u, &y);
         uint64_t dt = ticks() - t0;
         step_ticks += dt;
         if (dt > worst) worst = dt;
@@ -133,7 +148,7 @@ int main(void) {
      * calibration_instructions per calibration_ticks). */
     printf("rfo-ecu: samples %lu events %lu observer_bytes %lu static_bytes %lu stack_init %lu stack_step %lu "
            "calibration_instructions %lu calibration_ticks %lu init_ticks %lu step_ticks %lu step_ticks_max %lu\n",
-           (unsigned long)n, (unsigned long)events, (unsigned long)rfo_observer_size(),
+           (unsigned long)n, (unsigned long)events, (unsigned long)SIZE(),
            (unsigned long)sizeof observer, (unsigned long)init_stack, (unsigned long)step_stack,
            (unsigned long)(2 * loops), (unsigned long)calibration, (unsigned long)init_ticks,
            (unsigned long)step_ticks, (unsigned long)worst);

@@ -3,10 +3,12 @@
 # and links ecu/run.c against it with Debian's arm-none-eabi-gcc and newlib (semihosting):
 #   tools/ecu.sh m7   Cortex-M7, double-precision FPU (QEMU's mps2-an500)
 #   tools/ecu.sh m4   Cortex-M4F, single-precision FPU; f64 in software (mps2-an386)
-# Writes target/ecu/<cpu>/librfo_ecu.a and target/ecu/<cpu>/run.elf.
+#   tools/ecu.sh m7 TABLES.c   the program with gain tables computed on the host (rfo_init_tables)
+# Writes target/ecu/<cpu>/librfo_ecu.a and target/ecu/<cpu>/run.elf (run-tables.elf with TABLES.c).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cpu=${1:?usage: tools/ecu.sh m7|m4}
+cpu=${1:?usage: tools/ecu.sh m7|m4 [TABLES.c]}
+tables=${2:-}
 case "$cpu" in
     m7) rust_cpu=cortex-m7; gcc_cpu=(-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard) ;;
     m4) rust_cpu=cortex-m4; gcc_cpu=(-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard) ;;
@@ -18,6 +20,11 @@ mkdir -p "$out"
 RUSTFLAGS="-C target-cpu=$rust_cpu" cargo rustc --quiet -p rfo-ecu --profile ecu --target thumbv7em-none-eabihf \
     --target-dir "$out/cargo" --crate-type staticlib
 cp "$out/cargo/thumbv7em-none-eabihf/ecu/librfo_ecu.a" "$out/librfo_ecu.a"
+if [ -n "$tables" ]; then
+    extra=(-DRFO_TABLES "$tables"); program=run-tables
+else
+    extra=(); program=run
+fi
 arm-none-eabi-gcc "${gcc_cpu[@]}" -mthumb -O2 -std=c11 -Wall -Wextra -Werror -Irfo-ecu/include \
     -nostartfiles -T ecu/mps2.ld --specs=nano.specs --specs=rdimon.specs -Wl,--gc-sections -Wl,--no-warn-execstack \
-    -Wl,-Map="$out/run.map" -o "$out/run.elf" ecu/startup.c ecu/run.c "$out/librfo_ecu.a" -lm
+    -Wl,-Map="$out/$program.map" -o "$out/$program.elf" ecu/startup.c ecu/run.c "${extra[@]}" "$out/librfo_ecu.a" -lm

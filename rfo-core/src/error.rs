@@ -3,6 +3,64 @@
 
 use core::fmt;
 
+/// A number in a message. With the `exact-float-text` feature (the FMU's) it is core's shortest
+/// exact text; without it (an ECU's build, where core's float formatting costs about 20 kB of
+/// flash) integers print exactly and the rest with four significant digits ("1.234e-3").
+#[derive(Clone, Copy)]
+struct Num(f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        #[cfg(feature = "exact-float-text")]
+        {
+            fmt::Display::fmt(&self.0, f)
+        }
+        #[cfg(not(feature = "exact-float-text"))]
+        {
+            short(self.0, f)
+        }
+    }
+}
+
+impl fmt::LowerExp for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        #[cfg(feature = "exact-float-text")]
+        {
+            fmt::LowerExp::fmt(&self.0, f)
+        }
+        #[cfg(not(feature = "exact-float-text"))]
+        {
+            short(self.0, f)
+        }
+    }
+}
+
+/// Four significant digits with integer formatting only.
+#[cfg_attr(feature = "exact-float-text", allow(dead_code))]
+fn short(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+    if x.is_nan() {
+        return f.write_str("NaN");
+    }
+    if x.is_infinite() {
+        return f.write_str(if x > 0.0 { "inf" } else { "-inf" });
+    }
+    let sign = if x.is_sign_negative() { "-" } else { "" };
+    let a = x.abs();
+    if a == libm::trunc(a) && a < 1e15 {
+        return write!(f, "{sign}{}", a as u64);
+    }
+    let mut e = libm::floor(libm::log10(a)) as i32;
+    let mut m = libm::round(a / libm::pow(10.0, e as f64) * 1000.0) as u64;
+    if m >= 10000 {
+        m /= 10;
+        e += 1;
+    } else if m < 1000 {
+        m *= 10;
+        e -= 1;
+    }
+    write!(f, "{sign}{}.{:03}e{e}", m / 1000, m % 1000)
+}
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Kind {
     /// A fixed message.
@@ -73,39 +131,73 @@ impl fmt::Display for Error {
             write!(f, "{what}: ")?;
         }
         match self.at_slope {
-            Some((s, true)) => write!(f, "with the load model, at a rack friction slope of {s:.3e} N s/m: ")?,
-            Some((s, false)) => write!(f, "at a rack friction slope of {s:.3e} N s/m: ")?,
+            Some((s, true)) => write!(f, "with the load model, at a rack friction slope of {:.3e} N s/m: ", Num(s))?,
+            Some((s, false)) => write!(f, "at a rack friction slope of {:.3e} N s/m: ", Num(s))?,
             None => {}
         }
         match self.kind {
             Kind::Text(m) => f.write_str(m),
             Kind::RiccatiResidual(r) => {
-                write!(f, "the Riccati solution does not satisfy the equation (residual {r:e})")
+                write!(f, "the Riccati solution does not satisfy the equation (residual {:e})", Num(r))
             }
             Kind::StateLength { what, words, expected, finite } => {
                 write!(f, "{what}: {words} words, expected {expected}{}", if finite { " finite ones" } else { "" })
             }
             Kind::Parameter { name, value, rule: Rule::Positive } => {
-                write!(f, "parameter {name} = {value} must be positive")
+                write!(f, "parameter {name} = {} must be positive", Num(value))
             }
             Kind::Parameter { name, value, rule: Rule::NonNegative } => {
-                write!(f, "parameter {name} = {value} must not be negative")
+                write!(f, "parameter {name} = {} must not be negative", Num(value))
             }
             Kind::StaticBelowCoulomb { stiction, stiction_value, coulomb, coulomb_value } => write!(
                 f,
-                "static friction {stiction} = {stiction_value} is below the Coulomb friction {coulomb} = {coulomb_value}"
+                "static friction {stiction} = {} is below the Coulomb friction {coulomb} = {}",
+                Num(stiction_value),
+                Num(coulomb_value)
             ),
             Kind::FarOutOfRange { inertia, i_apa } => write!(
                 f,
-                "the parameters make J_1m = {inertia} kg m^2, i_APA = {i_apa} rad/m; some value is far out of range"
+                "the parameters make J_1m = {} kg m^2, i_APA = {} rad/m; some value is far out of range",
+                Num(inertia),
+                Num(i_apa)
             ),
-            Kind::SamplePeriod(ts) => write!(f, "parameter T_s = {ts} s must lie in [1e-6, 1] s"),
+            Kind::SamplePeriod(ts) => write!(f, "parameter T_s = {} s must lie in [1e-6, 1] s", Num(ts)),
             Kind::ObserverModel(m) => {
-                write!(f, "parameter observer_model = {m} must be 1 (the paper's) or 2 (extended)")
+                write!(f, "parameter observer_model = {} must be 1 (the paper's) or 2 (extended)", Num(m))
             }
             Kind::DeadTime { dead_time, samples, max } => {
-                write!(f, "dead time T_t = {dead_time} s is {samples} samples; at most {max} are held")
+                write!(f, "dead time T_t = {} s is {} samples; at most {max} are held", Num(dead_time), Num(samples))
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::format;
+
+    #[test]
+    fn the_short_number_text_has_four_significant_digits_and_exact_integers() {
+        struct Short(f64);
+        impl fmt::Display for Short {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                short(self.0, f)
+            }
+        }
+        for (x, text) in [
+            (-1.0, "-1"),
+            (0.0, "0"),
+            (200.0, "200"),
+            (1e-3, "1.000e-3"),
+            (0.0015, "1.500e-3"),
+            (12.34567, "1.235e1"),
+            (9.9996, "1.000e1"),
+            (-3.2e7 + 0.5, "-3.200e7"),
+            (f64::NAN, "NaN"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            assert_eq!(format!("{}", Short(x)), text, "{x}");
         }
     }
 }

@@ -19,6 +19,8 @@
 //! same dead time (in whole samples) and lag to its input, with the plant's parameter names
 //! `T_t` and `tau_em`; 0 for both gives the paper's observer.
 
+use core::borrow::Borrow;
+
 use nalgebra::Vector3;
 
 use crate::error::{Error, Kind, Rule};
@@ -29,7 +31,7 @@ use crate::math;
 use crate::monitor::{self, Event, Filter, Limits, Monitor, MonitorState};
 use crate::motor::{self, MotorPath};
 use crate::params::{Params, P};
-use crate::two_mass::{self, TwoMass};
+use crate::two_mass::{self, Physical, Tables, TwoMass};
 
 /// The start parameters of the learned coefficients, in learn.rs's order.
 pub const LEARNED_START: [P; learn::K] = [
@@ -44,7 +46,7 @@ pub const LEARNED_START: [P; learn::K] = [
 
 /// Parameters after checking, and what is derived from them.
 #[derive(Clone, Debug)]
-pub struct Design {
+pub struct Design<T: Borrow<Tables> = Tables> {
     pub one_mass: OneMass,
     /// i_pi / i_APA (eq. 7)
     pub sensor_ratio: f64,
@@ -58,7 +60,7 @@ pub struct Design {
     pub monitor: Monitor,
     /// The extended observer's design, in use with observer_model = 2 ([`Design::extended`]);
     /// designed in place, its 17 kB of tables never on the stack.
-    two: TwoMass,
+    two: TwoMass<T>,
     extended_on: bool,
 }
 
@@ -162,6 +164,31 @@ impl Design {
 
     /// A design of zeros, for [`Design::configure`] in place.
     pub fn empty() -> Design {
+        Design::empty_with(Tables::zeros())
+    }
+
+    /// [`Design::new`] in place. On an error the design is not usable (configure it again).
+    pub fn configure(&mut self, v: &Params) -> Result<(), Error> {
+        self.configure_with(v, |two, phys, ts, weights, adapt, learning| {
+            two.design_into(phys, ts, weights, adapt, learning)
+        })
+    }
+}
+
+impl<T: Borrow<Tables>> Design<T> {
+    /// The design for `v` around gain tables computed beforehand (on the host, kept in an ECU's
+    /// flash): every check and the small parts, not the tables. The tables must be those of `v`
+    /// ([`Tables::design_into`]); the C API checks that by a hash of the parameters.
+    pub fn with_tables(v: &Params, tables: T) -> Result<Design<T>, Error> {
+        let mut d = Design::empty_with(tables);
+        d.configure_with(v, |two, phys, _, _, adapt, learning| {
+            two.set_parts(phys, adapt, learning);
+            Ok(())
+        })?;
+        Ok(d)
+    }
+
+    fn empty_with(tables: T) -> Design<T> {
         Design {
             one_mass: OneMass::default(),
             sensor_ratio: 0.0,
@@ -172,18 +199,29 @@ impl Design {
             ldo: Ldo::default(),
             motor: MotorPath::default(),
             monitor: Monitor::default(),
-            two: TwoMass::empty(),
+            two: TwoMass::with_tables(tables),
             extended_on: false,
         }
     }
 
     /// The extended observer, with observer_model = 2.
-    pub fn extended(&self) -> Option<&TwoMass> {
+    pub fn extended(&self) -> Option<&TwoMass<T>> {
         self.extended_on.then_some(&self.two)
     }
 
-    /// [`Design::new`] in place. On an error the design is not usable (configure it again).
-    pub fn configure(&mut self, v: &Params) -> Result<(), Error> {
+    /// The checks and the design, `fill` completing the extended observer's.
+    fn configure_with(
+        &mut self,
+        v: &Params,
+        fill: impl FnOnce(
+            &mut TwoMass<T>,
+            Physical,
+            f64,
+            &two_mass::Weights,
+            Option<two_mass::Adaptation>,
+            Option<(learn::Learning, learn::Coefficients, f64)>,
+        ) -> Result<(), Error>,
+    ) -> Result<(), Error> {
         self.extended_on = false;
         let positive = [
             P::m_r,
@@ -231,7 +269,8 @@ impl Design {
             return Err(Error::new(Kind::ObserverModel(model)));
         }
         if model == 2.0 {
-            extended(&mut self.two, v, i_apa, ts).map_err(|e| e.context("extended observer (observer_model 2)"))?;
+            extended(&mut self.two, v, i_apa, ts, fill)
+                .map_err(|e| e.context("extended observer (observer_model 2)"))?;
         }
         let monitor = monitor_design(v, ts)?;
         self.one_mass = one_mass;
@@ -418,7 +457,20 @@ fn friction_of(v: &Params, [c, s, vs, v96, b]: [P; 5]) -> Friction {
 }
 
 /// The extended observer's design from the plant-named parameters (see [`two_mass`]), into `two`.
-fn extended(two: &mut TwoMass, v: &Params, i_apa: f64, ts: f64) -> Result<(), Error> {
+fn extended<T: Borrow<Tables>>(
+    two: &mut TwoMass<T>,
+    v: &Params,
+    i_apa: f64,
+    ts: f64,
+    fill: impl FnOnce(
+        &mut TwoMass<T>,
+        Physical,
+        f64,
+        &two_mass::Weights,
+        Option<two_mass::Adaptation>,
+        Option<(learn::Learning, learn::Coefficients, f64)>,
+    ) -> Result<(), Error>,
+) -> Result<(), Error> {
     let positive = [
         P::c_sc,
         P::c_be,
@@ -509,7 +561,7 @@ fn extended(two: &mut TwoMass, v: &Params, i_apa: f64, ts: f64) -> Result<(), Er
     });
     let learning = learning.then(|| {
         let design = learn::Learning {
-            friction_level: TwoMass::nominal_friction_of(&phys, 4.0 * phys.rack.speed_96),
+            friction_level: phys.nominal_friction(4.0 * phys.rack.speed_96),
             settle: math::round(v.learn_settle / ts),
             walk: ts / v.learn_memory,
             residual: v.learn_residual,
@@ -524,14 +576,14 @@ fn extended(two: &mut TwoMass, v: &Params, i_apa: f64, ts: f64) -> Result<(), Er
         let start = learn::Coefficients::from(LEARNED_START.map(|p| v.get(p)));
         (design, start, v.sigma_v_load)
     });
-    two.design_into(phys, ts, &weights, adapt, learning)
+    fill(two, phys, ts, &weights, adapt, learning)
 }
 
 /// An observer with its state, for a host that samples it every T_s (an ECU task): the inputs
 /// are checked at every sample.
 #[derive(Clone, Debug)]
-pub struct Observer {
-    pub design: Design,
+pub struct Observer<T: Borrow<Tables> = Tables> {
+    pub design: Design<T>,
     pub est: Estimate,
     next: u64,
     started: bool,
@@ -553,10 +605,24 @@ impl Observer {
     /// configured again.
     pub fn configure(&mut self, params: &Params) -> Result<(), Error> {
         self.design.configure(params)?;
+        self.reset();
+        Ok(())
+    }
+}
+
+impl<T: Borrow<Tables>> Observer<T> {
+    /// The observer for `params` around tables computed beforehand ([`Design::with_tables`]).
+    pub fn with_tables(params: &Params, tables: T) -> Result<Observer<T>, Error> {
+        let design = Design::with_tables(params, tables)?;
+        let mut o = Observer { est: Estimate::default(), design, next: 0, started: false };
+        o.reset();
+        Ok(o)
+    }
+
+    fn reset(&mut self) {
         self.est = self.design.initial(0.0, 0.0);
         self.next = 0;
         self.started = false;
-        Ok(())
     }
 
     /// One sample: the checks, the filter, the outputs; the first sample starts the estimate at

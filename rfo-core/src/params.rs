@@ -153,6 +153,21 @@ params! {
     learn_speed = 0.0015, "m/s";
 }
 
+impl Params {
+    /// FNV-1a (64 bit) over every parameter's bits in declaration order: what a table computed
+    /// on the host for these parameters carries, so that an ECU refuses the tables of another set.
+    pub fn fingerprint(&self) -> u64 {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for &p in P::ALL {
+            for b in self.get(p).to_bits().to_le_bytes() {
+                h ^= b as u64;
+                h = h.wrapping_mul(0x0000_0100_0000_01b3);
+            }
+        }
+        h
+    }
+}
+
 impl Default for Params {
     fn default() -> Params {
         Params::NOMINAL
@@ -174,5 +189,15 @@ mod tests {
             assert_eq!(q.name(), format!("{q:?}"));
         }
         assert_eq!(core::mem::size_of::<Params>(), 8 * P::ALL.len());
+    }
+
+    #[test]
+    fn the_fingerprint_sees_every_parameter_and_every_bit() {
+        let base = Params::NOMINAL.fingerprint();
+        for &q in P::ALL {
+            let mut p = Params::NOMINAL;
+            p.set(q, f64::from_bits(p.get(q).to_bits() ^ 1));
+            assert_ne!(p.fingerprint(), base, "{q:?}");
+        }
     }
 }

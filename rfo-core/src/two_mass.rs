@@ -48,6 +48,8 @@
 //! constant load measurement in the estimate, the DC gain [(I - A (I - L C))^-1 A L]_(F, load).
 //!
 use crate::math;
+use core::borrow::Borrow;
+
 use nalgebra::{SMatrix, SVector};
 
 use crate::dare::{filter_gain, solve_filter_dare};
@@ -100,6 +102,16 @@ pub struct Physical {
     pub rotor: Friction,
 }
 
+impl Physical {
+    /// The dry friction of rack and rotor side at the rack, unscaled, at rack speed v (the
+    /// adaptation's and the learning's regressor).
+    pub fn nominal_friction(&self, v: f64) -> f64 {
+        let dry = |f: &Friction, speed: f64| Friction { viscous: 0.0, ..*f }.eval(speed).0;
+        let omega = v * self.i_apa;
+        dry(&self.rack, v) + (dry(&self.rotor, omega) + dry(&self.nut, omega / self.i_be) / self.i_be) * self.i_apa
+    }
+}
+
 /// Process-noise standard deviations per sample (x_m, v_m, x, v in m and m/s at the rack, F_r in
 /// N, F_r' in N/s), measurement noise (rad, rad/s), and the disturbance model's decay rates
 /// (1/s) of F_r and of its rate: F_r' = -beta_F F_r + F_r', F_r'' = -beta_r F_r' + w. Both 0
@@ -117,25 +129,36 @@ pub struct Weights {
     pub stick_speed: f64,
 }
 
-/// The tabulated design.
-#[derive(Clone, Debug)]
-pub struct TwoMass {
-    pub phys: Physical,
-    log_slopes: [f64; SLOPES],
-    ad: [Ad; SLOPES],
-    bd: [Bd; SLOPES],
-    gain: [Gain; SLOPES],
+/// The gain schedule: per rack friction slope of the grid ([`slope_grid`], interpolated in
+/// log(1 + s)) the discretised model, the Kalman gain and the innovation covariance's inverse;
+/// with learning also the gains with the load model as a third measurement and the share of a
+/// constant load measurement in the estimate (the DC gain from it to F_r). Plain f64 arrays in a
+/// fixed order (`repr(C)`): an ECU can keep them in flash as a constant, computed on the host
+/// ([`Tables::words`]).
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct Tables {
+    pub log_slopes: [f64; SLOPES],
+    pub ad: [Ad; SLOPES],
+    pub bd: [Bd; SLOPES],
+    pub gain: [Gain; SLOPES],
     /// The inverse of each entry's innovation covariance S = C P C' + R (the monitor's
     /// normalised innovation squared).
-    s_inv: [SMatrix<f64, 2, 2>; SLOPES],
+    pub s_inv: [SMatrix<f64, 2, 2>; SLOPES],
+    pub load_gain: [Gain3; SLOPES],
+    pub load_share: [f64; SLOPES],
+}
+
+/// The tabulated design: the tables (owned, or a reference to a constant in an ECU's flash) and
+/// the small parts.
+#[derive(Clone, Debug)]
+pub struct TwoMass<T: Borrow<Tables> = Tables> {
+    pub phys: Physical,
     c: SMatrix<f64, 2, N>,
     pub adapt: Option<Adaptation>,
     /// Learning the gear: the design and the coefficients to start from.
     pub learning: Option<LoadPath>,
-    /// With learning, per entry: the gains with the load model as a third measurement and the
-    /// share of a constant load measurement in the estimate (the DC gain from it to F_r).
-    load_gain: [Gain3; SLOPES],
-    load_share: [f64; SLOPES],
+    pub tables: T,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -311,6 +334,101 @@ fn discretise(a: &Ad, b: &Bd, ts: f64) -> Result<(Ad, Bd), Error> {
     Ok((e.fixed_view::<N, N>(0, 0).into_owned(), e.fixed_view::<N, INPUTS>(0, N).into_owned()))
 }
 
+impl Tables {
+    /// Words of [`Tables::words`].
+    pub const WORDS: usize = SLOPES * (1 + N * N + N * INPUTS + N * 2 + 4 + N * 3 + 1);
+
+    pub fn zeros() -> Tables {
+        Tables {
+            log_slopes: [0.0; SLOPES],
+            ad: [Ad::zeros(); SLOPES],
+            bd: [Bd::zeros(); SLOPES],
+            gain: [Gain::zeros(); SLOPES],
+            s_inv: [SMatrix::<f64, 2, 2>::zeros(); SLOPES],
+            load_gain: [Gain3::zeros(); SLOPES],
+            load_share: [0.0; SLOPES],
+        }
+    }
+
+    /// Every number in memory order (the fields in order, each matrix by columns): what a C
+    /// array of `WORDS` doubles holding the tables is.
+    pub fn words(&self) -> impl Iterator<Item = f64> + '_ {
+        self.log_slopes
+            .iter()
+            .copied()
+            .chain(self.ad.iter().flat_map(|x| x.iter().copied()))
+            .chain(self.bd.iter().flat_map(|x| x.iter().copied()))
+            .chain(self.gain.iter().flat_map(|x| x.iter().copied()))
+            .chain(self.s_inv.iter().flat_map(|x| x.iter().copied()))
+            .chain(self.load_gain.iter().flat_map(|x| x.iter().copied()))
+            .chain(self.load_share.iter().copied())
+    }
+
+    pub fn all_finite(&self) -> bool {
+        self.words().all(f64::is_finite)
+    }
+
+    /// The tables of the 2-mass model `p` at sample period `ts` with weights `w`; with
+    /// `load_noise` (learning: the load model's noise in N) also the load model's gains. Entry by
+    /// entry into `self`: no copy of the 17 kB on the stack.
+    pub fn design_into(&mut self, p: &Physical, ts: f64, w: &Weights, load_noise: Option<f64>) -> Result<(), Error> {
+        let grid = slope_grid();
+        let c = measurement(p);
+        let q = SMatrix::<f64, N, N>::from_diagonal(&SVector::from_fn(|i, _| w.process[i] * w.process[i]));
+        let r = SMatrix::<f64, 2, 2>::new(math::powi(w.measurement[0], 2), 0.0, 0.0, math::powi(w.measurement[1], 2));
+        let mut c3 = SMatrix::<f64, 3, N>::zeros();
+        c3.fixed_view_mut::<2, N>(0, 0).copy_from(&c);
+        c3[(2, 4)] = 1.0;
+        for (k, s) in grid.iter().enumerate() {
+            let (a, b) = continuous(p, *s, w.decay);
+            let (a_d, b_d) = discretise(&a, &b, ts)?;
+            let mut q = q;
+            q[(3, 3)] += math::powi(ts * (s * w.stick_speed).min(p.rack.stiction) / p.rack_mass, 2);
+            let pr = solve_filter_dare(&a_d, &c, &q, &r).map_err(|e| e.at_slope(*s, false))?;
+            self.gain[k] = filter_gain(&c, &r, &pr).ok_or("C P C' + R is singular")?;
+            self.s_inv[k] = (c * pr * c.transpose() + r).try_inverse().ok_or("C P C' + R is singular")?;
+            // The load model measures F_r only where the rack sticks (the steering signals tell
+            // it from friction everywhere else, better than the load model does).
+            match load_noise.filter(|_| *s >= STICK_SLOPE) {
+                Some(noise) => {
+                    let r3 = SMatrix::<f64, 3, 3>::from_diagonal(&nalgebra::Vector3::new(
+                        r[(0, 0)],
+                        r[(1, 1)],
+                        noise * noise,
+                    ));
+                    let p3 = solve_filter_dare(&a_d, &c3, &q, &r3).map_err(|e| e.at_slope(*s, true))?;
+                    let l3 = filter_gain(&c3, &r3, &p3).ok_or("C P C' + R with the load model is singular")?;
+                    // The estimate's DC response to the load measurement: x = (I - A (I - L C))^-1 A L y.
+                    let closed = Ad::identity() - a_d * (Ad::identity() - l3 * c3);
+                    let dc = closed.try_inverse().ok_or("the filter with the load model has a pole at 1")? * a_d * l3;
+                    self.load_share[k] = dc[(4, 2)];
+                    self.load_gain[k] = l3;
+                }
+                None => {
+                    self.load_share[k] = 0.0;
+                    self.load_gain[k] = Gain3::zeros();
+                    self.load_gain[k].fixed_view_mut::<N, 2>(0, 0).copy_from(&self.gain[k]);
+                }
+            }
+            self.ad[k] = a_d;
+            self.bd[k] = b_d;
+        }
+        self.log_slopes = grid.map(math::ln_1p);
+        if !self.all_finite() {
+            return Err("the 2-mass design is not finite for these parameters and weights".into());
+        }
+        Ok(())
+    }
+}
+
+/// phi_ro = i_APA x_m, omega_ro = i_APA v_m.
+fn measurement(p: &Physical) -> SMatrix<f64, 2, N> {
+    let mut c = SMatrix::<f64, 2, N>::zeros();
+    c[(0, 0)] = p.i_apa;
+    c[(1, 1)] = p.i_apa;
+    c
+}
+
 impl TwoMass {
     /// The tabulated design; with `learning` (its design, start coefficients and the load
     /// model's noise in N) also the gains with the load model as a third measurement.
@@ -328,19 +446,7 @@ impl TwoMass {
 
     /// A design of zeros, to be designed in place (an ECU's static storage).
     pub fn empty() -> TwoMass {
-        TwoMass {
-            phys: Physical::default(),
-            log_slopes: [0.0; SLOPES],
-            ad: [Ad::zeros(); SLOPES],
-            bd: [Bd::zeros(); SLOPES],
-            gain: [Gain::zeros(); SLOPES],
-            s_inv: [SMatrix::<f64, 2, 2>::zeros(); SLOPES],
-            c: SMatrix::<f64, 2, N>::zeros(),
-            adapt: None,
-            learning: None,
-            load_gain: [Gain3::zeros(); SLOPES],
-            load_share: [0.0; SLOPES],
-        }
+        TwoMass::with_tables(Tables::zeros())
     }
 
     /// [`TwoMass::design`] into `self`, table entry by table entry: no copy of the tables on the
@@ -353,68 +459,43 @@ impl TwoMass {
         adapt: Option<Adaptation>,
         learning: Option<(Learning, Coefficients, f64)>,
     ) -> Result<(), Error> {
-        let grid = slope_grid();
-        let mut c = SMatrix::<f64, 2, N>::zeros();
-        c[(0, 0)] = p.i_apa;
-        c[(1, 1)] = p.i_apa;
-        let q = SMatrix::<f64, N, N>::from_diagonal(&SVector::from_fn(|i, _| w.process[i] * w.process[i]));
-        let r = SMatrix::<f64, 2, 2>::new(math::powi(w.measurement[0], 2), 0.0, 0.0, math::powi(w.measurement[1], 2));
-        let (ad, bd, gain, s_inv) = (&mut self.ad, &mut self.bd, &mut self.gain, &mut self.s_inv);
-        let (gain3, share) = (&mut self.load_gain, &mut self.load_share);
-        let mut c3 = SMatrix::<f64, 3, N>::zeros();
-        c3.fixed_view_mut::<2, N>(0, 0).copy_from(&c);
-        c3[(2, 4)] = 1.0;
-        for (k, s) in grid.iter().enumerate() {
-            let (a, b) = continuous(&p, *s, w.decay);
-            let (a_d, b_d) = discretise(&a, &b, ts)?;
-            let mut q = q;
-            q[(3, 3)] += math::powi(ts * (s * w.stick_speed).min(p.rack.stiction) / p.rack_mass, 2);
-            let pr = solve_filter_dare(&a_d, &c, &q, &r).map_err(|e| e.at_slope(*s, false))?;
-            gain[k] = filter_gain(&c, &r, &pr).ok_or("C P C' + R is singular")?;
-            s_inv[k] = (c * pr * c.transpose() + r).try_inverse().ok_or("C P C' + R is singular")?;
-            // The load model measures F_r only where the rack sticks (the steering signals tell
-            // it from friction everywhere else, better than the load model does).
-            if let Some((_, _, noise)) = learning.as_ref().filter(|_| *s >= STICK_SLOPE) {
-                let r3 =
-                    SMatrix::<f64, 3, 3>::from_diagonal(&nalgebra::Vector3::new(r[(0, 0)], r[(1, 1)], noise * noise));
-                let p3 = solve_filter_dare(&a_d, &c3, &q, &r3).map_err(|e| e.at_slope(*s, true))?;
-                let l3 = filter_gain(&c3, &r3, &p3).ok_or("C P C' + R with the load model is singular")?;
-                // The estimate's DC response to the load measurement: x = (I - A (I - L C))^-1 A L y.
-                let closed = Ad::identity() - a_d * (Ad::identity() - l3 * c3);
-                let dc = closed.try_inverse().ok_or("the filter with the load model has a pole at 1")? * a_d * l3;
-                share[k] = dc[(4, 2)];
-                gain3[k] = l3;
-            } else {
-                gain3[k].fixed_view_mut::<N, 2>(0, 0).copy_from(&gain[k]);
-            }
-            ad[k] = a_d;
-            bd[k] = b_d;
-        }
-        let ok = ad.iter().all(|m| m.iter().all(|x| x.is_finite()))
-            && bd.iter().all(|m| m.iter().all(|x| x.is_finite()))
-            && gain.iter().all(|m| m.iter().all(|x| x.is_finite()))
-            && s_inv.iter().all(|m| m.iter().all(|x| x.is_finite()))
-            && gain3.iter().all(|m| m.iter().all(|x| x.is_finite()))
-            && share.iter().all(|x| x.is_finite());
-        if !ok {
-            return Err("the 2-mass design is not finite for these parameters and weights".into());
-        }
-        self.learning = learning.map(|(design, start, _)| LoadPath { design, start });
-        self.phys = p;
-        self.log_slopes = grid.map(math::ln_1p);
-        self.c = c;
-        self.adapt = adapt;
+        self.tables.design_into(&p, ts, w, learning.as_ref().map(|l| l.2))?;
+        self.set_parts(p, adapt, learning);
         Ok(())
+    }
+}
+
+impl<T: Borrow<Tables>> TwoMass<T> {
+    /// A design around given tables, its small parts not set yet ([`TwoMass::set_parts`]).
+    pub fn with_tables(tables: T) -> TwoMass<T> {
+        TwoMass { phys: Physical::default(), c: SMatrix::<f64, 2, N>::zeros(), adapt: None, learning: None, tables }
+    }
+
+    /// The parts besides the tables (the tables must be those of `p`, see [`Tables::design_into`]).
+    pub fn set_parts(
+        &mut self,
+        p: Physical,
+        adapt: Option<Adaptation>,
+        learning: Option<(Learning, Coefficients, f64)>,
+    ) {
+        self.learning = learning.map(|(design, start, _)| LoadPath { design, start });
+        self.c = measurement(&p);
+        self.phys = p;
+        self.adapt = adapt;
+    }
+
+    fn t(&self) -> &Tables {
+        self.tables.borrow()
     }
 
     /// The sliding (slope 0) gain and the poles of the predictor A_d - A_d L C there, for the
     /// calculated parameters.
     pub fn sliding_gain(&self) -> Gain {
-        self.gain[0]
+        self.t().gain[0]
     }
 
     pub fn sliding_poles(&self, ts: f64) -> [f64; N] {
-        let m = self.ad[0] - self.ad[0] * self.gain[0] * self.c;
+        let m = self.t().ad[0] - self.t().ad[0] * self.t().gain[0] * self.c;
         poles::frequencies(poles::balance(&m).complex_eigenvalues().as_slice(), ts)
     }
 
@@ -422,10 +503,10 @@ impl TwoMass {
     fn locate(&self, slope: f64) -> (usize, f64) {
         let z = math::ln_1p(slope.max(0.0));
         let mut k = 0;
-        while k + 2 < SLOPES && self.log_slopes[k + 1] < z {
+        while k + 2 < SLOPES && self.t().log_slopes[k + 1] < z {
             k += 1;
         }
-        let w = ((z - self.log_slopes[k]) / (self.log_slopes[k + 1] - self.log_slopes[k])).clamp(0.0, 1.0);
+        let w = ((z - self.t().log_slopes[k]) / (self.t().log_slopes[k + 1] - self.t().log_slopes[k])).clamp(0.0, 1.0);
         (k, w)
     }
 
@@ -448,13 +529,7 @@ impl TwoMass {
     /// The unscaled dry friction (the part theta scales) of rack and rotor side at a rack speed,
     /// as a force at the rack (N): the regressor of the adaptation.
     pub fn nominal_friction(&self, v: f64) -> f64 {
-        Self::nominal_friction_of(&self.phys, v)
-    }
-
-    pub fn nominal_friction_of(p: &Physical, v: f64) -> f64 {
-        let dry = |f: &Friction, speed: f64| Friction { viscous: 0.0, ..*f }.eval(speed).0;
-        let omega = v * p.i_apa;
-        dry(&p.rack, v) + (dry(&p.rotor, omega) + dry(&p.nut, omega / p.i_be) / p.i_be) * p.i_apa
+        self.phys.nominal_friction(v)
     }
 
     pub fn initial(&self, phi: f64, omega: f64) -> Estimate {
@@ -479,7 +554,7 @@ impl TwoMass {
     pub fn nis(&self, e: &Estimate, y: [f64; 2]) -> f64 {
         let rack = Self::scaled(&self.phys.rack, e.scale);
         let (k, w) = self.locate(self.rack_slope(&rack, e.x[3]));
-        let s_inv = self.s_inv[k] * (1.0 - w) + self.s_inv[k + 1] * w;
+        let s_inv = self.t().s_inv[k] * (1.0 - w) + self.t().s_inv[k + 1] * w;
         let nu = nalgebra::Vector2::new(y[0], y[1]) - self.c * e.x;
         nu.dot(&(s_inv * nu))
     }
@@ -500,22 +575,22 @@ impl TwoMass {
                 // none) the load model of x and v alone is no model of a car's rack force.
                 if learn::present(vehicle) && e.learned.confidence(&l.design) >= l.design.min_confidence {
                     // The load model's force as a third measurement of F_r.
-                    let gain = self.load_gain[k] * (1.0 - w) + self.load_gain[k + 1] * w;
-                    e.load_share = self.load_share[k] * (1.0 - w) + self.load_share[k + 1] * w;
+                    let gain = self.t().load_gain[k] * (1.0 - w) + self.t().load_gain[k + 1] * w;
+                    e.load_share = self.t().load_share[k] * (1.0 - w) + self.t().load_share[k + 1] * w;
                     e.x + gain * nalgebra::Vector3::new(innovation[0], innovation[1], e.load - e.x[4])
                 } else {
                     e.load_share = 0.0;
-                    e.x + (self.gain[k] * (1.0 - w) + self.gain[k + 1] * w) * innovation
+                    e.x + (self.t().gain[k] * (1.0 - w) + self.t().gain[k + 1] * w) * innovation
                 }
             }
-            None => e.x + (self.gain[k] * (1.0 - w) + self.gain[k + 1] * w) * innovation,
+            None => e.x + (self.t().gain[k] * (1.0 - w) + self.t().gain[k + 1] * w) * innovation,
         };
         let v0 = xf[3];
         let (force, slope) = rack.eval(v0);
         let s = (slope - rack.viscous).max(0.0);
         let (k, w) = self.locate(s);
-        let ad = self.ad[k] * (1.0 - w) + self.ad[k + 1] * w;
-        let bd = self.bd[k] * (1.0 - w) + self.bd[k + 1] * w;
+        let ad = self.t().ad[k] * (1.0 - w) + self.t().ad[k + 1] * w;
+        let bd = self.t().bd[k] * (1.0 - w) + self.t().bd[k + 1] * w;
         // F_f,r(v) = (force - s v0) + s v: the slope is in A_d, the rest an input held over the sample.
         let held_rack = force - s * v0;
         let rotor = self.rotor_side_friction(e.scale, xf[1] * self.phys.i_apa);
@@ -743,7 +818,7 @@ mod tests {
         // the measurement update uses their gains interpolated in log(1 + s), not either one.
         let t = design_with(5.3e-4, None);
         let grid = slope_grid();
-        let rack = TwoMass::scaled(&t.phys.rack, 1.0);
+        let rack = TwoMass::<Tables>::scaled(&t.phys.rack, 1.0);
         // The speed whose slope is the geometric mean of entries 12 and 13 (bisection on the
         // monotonic falling slope beyond the peak at 0).
         let target = (grid[12] * grid[13]).sqrt();
@@ -764,8 +839,8 @@ mod tests {
         assert!(w > 0.3 && w < 0.7, "{w}");
         let y = [0.01, 40.0];
         let nu = nalgebra::Vector2::new(y[0], y[1]) - t.c * e.x;
-        let expected = e.x + (t.gain[12] * (1.0 - w) + t.gain[13] * w) * nu;
-        let lower = e.x + t.gain[12] * nu;
+        let expected = e.x + (t.tables.gain[12] * (1.0 - w) + t.tables.gain[13] * w) * nu;
+        let lower = e.x + t.tables.gain[12] * nu;
         let xf = t.sample(&mut e.clone(), y, 0.2, 0.3, false, &Vehicle::default());
         assert_eq!(xf, expected);
         assert!((xf - lower).norm() > 1e-6 * xf.norm(), "the neighbours' gains differ enough to tell");
@@ -821,11 +896,11 @@ mod tests {
         let plain = design_with(0.0, None);
         let stick = design_with(2e-4, None);
         // Sliding (slope 0) the friction is certain: the gain is the same to the bit.
-        assert_eq!(plain.gain[0], stick.gain[0]);
+        assert_eq!(plain.tables.gain[0], stick.tables.gain[0]);
         // The noise is the slope times the speed uncertainty: 0.02 N at 100 N s/m changes the
         // gain by less than 1e-6, while near the sticking rack's slopes (1e6 N s/m and more) the
         // force row's gain changes by more than 5 %.
-        let force_gain = |t: &TwoMass, k: usize| t.gain[k].row(4).norm();
+        let force_gain = |t: &TwoMass, k: usize| t.tables.gain[k].row(4).norm();
         let change: Vec<f64> =
             (1..SLOPES).map(|k| (force_gain(&stick, k) / force_gain(&plain, k) - 1.0).abs()).collect();
         assert!(change[0] < 1e-6, "{change:?}");
@@ -837,7 +912,7 @@ mod tests {
         let (wide, huge) = (design_with(2e-2, None), design_with(2.0, None));
         for (k, s) in slope_grid().iter().enumerate().skip(1) {
             let capped = s * 2e-2 >= wide.phys.rack.stiction;
-            assert_eq!(wide.gain[k] == huge.gain[k], capped, "slope {s:.3e}");
+            assert_eq!(wide.tables.gain[k] == huge.tables.gain[k], capped, "slope {s:.3e}");
         }
     }
 
@@ -917,7 +992,7 @@ mod tests {
         // The predictor's eigenvalues are invariant under a change of units (a diagonal
         // similarity); unbalanced, the 6-state problem gave poles several Hz apart.
         let t = observer(0.5);
-        let m = t.ad[0] - t.ad[0] * t.gain[0] * t.c;
+        let m = t.tables.ad[0] - t.tables.ad[0] * t.tables.gain[0] * t.c;
         let reported = t.sliding_poles(1e-3);
         for units in
             [[1.0, 1.0, 1.0, 1.0, 1.0, 1.0], [1e-6, 1e-3, 1e-6, 1e-3, 1.0, 1e3], [1e4, 1.0, 1e-5, 1e2, 1e-3, 1e6]]
@@ -942,7 +1017,7 @@ mod tests {
             assert!((t.nominal_friction(v) - v * coulomb).abs() < 1e-9 * coulomb, "{}", t.nominal_friction(v));
         }
         assert_eq!(t.nominal_friction(0.0), 0.0);
-        let f = TwoMass::scaled(&t.phys.rack, 1.7);
+        let f = TwoMass::<Tables>::scaled(&t.phys.rack, 1.7);
         assert_eq!((f.coulomb, f.stiction), (1.7 * 200.0, 1.7 * 300.0));
         assert_eq!((f.stribeck_speed, f.speed_96, f.viscous), (5e-3, 5e-4, 300.0));
     }

@@ -18,6 +18,11 @@ extern "C" {
 
 /* Bytes of an observer's storage (rfo_observer_size() tells what this target uses). */
 #define RFO_OBSERVER_BYTES 24576
+/* Bytes of an observer whose gain tables are a constant in flash (rfo_init_tables). */
+#define RFO_OBSERVER_FLASH_BYTES 5120
+/* Doubles of the extended observer's gain tables; their magic. */
+#define RFO_TABLE_WORDS 2112
+#define RFO_TABLES_MAGIC 0x52464f5f54424c31ull
 
 #define RFO_OK (0) /* done */
 #define RFO_EVENT (1) /* rfo_step: a fault episode began or ended at this sample */
@@ -25,6 +30,7 @@ extern "C" {
 #define RFO_NOT_INITIALISED (-2) /* rfo_step before a successful rfo_init */
 #define RFO_BAD_PARAMETERS (-3) /* rfo_init refused the parameters (see its message) */
 #define RFO_NOT_FINITE (-4) /* rfo_step: the estimate is no longer finite; re-initialise */
+#define RFO_BAD_TABLES (-5) /* rfo_init_tables: not the tables of these parameters */
 
 /* The parameters: the RackForceObserver FMU's, same names, units and nominal values. */
 typedef struct rfo_params {
@@ -149,10 +155,30 @@ typedef struct rfo_observer {
     uint64_t words[RFO_OBSERVER_BYTES / 8];
 } rfo_observer;
 
+/* An observer whose gain tables are a constant (rfo_init_tables), owned by the caller. */
+typedef struct rfo_observer_flash {
+    uint64_t words[RFO_OBSERVER_FLASH_BYTES / 8];
+} rfo_observer_flash;
+
+/* The extended observer's gain tables for one parameter set, computed on the host
+ * (cargo run -p rfo-ecu --example tables, which writes them as a C constant) and kept
+ * in flash; params_hash is the parameters' fingerprint, checked by rfo_init_tables. */
+typedef struct rfo_tables {
+    uint64_t magic;
+    uint64_t params_hash;
+    double words[RFO_TABLE_WORDS];
+} rfo_tables;
+
 int32_t rfo_params_nominal(rfo_params *out);
 uint32_t rfo_observer_size(void);
 int32_t rfo_init(rfo_observer *storage, const rfo_params *params, char *message, size_t message_len);
 int32_t rfo_step(rfo_observer *storage, const rfo_inputs *inputs, rfo_outputs *outputs);
+
+/* The same with the gain tables in flash: a few kB of RAM per observer, no design code. */
+uint32_t rfo_observer_flash_size(void);
+int32_t rfo_init_tables(rfo_observer_flash *storage, const rfo_params *params, const rfo_tables *tables,
+                        char *message, size_t message_len);
+int32_t rfo_step_tables(rfo_observer_flash *storage, const rfo_inputs *inputs, rfo_outputs *outputs);
 
 #ifdef __cplusplus
 }

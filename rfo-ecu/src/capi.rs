@@ -4,6 +4,7 @@ use core::fmt::Write;
 use core::mem::{align_of, size_of, MaybeUninit};
 
 use rfo_core::learn::{Vehicle, K};
+use rfo_core::two_mass::Tables;
 use rfo_core::{Inputs, Observer, Params};
 
 /// Bytes of an `rfo_observer` (the header's RFO_OBSERVER_BYTES); the build fails on a target
@@ -27,6 +28,40 @@ struct Slot {
 
 const _: () = assert!(size_of::<Slot>() <= OBSERVER_BYTES, "RFO_OBSERVER_BYTES is too small for this target");
 const _: () = assert!(align_of::<Slot>() <= 8);
+
+/// Bytes of an `rfo_observer_flash`: an observer whose gain tables are a constant elsewhere
+/// (flash), its state and small parts only.
+pub const OBSERVER_FLASH_BYTES: usize = 5120;
+
+/// The caller's storage of an observer with its tables in flash.
+#[repr(C, align(8))]
+pub struct RfoObserverFlash {
+    bytes: [MaybeUninit<u8>; OBSERVER_FLASH_BYTES],
+}
+
+#[repr(C)]
+struct SlotFlash {
+    magic: u64,
+    observer: Observer<&'static Tables>,
+}
+
+const _: () = assert!(size_of::<SlotFlash>() <= OBSERVER_FLASH_BYTES, "RFO_OBSERVER_FLASH_BYTES is too small");
+const _: () = assert!(align_of::<SlotFlash>() <= 8);
+
+/// Marks an `rfo_tables` (and its layout's version).
+pub const TABLES_MAGIC: u64 = 0x5246_4f5f_5442_4c31; // "RFO_TBL1"
+
+/// The extended observer's gain tables computed on the host for one parameter set
+/// (`rfo_tables`): kept in flash as a constant, referenced by `rfo_init_tables`.
+#[repr(C)]
+pub struct RfoTables {
+    pub magic: u64,
+    /// `Params::fingerprint` of the parameters they were computed for.
+    pub params_hash: u64,
+    pub tables: Tables,
+}
+
+const _: () = assert!(size_of::<RfoTables>() == 16 + 8 * Tables::WORDS);
 
 /// One sample's signals (rfo_inputs): SI units, v_x = 0 for no vehicle signals.
 #[repr(C)]
@@ -72,6 +107,8 @@ pub const RFO_NOT_INITIALISED: i32 = -2;
 pub const RFO_BAD_PARAMETERS: i32 = -3;
 /// rfo_step: the estimate is no longer finite (re-initialise).
 pub const RFO_NOT_FINITE: i32 = -4;
+/// rfo_init_tables: the tables are not an rfo_tables of these parameters.
+pub const RFO_BAD_TABLES: i32 = -5;
 
 /// A message into the caller's buffer, cut to fit, always terminated.
 struct Message<'a> {
@@ -136,15 +173,100 @@ pub unsafe extern "C" fn rfo_init(
             RFO_OK
         }
         Err(e) => {
-            if !message.is_null() && message_len > 0 {
-                let buf = core::slice::from_raw_parts_mut(message, message_len);
-                let mut m = Message { buf, len: 0 };
-                let _ = write!(m, "{e}");
-                m.buf[m.len] = 0;
-            }
+            tell(message, message_len, format_args!("{e}"));
             RFO_BAD_PARAMETERS
         }
     }
+}
+
+/// Writes `text` into the caller's buffer (cut to fit, terminated), if there is one.
+///
+/// # Safety
+/// `message` is null or points to `message_len` writable bytes.
+unsafe fn tell(message: *mut u8, message_len: usize, text: core::fmt::Arguments) {
+    if !message.is_null() && message_len > 0 {
+        let buf = core::slice::from_raw_parts_mut(message, message_len);
+        let mut m = Message { buf, len: 0 };
+        let _ = m.write_fmt(text);
+        m.buf[m.len] = 0;
+    }
+}
+
+/// The observer for `params` around the gain tables `tables` computed for them on the host
+/// (flash): every check and the small parts are done here, the 17 kB of tables are not copied.
+///
+/// # Safety
+/// As rfo_init; `tables` is null or points to an `rfo_tables` that lives as long as the observer
+/// is used (a constant).
+#[no_mangle]
+pub unsafe extern "C" fn rfo_init_tables(
+    storage: *mut RfoObserverFlash,
+    params: *const Params,
+    tables: *const RfoTables,
+    message: *mut u8,
+    message_len: usize,
+) -> i32 {
+    let (Some(storage), Some(params)) = (storage.as_mut(), params.as_ref()) else {
+        return RFO_NULL_POINTER;
+    };
+    let slot = storage.bytes.as_mut_ptr().cast::<SlotFlash>();
+    core::ptr::addr_of_mut!((*slot).magic).write(0);
+    if tables.is_null() {
+        return RFO_NULL_POINTER;
+    }
+    if tables.align_offset(align_of::<RfoTables>()) != 0 {
+        tell(message, message_len, format_args!("the tables are not aligned to 8 bytes"));
+        return RFO_BAD_TABLES;
+    }
+    let tables: &'static RfoTables = &*tables;
+    if tables.magic != TABLES_MAGIC || tables.params_hash != params.fingerprint() || !tables.tables.all_finite() {
+        tell(
+            message,
+            message_len,
+            format_args!(
+                "the tables are not those of these parameters (an rfo_tables made for their fingerprint {:#018x}: \
+                 rerun the table tool with them)",
+                params.fingerprint()
+            ),
+        );
+        return RFO_BAD_TABLES;
+    }
+    match Observer::with_tables(params, &tables.tables) {
+        Ok(observer) => {
+            slot.write(SlotFlash { magic: MAGIC, observer });
+            RFO_OK
+        }
+        Err(e) => {
+            tell(message, message_len, format_args!("{e}"));
+            RFO_BAD_PARAMETERS
+        }
+    }
+}
+
+/// rfo_step for an observer with its tables in flash.
+///
+/// # Safety
+/// As rfo_step, with an `rfo_observer_flash`.
+#[no_mangle]
+pub unsafe extern "C" fn rfo_step_tables(
+    storage: *mut RfoObserverFlash,
+    inputs: *const RfoInputs,
+    outputs: *mut RfoOutputs,
+) -> i32 {
+    let (Some(storage), Some(u), Some(out)) = (storage.as_mut(), inputs.as_ref(), outputs.as_mut()) else {
+        return RFO_NULL_POINTER;
+    };
+    let slot = storage.bytes.as_mut_ptr().cast::<SlotFlash>();
+    if core::ptr::addr_of!((*slot).magic).read() != MAGIC {
+        return RFO_NOT_INITIALISED;
+    }
+    step(&mut (*slot).observer, u, out)
+}
+
+/// Bytes an observer with its tables in flash needs on this target.
+#[no_mangle]
+pub extern "C" fn rfo_observer_flash_size() -> u32 {
+    size_of::<SlotFlash>() as u32
 }
 
 /// One sample period: the checks, the filter, the outputs.
@@ -165,7 +287,11 @@ pub unsafe extern "C" fn rfo_step(
     if core::ptr::addr_of!((*slot).magic).read() != MAGIC {
         return RFO_NOT_INITIALISED;
     }
-    let o = &mut (*slot).observer;
+    step(&mut (*slot).observer, u, out)
+}
+
+/// One sample of either kind of observer.
+fn step<T: core::borrow::Borrow<Tables>>(o: &mut Observer<T>, u: &RfoInputs, out: &mut RfoOutputs) -> i32 {
     let inputs = Inputs {
         t_em: u.t_em,
         t_sen: u.t_sen,
@@ -272,7 +398,12 @@ pub mod header {
              #ifdef __cplusplus\nextern \"C\" {\n#endif\n\n",
         );
         let _ = writeln!(h, "/* Bytes of an observer's storage (rfo_observer_size() tells what this target uses). */");
-        let _ = writeln!(h, "#define RFO_OBSERVER_BYTES {OBSERVER_BYTES}\n");
+        let _ = writeln!(h, "#define RFO_OBSERVER_BYTES {OBSERVER_BYTES}");
+        let _ = writeln!(h, "/* Bytes of an observer whose gain tables are a constant in flash (rfo_init_tables). */");
+        let _ = writeln!(h, "#define RFO_OBSERVER_FLASH_BYTES {OBSERVER_FLASH_BYTES}");
+        let _ = writeln!(h, "/* Doubles of the extended observer's gain tables; their magic. */");
+        let _ = writeln!(h, "#define RFO_TABLE_WORDS {}", Tables::WORDS);
+        let _ = writeln!(h, "#define RFO_TABLES_MAGIC 0x{TABLES_MAGIC:016x}ull\n");
         for (name, value, doc) in [
             ("RFO_OK", RFO_OK, "done"),
             ("RFO_EVENT", RFO_EVENT, "rfo_step: a fault episode began or ended at this sample"),
@@ -280,6 +411,7 @@ pub mod header {
             ("RFO_NOT_INITIALISED", RFO_NOT_INITIALISED, "rfo_step before a successful rfo_init"),
             ("RFO_BAD_PARAMETERS", RFO_BAD_PARAMETERS, "rfo_init refused the parameters (see its message)"),
             ("RFO_NOT_FINITE", RFO_NOT_FINITE, "rfo_step: the estimate is no longer finite; re-initialise"),
+            ("RFO_BAD_TABLES", RFO_BAD_TABLES, "rfo_init_tables: not the tables of these parameters"),
         ] {
             let _ = writeln!(h, "#define {name} ({value}) /* {doc} */");
         }
@@ -306,11 +438,27 @@ pub mod header {
         assert_eq!(offset_of!(RfoOutputs, estimate_valid), 8 * (outputs().len() + 6));
         h.push_str("/* An observer's storage, owned by the caller (static RAM on an ECU). */\n");
         h.push_str("typedef struct rfo_observer {\n    uint64_t words[RFO_OBSERVER_BYTES / 8];\n} rfo_observer;\n\n");
+        h.push_str("/* An observer whose gain tables are a constant (rfo_init_tables), owned by the caller. */\n");
+        h.push_str("typedef struct rfo_observer_flash {\n    uint64_t words[RFO_OBSERVER_FLASH_BYTES / 8];\n} rfo_observer_flash;\n\n");
+        h.push_str(
+            "/* The extended observer's gain tables for one parameter set, computed on the host\n \
+             * (cargo run -p rfo-ecu --example tables, which writes them as a C constant) and kept\n \
+             * in flash; params_hash is the parameters' fingerprint, checked by rfo_init_tables. */\n",
+        );
+        h.push_str(
+            "typedef struct rfo_tables {\n    uint64_t magic;\n    uint64_t params_hash;\n    \
+             double words[RFO_TABLE_WORDS];\n} rfo_tables;\n\n",
+        );
         h.push_str(
             "int32_t rfo_params_nominal(rfo_params *out);\n\
              uint32_t rfo_observer_size(void);\n\
              int32_t rfo_init(rfo_observer *storage, const rfo_params *params, char *message, size_t message_len);\n\
              int32_t rfo_step(rfo_observer *storage, const rfo_inputs *inputs, rfo_outputs *outputs);\n\n\
+             /* The same with the gain tables in flash: a few kB of RAM per observer, no design code. */\n\
+             uint32_t rfo_observer_flash_size(void);\n\
+             int32_t rfo_init_tables(rfo_observer_flash *storage, const rfo_params *params, const rfo_tables *tables,\n\
+             \x20                       char *message, size_t message_len);\n\
+             int32_t rfo_step_tables(rfo_observer_flash *storage, const rfo_inputs *inputs, rfo_outputs *outputs);\n\n\
              #ifdef __cplusplus\n}\n#endif\n\n#endif /* RFO_H */\n",
         );
         h
@@ -363,6 +511,74 @@ mod tests {
             assert_eq!(rfo_step(&mut *good, &inputs, &mut out), RFO_NOT_INITIALISED);
         }
         assert!(rfo_observer_size() as usize <= OBSERVER_BYTES);
+    }
+
+    fn tables_of(p: &Params) -> Box<RfoTables> {
+        let design = rfo_core::Design::new(p).unwrap();
+        let t = design.extended().unwrap().tables;
+        Box::new(RfoTables { magic: TABLES_MAGIC, params_hash: p.fingerprint(), tables: t })
+    }
+
+    #[test]
+    fn the_tables_in_memory_are_their_words_in_order() {
+        let t = tables_of(&Params::NOMINAL);
+        // SAFETY (test): Tables is repr(C) of f64 arrays only, size checked at compile time.
+        let memory = unsafe { core::slice::from_raw_parts((&t.tables as *const Tables).cast::<f64>(), Tables::WORDS) };
+        let words: Vec<f64> = t.tables.words().collect();
+        assert_eq!(words.len(), Tables::WORDS);
+        assert!(memory.iter().zip(&words).all(|(a, b)| a.to_bits() == b.to_bits()));
+    }
+
+    #[test]
+    fn tables_in_flash_step_what_the_designed_observer_steps_and_other_tables_are_refused() {
+        let tables: &'static RfoTables = Box::leak(tables_of(&Params::NOMINAL));
+        let mut flash: Box<RfoObserverFlash> = Box::new(unsafe { core::mem::zeroed() });
+        let mut message = [0u8; 200];
+        unsafe {
+            let mut other = Params::NOMINAL;
+            other.F_c_r *= 1.1;
+            assert_eq!(
+                rfo_init_tables(&mut *flash, &other, tables, message.as_mut_ptr(), message.len()),
+                RFO_BAD_TABLES
+            );
+            let text = std::ffi::CStr::from_bytes_until_nul(&message).unwrap().to_str().unwrap();
+            assert!(text.starts_with("the tables are not those of these parameters"), "{text}");
+            assert_eq!(
+                rfo_step_tables(&mut *flash, &RfoInputs::default(), &mut RfoOutputs::default()),
+                RFO_NOT_INITIALISED
+            );
+            let misaligned = (tables as *const RfoTables).cast::<u8>().add(4).cast::<RfoTables>();
+            assert_eq!(
+                rfo_init_tables(&mut *flash, &Params::NOMINAL, misaligned, core::ptr::null_mut(), 0),
+                RFO_BAD_TABLES
+            );
+            assert_eq!(
+                rfo_init_tables(&mut *flash, &Params::NOMINAL, core::ptr::null(), core::ptr::null_mut(), 0),
+                RFO_NULL_POINTER
+            );
+            assert_eq!(rfo_init_tables(&mut *flash, &Params::NOMINAL, tables, core::ptr::null_mut(), 0), RFO_OK);
+        }
+        assert!(rfo_observer_flash_size() as usize <= OBSERVER_FLASH_BYTES);
+        assert!(rfo_observer_flash_size() < rfo_observer_size() / 3);
+        let mut designed = nominal_observer();
+        for k in 0..2000 {
+            let t = k as f64 * 1e-3;
+            let u = RfoInputs {
+                t_em: 0.3 * (9.0 * t).sin(),
+                t_sen: 1.5 * (3.0 * t).cos(),
+                phi_ro: -30.0 / 7.0 * (7.0 * t).cos(),
+                omega_ro: 30.0 * (7.0 * t).sin(),
+                v_x: 20.0,
+                a_y: 2.0 * (7.0 * t).sin(),
+                omega_z: 0.1 * (7.0 * t).sin(),
+            };
+            let (mut a, mut b) = (RfoOutputs::default(), RfoOutputs::default());
+            unsafe {
+                assert_eq!(rfo_step(&mut *designed, &u, &mut a), RFO_OK);
+                assert_eq!(rfo_step_tables(&mut *flash, &u, &mut b), RFO_OK);
+            }
+            assert_eq!(a.f_r_est.to_bits(), b.f_r_est.to_bits(), "sample {k}");
+        }
     }
 
     #[test]

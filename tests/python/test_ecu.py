@@ -22,8 +22,14 @@ def test_the_cortex_m7_core_is_bit_identical_with_linux64_and_the_fmu():
                          capture_output=True, text=True)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
     assert "host core vs FMU: 0 samples differ in F_r_est" in out.stdout, out.stdout
-    assert "car on m7: 0 samples differ from the host" in out.stdout, out.stdout
-    # The table's row, with the instructions counted (not zero: the calibration worked).
-    row = next(line for line in out.stdout.splitlines() if line.startswith("| car | m7"))
-    mean = float(row.split("|")[5].split("/")[0])
-    assert 500 < mean < 1e6, row
+    # Both ways of getting the gain tables: designed on the target, and computed on the host and
+    # linked in as a constant (which needs a fraction of the RAM).
+    assert "car on m7, design on the MCU: 0 samples differ from the host" in out.stdout, out.stdout
+    assert "car on m7, tables in flash: 0 samples differ from the host" in out.stdout, out.stdout
+    rows = [line.split("|") for line in out.stdout.splitlines() if line.startswith("| car | m7")]
+    assert len(rows) == 2, out.stdout
+    for row in rows:
+        # The instructions counted (not zero: the calibration worked).
+        assert 500 < float(row[6].split("/")[0]) < 1e6, row
+    designed, flash = (int(row[10]) for row in rows)
+    assert flash < designed / 3, (designed, flash)
