@@ -169,19 +169,27 @@ impl Design {
 
     /// [`Design::new`] in place. On an error the design is not usable (configure it again).
     pub fn configure(&mut self, v: &Params) -> Result<(), Error> {
-        self.configure_with(v, |two, phys, ts, weights, adapt, learning| {
+        self.configure_with::<true>(v, |two, phys, ts, weights, adapt, learning| {
             two.design_into(phys, ts, weights, adapt, learning)
         })
     }
 }
 
 impl<T: Borrow<Tables>> Design<T> {
-    /// The design for `v` around gain tables computed beforehand (on the host, kept in an ECU's
-    /// flash): every check and the small parts, not the tables. The tables must be those of `v`
-    /// ([`Tables::design_into`]); the C API checks that by a hash of the parameters.
+    /// The extended observer's design for `v` around gain tables computed beforehand (on the
+    /// host, kept in an ECU's flash): every check and the small parts, not the tables, nor the
+    /// paper's observer (whose gain this design leaves zero: a program that uses only this links
+    /// neither design). The tables must be those of `v` ([`Tables::design_into`]); the C API
+    /// checks that by a hash of the parameters.
     pub fn with_tables(v: &Params, tables: T) -> Result<Design<T>, Error> {
+        if v.observer_model != 2.0 {
+            return Err(
+                "gain tables are the extended observer's (observer_model 2); design the paper's observer on the target"
+                    .into(),
+            );
+        }
         let mut d = Design::empty_with(tables);
-        d.configure_with(v, |two, phys, _, _, adapt, learning| {
+        d.configure_with::<false>(v, |two, phys, _, _, adapt, learning| {
             two.set_parts(phys, adapt, learning);
             Ok(())
         })?;
@@ -209,8 +217,9 @@ impl<T: Borrow<Tables>> Design<T> {
         self.extended_on.then_some(&self.two)
     }
 
-    /// The checks and the design, `fill` completing the extended observer's.
-    fn configure_with(
+    /// The checks and the design, `fill` completing the extended observer's; the paper's
+    /// observer's gain (by LQE) with `PAPER` only.
+    fn configure_with<const PAPER: bool>(
         &mut self,
         v: &Params,
         fill: impl FnOnce(
@@ -259,7 +268,11 @@ impl<T: Borrow<Tables>> Design<T> {
         if !(1e-6..=1.0).contains(&ts) {
             return Err(Error::new(Kind::SamplePeriod(ts)));
         }
-        let ldo = Ldo::design(&one_mass, ts, &weights, sensors).map_err(|e| e.context("LQE gain"))?;
+        let ldo = if PAPER {
+            Ldo::design(&one_mass, ts, &weights, sensors).map_err(|e| e.context("LQE gain"))?
+        } else {
+            Ldo::default()
+        };
         if !(ldo.gain.iter().chain(ldo.ad.iter()).chain(ldo.bd.iter()).all(|x| x.is_finite())) {
             return Err("the LQE design is not finite for these parameters and weights".into());
         }
