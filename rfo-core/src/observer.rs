@@ -31,7 +31,7 @@ use crate::math;
 use crate::monitor::{self, Event, Filter, Limits, Monitor, MonitorState};
 use crate::motor::{self, MotorPath};
 use crate::params::{Params, P};
-use crate::two_mass::{self, Physical, Tables, TwoMass};
+use crate::two_mass::{self, Tables, TwoMass};
 
 /// The start parameters of the learned coefficients, in learn.rs's order.
 pub const LEARNED_START: [P; learn::K] = [
@@ -169,9 +169,7 @@ impl Design {
 
     /// [`Design::new`] in place. On an error the design is not usable (configure it again).
     pub fn configure(&mut self, v: &Params) -> Result<(), Error> {
-        self.configure_with::<true>(v, |two, phys, ts, weights, adapt, learning| {
-            two.design_into(phys, ts, weights, adapt, learning)
-        })
+        self.configure_with::<true>(v, |two, spec, ts| two.design_into(spec, ts))
     }
 }
 
@@ -189,8 +187,8 @@ impl<T: Borrow<Tables>> Design<T> {
             );
         }
         let mut d = Design::empty_with(tables);
-        d.configure_with::<false>(v, |two, phys, _, _, adapt, learning| {
-            two.set_parts(phys, adapt, learning);
+        d.configure_with::<false>(v, |two, spec, _| {
+            two.set_parts(spec);
             Ok(())
         })?;
         Ok(d)
@@ -222,14 +220,7 @@ impl<T: Borrow<Tables>> Design<T> {
     fn configure_with<const PAPER: bool>(
         &mut self,
         v: &Params,
-        fill: impl FnOnce(
-            &mut TwoMass<T>,
-            Physical,
-            f64,
-            &two_mass::Weights,
-            Option<two_mass::Adaptation>,
-            Option<(learn::Learning, learn::Coefficients, f64)>,
-        ) -> Result<(), Error>,
+        fill: impl FnOnce(&mut TwoMass<T>, &two_mass::Spec, f64) -> Result<(), Error>,
     ) -> Result<(), Error> {
         self.extended_on = false;
         let positive = [
@@ -475,14 +466,7 @@ fn extended<T: Borrow<Tables>>(
     v: &Params,
     i_apa: f64,
     ts: f64,
-    fill: impl FnOnce(
-        &mut TwoMass<T>,
-        Physical,
-        f64,
-        &two_mass::Weights,
-        Option<two_mass::Adaptation>,
-        Option<(learn::Learning, learn::Coefficients, f64)>,
-    ) -> Result<(), Error>,
+    fill: impl FnOnce(&mut TwoMass<T>, &two_mass::Spec, f64) -> Result<(), Error>,
 ) -> Result<(), Error> {
     let positive = [
         P::c_sc,
@@ -589,7 +573,7 @@ fn extended<T: Borrow<Tables>>(
         let start = learn::Coefficients::from(LEARNED_START.map(|p| v.get(p)));
         (design, start, v.sigma_v_load)
     });
-    fill(two, phys, ts, &weights, adapt, learning)
+    fill(two, &two_mass::Spec { phys, weights, adapt, learning }, ts)
 }
 
 /// An observer with its state, for a host that samples it every T_s (an ECU task): the inputs

@@ -149,6 +149,17 @@ pub struct Tables {
     pub load_share: [f64; SLOPES],
 }
 
+/// What the extended observer is designed from, besides the sample period: the physical model,
+/// the weights, the friction adaptation and the learning (its design, the coefficients to start
+/// from and the load model's noise in N).
+#[derive(Clone, Copy, Debug)]
+pub struct Spec {
+    pub phys: Physical,
+    pub weights: Weights,
+    pub adapt: Option<Adaptation>,
+    pub learning: Option<(Learning, Coefficients, f64)>,
+}
+
 /// The tabulated design: the tables (owned, or a reference to a constant in an ECU's flash) and
 /// the small parts.
 #[derive(Clone, Debug)]
@@ -430,17 +441,11 @@ fn measurement(p: &Physical) -> SMatrix<f64, 2, N> {
 }
 
 impl TwoMass {
-    /// The tabulated design; with `learning` (its design, start coefficients and the load
-    /// model's noise in N) also the gains with the load model as a third measurement.
-    pub fn design(
-        p: Physical,
-        ts: f64,
-        w: &Weights,
-        adapt: Option<Adaptation>,
-        learning: Option<(Learning, Coefficients, f64)>,
-    ) -> Result<TwoMass, Error> {
+    /// The tabulated design; with learning also the gains with the load model as a third
+    /// measurement.
+    pub fn design(spec: &Spec, ts: f64) -> Result<TwoMass, Error> {
         let mut t = TwoMass::empty();
-        t.design_into(p, ts, w, adapt, learning)?;
+        t.design_into(spec, ts)?;
         Ok(t)
     }
 
@@ -451,16 +456,9 @@ impl TwoMass {
 
     /// [`TwoMass::design`] into `self`, table entry by table entry: no copy of the tables on the
     /// stack (they are 17 kB). On an error `self` is left partly designed; design it again.
-    pub fn design_into(
-        &mut self,
-        p: Physical,
-        ts: f64,
-        w: &Weights,
-        adapt: Option<Adaptation>,
-        learning: Option<(Learning, Coefficients, f64)>,
-    ) -> Result<(), Error> {
-        self.tables.design_into(&p, ts, w, learning.as_ref().map(|l| l.2))?;
-        self.set_parts(p, adapt, learning);
+    pub fn design_into(&mut self, spec: &Spec, ts: f64) -> Result<(), Error> {
+        self.tables.design_into(&spec.phys, ts, &spec.weights, spec.learning.as_ref().map(|l| l.2))?;
+        self.set_parts(spec);
         Ok(())
     }
 }
@@ -471,17 +469,13 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         TwoMass { phys: Physical::default(), c: SMatrix::<f64, 2, N>::zeros(), adapt: None, learning: None, tables }
     }
 
-    /// The parts besides the tables (the tables must be those of `p`, see [`Tables::design_into`]).
-    pub fn set_parts(
-        &mut self,
-        p: Physical,
-        adapt: Option<Adaptation>,
-        learning: Option<(Learning, Coefficients, f64)>,
-    ) {
-        self.learning = learning.map(|(design, start, _)| LoadPath { design, start });
-        self.c = measurement(&p);
-        self.phys = p;
-        self.adapt = adapt;
+    /// The parts besides the tables (the tables must be those of `spec`, see
+    /// [`Tables::design_into`]).
+    pub fn set_parts(&mut self, spec: &Spec) {
+        self.learning = spec.learning.map(|(design, start, _)| LoadPath { design, start });
+        self.c = measurement(&spec.phys);
+        self.phys = spec.phys;
+        self.adapt = spec.adapt;
     }
 
     fn t(&self) -> &Tables {
@@ -809,7 +803,7 @@ mod tests {
             decay: [0.0, 0.0],
             stick_speed: stick,
         };
-        TwoMass::design(phys, 1e-3, &weights, adapt, None).unwrap()
+        TwoMass::design(&Spec { phys, weights, adapt, learning: None }, 1e-3).unwrap()
     }
 
     #[test]
