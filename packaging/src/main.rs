@@ -141,13 +141,15 @@ fn library_build_dir() -> PathBuf {
     target_dir().join("fmu-build")
 }
 
-/// What a library build reads, hashed: the crate's sources, manifest, lock file and build script,
+/// What a library build reads, hashed: the crate's and rfo-core's sources, manifests, lock file and build script,
 /// the linker wrapper, the features, the platform's toolchain environment, the compiler's version
 /// and the environment variables that change how cargo compiles. A library whose fingerprint is
 /// in the cache is taken from there instead of being built again (`make fmus` with nothing changed
 /// builds nothing; after a change every library is built again).
-fn fingerprint(features: &str, platform: &Platform) -> Result<String, String> {
-    use std::hash::{Hash, Hasher};
+/// The files a library build reads: the crate's sources and those of each path dependency it is
+/// built from (the observers' core), the manifests, the lock file, the build script, the linker
+/// wrapper.
+fn build_inputs(root: &Path) -> Result<Vec<PathBuf>, String> {
     fn files(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), String> {
         for entry in fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))? {
             let path = entry.map_err(|e| e.to_string())?.path();
@@ -159,11 +161,20 @@ fn fingerprint(features: &str, platform: &Platform) -> Result<String, String> {
         }
         Ok(())
     }
-    let root = root();
     let mut inputs = Vec::new();
     files(&root.join("src"), &mut inputs)?;
+    files(&root.join("rfo-core").join("src"), &mut inputs)?;
     inputs.sort();
-    inputs.extend(["build.rs", "Cargo.toml", "Cargo.lock", "tools/link-fmi-only"].map(|f| root.join(f)));
+    inputs.extend(
+        ["build.rs", "Cargo.toml", "Cargo.lock", "rfo-core/Cargo.toml", "tools/link-fmi-only"].map(|f| root.join(f)),
+    );
+    Ok(inputs)
+}
+
+fn fingerprint(features: &str, platform: &Platform) -> Result<String, String> {
+    use std::hash::{Hash, Hasher};
+    let root = root();
+    let inputs = build_inputs(&root)?;
     let mut hasher = std::collections::hash_map::DefaultHasher::new();
     for path in &inputs {
         path.strip_prefix(&root).unwrap_or(path).hash(&mut hasher);
@@ -406,6 +417,33 @@ fn main() -> ExitCode {
         Err(e) => {
             eprintln!("packaging: {e}");
             ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_library_cache_sees_every_path_dependency_of_the_fmu_crate() {
+        // A source of a path dependency (rfo-core) missing from the cache's fingerprint would let
+        // `make fmus` package a library built from its old code.
+        let root = root();
+        let manifest = fs::read_to_string(root.join("Cargo.toml")).unwrap();
+        let dependencies = manifest.split("[dependencies]").nth(1).unwrap().split("\n[").next().unwrap();
+        let paths: Vec<&str> = dependencies
+            .lines()
+            .filter_map(|l| l.split("path = \"").nth(1))
+            .map(|rest| rest.split('"').next().unwrap())
+            .collect();
+        assert!(!paths.is_empty(), "the FMU crate has no path dependency any more: update this test");
+        let inputs = build_inputs(&root).unwrap();
+        for path in paths {
+            let dir = root.join(path);
+            for needed in [dir.join("Cargo.toml"), dir.join("src").join("lib.rs")] {
+                assert!(inputs.contains(&needed), "{} is not in the library cache's fingerprint", needed.display());
+            }
         }
     }
 }
