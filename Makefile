@@ -126,21 +126,25 @@ tune: fmus
 planted-bugs: fmus
 	$(PY) tools/planted-bugs.py --write-docs
 
-# Mutation testing: cargo-mutants (crates.io) over src/models, src/numerics and the observer's core
-# (rfo-core) against the Rust unit tests of both crates and the FMU-level Rust tests (the C-ABI hosts of FMI 2.0, FMI 3.0 and Model Exchange,
-# the no-allocation test, plant and observer coupled in process), which run the code cargo rebuilds for every mutant
-# (EPS_FMU_CARGO_LIBRARY=1; the packaging-only checks skip themselves). The Python tests load the
-# packaged FMUs, which cargo-mutants does not rebuild. Time-boxed: MUTANTS_MINUTES (default 30) on
-# this 2-core machine, in cargo-mutants' shuffled order so that a time-boxed run is a random sample;
-# prints the score and the missed mutants.
+# Mutation testing: cargo-mutants (crates.io), time-boxed by MUTANTS_MINUTES (default 30) on this
+# 2-core machine, in cargo-mutants' shuffled order so that a time-boxed run is a random sample; prints
+# the score and the missed mutants. Two runs: src/models and src/numerics against the Rust unit tests
+# and the FMU-level Rust tests (the C-ABI hosts of FMI 2.0, FMI 3.0 and Model Exchange, the
+# no-allocation test, plant and observer coupled in process), which run the code cargo rebuilds for
+# every mutant (EPS_FMU_CARGO_LIBRARY=1; the packaging-only checks skip themselves), two thirds of the
+# time; then the observers' core (rfo-core) against its own tests (cargo-mutants tests the mutated
+# package there), the last third. The Python tests load the packaged FMUs, which cargo-mutants does
+# not rebuild.
 MUTANTS_MINUTES ?= 30
 MUTANTS_TESTS = --lib --test c_abi_host --test fmi3_host --test model_exchange_host --test no_alloc --test coupled_in_process
 mutants: setup
 	command -v cargo-mutants >/dev/null 2>&1 || $(CARGO) install --locked cargo-mutants
-	-EPS_FMU_CARGO_LIBRARY=1 timeout $$(( $(MUTANTS_MINUTES) * 60 )) $(CARGO) mutants --workspace \
-		--shuffle -f 'src/models/**/*.rs' -f 'src/numerics/*.rs' -f 'rfo-core/src/*.rs' \
-		--test-package eps-fmu --test-package rfo-core --timeout 120 -- $(MUTANTS_TESTS)
+	-EPS_FMU_CARGO_LIBRARY=1 timeout $$(( $(MUTANTS_MINUTES) * 40 )) $(CARGO) mutants \
+		--shuffle -f 'src/models/**/*.rs' -f 'src/numerics/*.rs' --timeout 120 -- $(MUTANTS_TESTS)
 	$(PY) tools/mutants-score.py mutants.out
+	-timeout $$(( $(MUTANTS_MINUTES) * 20 )) $(CARGO) mutants --workspace --shuffle -f 'rfo-core/src/*.rs' \
+		--timeout 120 -o target/mutants-core
+	$(PY) tools/mutants-score.py target/mutants-core/mutants.out
 
 # Rewrites modelDescription/*.xml from the variable tables (packaging checks they agree).
 model-descriptions: setup
