@@ -22,9 +22,9 @@ fn main() {
     let u = words(&std::fs::read(folder.join("inputs.bin")).expect("inputs.bin"));
     let n = u[0] as usize;
     assert_eq!(u.len(), 1 + 7 * n, "inputs.bin has the wrong size");
-    // SAFETY: a zeroed storage is a valid RfoObserver (bytes); the pointers are to live values.
-    let mut storage: Box<RfoObserver> = Box::new(unsafe { std::mem::zeroed() });
+    let mut storage = Box::new(RfoObserver::UNINIT);
     let mut message = [0u8; 160];
+    // SAFETY: every pointer is to a live value of its type (the C API's contract).
     let rc = unsafe { rfo_init(&mut *storage, &params, message.as_mut_ptr(), message.len()) };
     assert_eq!(rc, RFO_OK, "rfo_init: {}", String::from_utf8_lossy(&message));
     let mut out = Vec::with_capacity(n * std::mem::size_of::<RfoOutputs>());
@@ -32,13 +32,10 @@ fn main() {
         let inputs =
             RfoInputs { t_em: s[0], t_sen: s[1], phi_ro: s[2], omega_ro: s[3], v_x: s[4], a_y: s[5], omega_z: s[6] };
         let mut y = RfoOutputs::default();
+        // SAFETY: as above.
         let rc = unsafe { rfo_step(&mut *storage, &inputs, &mut y) };
         assert!(rc >= 0, "rfo_step: {rc}");
-        // SAFETY: RfoOutputs is repr(C) plain data; its bytes are what the target writes.
-        let bytes = unsafe {
-            std::slice::from_raw_parts((&y as *const RfoOutputs).cast::<u8>(), std::mem::size_of::<RfoOutputs>())
-        };
-        out.extend_from_slice(bytes);
+        out.extend_from_slice(&y.le_bytes());
     }
     std::fs::write(folder.join("outputs.bin"), out).expect("outputs.bin");
 }

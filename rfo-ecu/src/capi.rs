@@ -20,6 +20,11 @@ pub struct RfoObserver {
     bytes: [MaybeUninit<u8>; OBSERVER_BYTES],
 }
 
+impl RfoObserver {
+    /// A storage not initialised yet (what `rfo_init` takes), for a Rust host.
+    pub const UNINIT: RfoObserver = RfoObserver { bytes: [MaybeUninit::uninit(); OBSERVER_BYTES] };
+}
+
 #[repr(C)]
 struct Slot {
     magic: u64,
@@ -37,6 +42,11 @@ pub const OBSERVER_FLASH_BYTES: usize = 5120;
 #[repr(C, align(8))]
 pub struct RfoObserverFlash {
     bytes: [MaybeUninit<u8>; OBSERVER_FLASH_BYTES],
+}
+
+impl RfoObserverFlash {
+    /// A storage not initialised yet (what `rfo_init_tables` takes), for a Rust host.
+    pub const UNINIT: RfoObserverFlash = RfoObserverFlash { bytes: [MaybeUninit::uninit(); OBSERVER_FLASH_BYTES] };
 }
 
 #[repr(C)]
@@ -96,6 +106,26 @@ pub struct RfoOutputs {
     pub nis: f64,
     pub estimate_valid: u32,
     pub fault_code: u32,
+}
+
+impl RfoOutputs {
+    /// The struct's bytes as a C host sees them (little-endian, in field order, no padding).
+    pub fn le_bytes(&self) -> [u8; size_of::<RfoOutputs>()] {
+        let mut out = [0u8; size_of::<RfoOutputs>()];
+        let words =
+            [self.f_r_est, self.phi_ro_est, self.omega_ro_est, self.t_f_est, self.x_r_est, self.v_r_est, self.f_f_est]
+                .into_iter()
+                .chain(self.learned)
+                .chain([self.f_r_load, self.learn_updates, self.load_share, self.learn_confidence, self.nis]);
+        let mut at = 0;
+        for w in words {
+            out[at..at + 8].copy_from_slice(&w.to_le_bytes());
+            at += 8;
+        }
+        out[at..at + 4].copy_from_slice(&self.estimate_valid.to_le_bytes());
+        out[at + 4..at + 8].copy_from_slice(&self.fault_code.to_le_bytes());
+        out
+    }
 }
 
 /// Return codes.
@@ -482,8 +512,7 @@ mod tests {
     }
 
     fn nominal_observer() -> Box<RfoObserver> {
-        // SAFETY (test): a zeroed storage is a valid RfoObserver (bytes).
-        let mut storage: Box<RfoObserver> = Box::new(unsafe { core::mem::zeroed() });
+        let mut storage = Box::new(RfoObserver::UNINIT);
         let mut p = Params::NOMINAL;
         assert_eq!(unsafe { rfo_params_nominal(&mut p) }, RFO_OK);
         assert_eq!(unsafe { rfo_init(&mut *storage, &p, core::ptr::null_mut(), 0) }, RFO_OK);
@@ -492,7 +521,7 @@ mod tests {
 
     #[test]
     fn the_api_refuses_null_pointers_uninitialised_storage_and_bad_parameters_with_a_message() {
-        let mut storage: Box<RfoObserver> = Box::new(unsafe { core::mem::zeroed() });
+        let mut storage = Box::new(RfoObserver::UNINIT);
         let (mut out, inputs) = (RfoOutputs::default(), RfoInputs::default());
         unsafe {
             assert_eq!(rfo_params_nominal(core::ptr::null_mut()), RFO_NULL_POINTER);
@@ -520,6 +549,22 @@ mod tests {
     }
 
     #[test]
+    fn the_outputs_bytes_are_their_memory() {
+        let y = RfoOutputs {
+            f_r_est: 1.5,
+            learned: [2.0; K],
+            nis: -3.0,
+            estimate_valid: 1,
+            fault_code: 7,
+            ..Default::default()
+        };
+        // SAFETY (test): RfoOutputs is repr(C) plain data without padding (its size is its fields').
+        let memory =
+            unsafe { core::slice::from_raw_parts((&y as *const RfoOutputs).cast::<u8>(), size_of::<RfoOutputs>()) };
+        assert_eq!(&y.le_bytes()[..], memory);
+    }
+
+    #[test]
     fn the_tables_in_memory_are_their_words_in_order() {
         let t = tables_of(&Params::NOMINAL);
         // SAFETY (test): Tables is repr(C) of f64 arrays only, size checked at compile time.
@@ -532,7 +577,7 @@ mod tests {
     #[test]
     fn tables_in_flash_step_what_the_designed_observer_steps_and_other_tables_are_refused() {
         let tables: &'static RfoTables = Box::leak(tables_of(&Params::NOMINAL));
-        let mut flash: Box<RfoObserverFlash> = Box::new(unsafe { core::mem::zeroed() });
+        let mut flash = Box::new(RfoObserverFlash::UNINIT);
         let mut message = [0u8; 200];
         unsafe {
             let mut other = Params::NOMINAL;
