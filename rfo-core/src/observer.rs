@@ -180,21 +180,28 @@ impl<T: Borrow<Tables>> Design<T> {
     /// neither design). The tables must be those of `v` ([`Tables::design_into`]); the C API
     /// checks that by a hash of the parameters.
     pub fn with_tables(v: &Params, tables: T) -> Result<Design<T>, Error> {
+        let mut d = Design::empty_with(tables);
+        d.configure_around_tables(v)?;
+        Ok(d)
+    }
+
+    /// [`Design::with_tables`] in place, around the tables this design holds.
+    pub fn configure_around_tables(&mut self, v: &Params) -> Result<(), Error> {
         if v.observer_model != 2.0 {
+            self.extended_on = false;
             return Err(
                 "gain tables are the extended observer's (observer_model 2); design the paper's observer on the target"
                     .into(),
             );
         }
-        let mut d = Design::empty_with(tables);
-        d.configure_with::<false>(v, |two, spec, _| {
+        self.configure_with::<false>(v, |two, spec, _| {
             two.set_parts(spec);
             Ok(())
-        })?;
-        Ok(d)
+        })
     }
 
-    fn empty_with(tables: T) -> Design<T> {
+    /// A design of zeros around `tables`, for [`Design::configure_around_tables`] in place.
+    pub fn empty_with(tables: T) -> Design<T> {
         Design {
             one_mass: OneMass::default(),
             sensor_ratio: 0.0,
@@ -610,10 +617,22 @@ impl Observer {
 impl<T: Borrow<Tables>> Observer<T> {
     /// The observer for `params` around tables computed beforehand ([`Design::with_tables`]).
     pub fn with_tables(params: &Params, tables: T) -> Result<Observer<T>, Error> {
-        let design = Design::with_tables(params, tables)?;
-        let mut o = Observer { est: Estimate::default(), design, next: 0, started: false };
-        o.reset();
+        let mut o = Observer::empty_with(tables);
+        o.configure_around_tables(params)?;
         Ok(o)
+    }
+
+    /// An observer of zeros around `tables`, for [`Observer::configure_around_tables`] in place
+    /// (an ECU's static storage: nothing of the observer is a value on the stack then).
+    pub fn empty_with(tables: T) -> Observer<T> {
+        Observer { design: Design::empty_with(tables), est: Estimate::default(), next: 0, started: false }
+    }
+
+    /// [`Observer::with_tables`] in place.
+    pub fn configure_around_tables(&mut self, params: &Params) -> Result<(), Error> {
+        self.design.configure_around_tables(params)?;
+        self.reset();
+        Ok(())
     }
 
     fn reset(&mut self) {

@@ -261,9 +261,12 @@ pub unsafe extern "C" fn rfo_init_tables(
         );
         return RFO_BAD_TABLES;
     }
-    match Observer::with_tables(params, &tables.tables) {
-        Ok(observer) => {
-            slot.write(SlotFlash { magic: MAGIC, observer });
+    // Designed where it lives, as in rfo_init.
+    slot.write(SlotFlash { magic: 0, observer: Observer::empty_with(&tables.tables) });
+    let slot = &mut *slot;
+    match slot.observer.configure_around_tables(params) {
+        Ok(()) => {
+            slot.magic = MAGIC;
             RFO_OK
         }
         Err(e) => {
