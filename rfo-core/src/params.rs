@@ -154,6 +154,21 @@ params! {
 }
 
 impl Params {
+    /// The parameters from the bytes of an `rfo_params` (little-endian doubles in declaration
+    /// order), or None when there are not exactly that many.
+    pub fn from_le_bytes(bytes: &[u8]) -> Option<Params> {
+        if bytes.len() != 8 * P::ALL.len() {
+            return None;
+        }
+        let mut params = Params::NOMINAL;
+        for (&p, chunk) in P::ALL.iter().zip(bytes.chunks_exact(8)) {
+            let mut word = [0u8; 8];
+            word.copy_from_slice(chunk);
+            params.set(p, f64::from_le_bytes(word));
+        }
+        Some(params)
+    }
+
     /// FNV-1a (64 bit) over every parameter's bits in declaration order: what a table computed
     /// on the host for these parameters carries, so that an ECU refuses the tables of another set.
     pub fn fingerprint(&self) -> u64 {
@@ -189,6 +204,15 @@ mod tests {
             assert_eq!(q.name(), format!("{q:?}"));
         }
         assert_eq!(core::mem::size_of::<Params>(), 8 * P::ALL.len());
+    }
+
+    #[test]
+    fn the_bytes_of_an_rfo_params_read_back() {
+        let mut p = Params::NOMINAL;
+        p.F_c_r = 241.5;
+        let bytes: std::vec::Vec<u8> = P::ALL.iter().flat_map(|&q| p.get(q).to_le_bytes()).collect();
+        assert_eq!(Params::from_le_bytes(&bytes), Some(p));
+        assert_eq!(Params::from_le_bytes(&bytes[1..]), None);
     }
 
     #[test]

@@ -13,12 +13,8 @@ fn words(bytes: &[u8]) -> Vec<f64> {
 
 fn main() {
     let folder = PathBuf::from(std::env::args().nth(1).expect("usage: replay FOLDER"));
-    let p = words(&std::fs::read(folder.join("params.bin")).expect("params.bin"));
-    assert_eq!(p.len() * 8, std::mem::size_of::<Params>(), "params.bin has the wrong size");
-    let mut params = Params::NOMINAL;
-    for (&q, x) in rfo_core::P::ALL.iter().zip(&p) {
-        params.set(q, *x);
-    }
+    let params = Params::from_le_bytes(&std::fs::read(folder.join("params.bin")).expect("params.bin"))
+        .expect("params.bin is not an rfo_params");
     let u = words(&std::fs::read(folder.join("inputs.bin")).expect("inputs.bin"));
     let n = u[0] as usize;
     assert_eq!(u.len(), 1 + 7 * n, "inputs.bin has the wrong size");

@@ -9,7 +9,7 @@
 
 use std::fmt::Write;
 
-use rfo_core::{Design, Params, P};
+use rfo_core::{Design, Params};
 use rfo_ecu::capi::TABLES_MAGIC;
 
 fn main() {
@@ -19,11 +19,7 @@ fn main() {
         std::process::exit(2);
     }
     let bytes = std::fs::read(&args[1]).unwrap_or_else(|e| panic!("{}: {e}", args[1]));
-    assert_eq!(bytes.len(), 8 * P::ALL.len(), "{} is not an rfo_params", args[1]);
-    let mut params = Params::NOMINAL;
-    for (&p, chunk) in P::ALL.iter().zip(bytes.chunks_exact(8)) {
-        params.set(p, f64::from_le_bytes(chunk.try_into().unwrap()));
-    }
+    let params = Params::from_le_bytes(&bytes).unwrap_or_else(|| panic!("{} is not an rfo_params", args[1]));
     let name = args.get(3).map_or("rfo_tables_data", String::as_str);
     let design = Design::new(&params).unwrap_or_else(|e| {
         eprintln!("tables: the parameters are refused: {e}");

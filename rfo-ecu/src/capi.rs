@@ -1,5 +1,6 @@
 //! The exported functions of `rfo.h`, pinned to its prototypes. See the header for the contract.
 
+use core::borrow::Borrow;
 use core::fmt::Write;
 use core::mem::{align_of, size_of, MaybeUninit};
 
@@ -14,49 +15,43 @@ pub const OBSERVER_BYTES: usize = 24576;
 /// Written into a storage that holds an initialised observer.
 const MAGIC: u64 = 0x5246_4f5f_4f42_5331; // "RFO_OBS1"
 
-/// The caller's storage: a marker word, then the observer.
+/// A caller's storage of N bytes: a marker word, then the observer (a [`Slot`]).
 #[repr(C, align(8))]
-pub struct RfoObserver {
-    bytes: [MaybeUninit<u8>; OBSERVER_BYTES],
+pub struct Storage<const N: usize> {
+    bytes: [MaybeUninit<u8>; N],
 }
 
-impl RfoObserver {
-    /// A storage not initialised yet (what `rfo_init` takes), for a Rust host.
-    pub const UNINIT: RfoObserver = RfoObserver { bytes: [MaybeUninit::uninit(); OBSERVER_BYTES] };
+impl<const N: usize> Storage<N> {
+    /// A storage not initialised yet (what `rfo_init` and `rfo_init_tables` take), for a Rust host.
+    pub const UNINIT: Storage<N> = Storage { bytes: [MaybeUninit::uninit(); N] };
+
+    fn slot<T: Borrow<Tables>>(&mut self) -> *mut Slot<T> {
+        self.bytes.as_mut_ptr().cast::<Slot<T>>()
+    }
 }
 
-#[repr(C)]
-struct Slot {
-    magic: u64,
-    observer: Observer,
-}
-
-const _: () = assert!(size_of::<Slot>() <= OBSERVER_BYTES, "RFO_OBSERVER_BYTES is too small for this target");
-const _: () = assert!(align_of::<Slot>() <= 8);
+/// An `rfo_observer`: the observer with its gain tables, designed on the target.
+pub type RfoObserver = Storage<OBSERVER_BYTES>;
 
 /// Bytes of an `rfo_observer_flash`: an observer whose gain tables are a constant elsewhere
 /// (flash), its state and small parts only.
 pub const OBSERVER_FLASH_BYTES: usize = 5120;
 
-/// The caller's storage of an observer with its tables in flash.
-#[repr(C, align(8))]
-pub struct RfoObserverFlash {
-    bytes: [MaybeUninit<u8>; OBSERVER_FLASH_BYTES],
-}
-
-impl RfoObserverFlash {
-    /// A storage not initialised yet (what `rfo_init_tables` takes), for a Rust host.
-    pub const UNINIT: RfoObserverFlash = RfoObserverFlash { bytes: [MaybeUninit::uninit(); OBSERVER_FLASH_BYTES] };
-}
+/// An `rfo_observer_flash`: the observer around gain tables in flash.
+pub type RfoObserverFlash = Storage<OBSERVER_FLASH_BYTES>;
 
 #[repr(C)]
-struct SlotFlash {
+struct Slot<T: Borrow<Tables>> {
     magic: u64,
-    observer: Observer<&'static Tables>,
+    observer: Observer<T>,
 }
 
-const _: () = assert!(size_of::<SlotFlash>() <= OBSERVER_FLASH_BYTES, "RFO_OBSERVER_FLASH_BYTES is too small");
-const _: () = assert!(align_of::<SlotFlash>() <= 8);
+const _: () = assert!(size_of::<Slot<Tables>>() <= OBSERVER_BYTES, "RFO_OBSERVER_BYTES is too small for this target");
+const _: () = assert!(
+    size_of::<Slot<&'static Tables>>() <= OBSERVER_FLASH_BYTES,
+    "RFO_OBSERVER_FLASH_BYTES is too small for this target"
+);
+const _: () = assert!(align_of::<Slot<Tables>>() <= 8 && align_of::<Slot<&'static Tables>>() <= 8);
 
 /// Marks an `rfo_tables` (and its layout's version).
 pub const TABLES_MAGIC: u64 = 0x5246_4f5f_5442_4c31; // "RFO_TBL1"
@@ -174,7 +169,7 @@ pub unsafe extern "C" fn rfo_params_nominal(out: *mut Params) -> i32 {
 /// Bytes the observer needs on this target (at most RFO_OBSERVER_BYTES).
 #[no_mangle]
 pub extern "C" fn rfo_observer_size() -> u32 {
-    size_of::<Slot>() as u32
+    size_of::<Slot<Tables>>() as u32
 }
 
 /// Designs the observer into `storage`; on refusal writes why into `message` (may be null).
@@ -192,12 +187,27 @@ pub unsafe extern "C" fn rfo_init(
     let (Some(storage), Some(params)) = (storage.as_mut(), params.as_ref()) else {
         return RFO_NULL_POINTER;
     };
-    let slot = storage.bytes.as_mut_ptr().cast::<Slot>();
-    // The observer is designed where it lives: its tables (17 kB) are never a value on the
-    // stack. A refused init leaves the storage marked not initialised.
-    slot.write(Slot { magic: 0, observer: Observer::empty() });
+    init_in_place(storage, Observer::empty(), |o| o.configure(params), message, message_len)
+}
+
+/// Writes `empty` into `storage` and `configure`s it there: the observer is designed where it
+/// lives, its tables (17 kB with rfo_init) never a value on the stack. A refused init leaves the
+/// storage marked not initialised; the refusal's text goes into `message`.
+///
+/// # Safety
+/// `message` is null or points to `message_len` writable bytes.
+unsafe fn init_in_place<T: Borrow<Tables>, const N: usize>(
+    storage: &mut Storage<N>,
+    empty: Observer<T>,
+    configure: impl FnOnce(&mut Observer<T>) -> Result<(), rfo_core::Error>,
+    message: *mut u8,
+    message_len: usize,
+) -> i32 {
+    let slot = storage.slot::<T>();
+    // SAFETY: Storage<N> holds a Slot<T> (size and alignment checked at compile time).
+    slot.write(Slot { magic: 0, observer: empty });
     let slot = &mut *slot;
-    match slot.observer.configure(params) {
+    match configure(&mut slot.observer) {
         Ok(()) => {
             slot.magic = MAGIC;
             RFO_OK
@@ -207,6 +217,21 @@ pub unsafe extern "C" fn rfo_init(
             RFO_BAD_PARAMETERS
         }
     }
+}
+
+/// The observer in `storage` if an init succeeded there.
+///
+/// # Safety
+/// `storage` holds a Slot<T> written by `init_in_place`, or its marker word is not MAGIC.
+unsafe fn initialised<T: Borrow<Tables>, const N: usize>(storage: &mut Storage<N>) -> Option<&mut Observer<T>> {
+    let slot = storage.slot::<T>();
+    (core::ptr::addr_of!((*slot).magic).read() == MAGIC).then(|| &mut (*slot).observer)
+}
+
+/// Marks `storage` as holding no observer (before an init's own checks).
+fn forget<T: Borrow<Tables>, const N: usize>(storage: &mut Storage<N>) {
+    // SAFETY: the marker word lies within the storage and is aligned (checked at compile time).
+    unsafe { core::ptr::addr_of_mut!((*storage.slot::<T>()).magic).write(0) }
 }
 
 /// Writes `text` into the caller's buffer (cut to fit, terminated), if there is one.
@@ -239,8 +264,7 @@ pub unsafe extern "C" fn rfo_init_tables(
     let (Some(storage), Some(params)) = (storage.as_mut(), params.as_ref()) else {
         return RFO_NULL_POINTER;
     };
-    let slot = storage.bytes.as_mut_ptr().cast::<SlotFlash>();
-    core::ptr::addr_of_mut!((*slot).magic).write(0);
+    forget::<&'static Tables, OBSERVER_FLASH_BYTES>(storage);
     if tables.is_null() {
         return RFO_NULL_POINTER;
     }
@@ -261,19 +285,13 @@ pub unsafe extern "C" fn rfo_init_tables(
         );
         return RFO_BAD_TABLES;
     }
-    // Designed where it lives, as in rfo_init.
-    slot.write(SlotFlash { magic: 0, observer: Observer::empty_with(&tables.tables) });
-    let slot = &mut *slot;
-    match slot.observer.configure_around_tables(params) {
-        Ok(()) => {
-            slot.magic = MAGIC;
-            RFO_OK
-        }
-        Err(e) => {
-            tell(message, message_len, format_args!("{e}"));
-            RFO_BAD_PARAMETERS
-        }
-    }
+    init_in_place(
+        storage,
+        Observer::empty_with(&tables.tables),
+        |o| o.configure_around_tables(params),
+        message,
+        message_len,
+    )
 }
 
 /// rfo_step for an observer with its tables in flash.
@@ -289,17 +307,16 @@ pub unsafe extern "C" fn rfo_step_tables(
     let (Some(storage), Some(u), Some(out)) = (storage.as_mut(), inputs.as_ref(), outputs.as_mut()) else {
         return RFO_NULL_POINTER;
     };
-    let slot = storage.bytes.as_mut_ptr().cast::<SlotFlash>();
-    if core::ptr::addr_of!((*slot).magic).read() != MAGIC {
-        return RFO_NOT_INITIALISED;
+    match initialised::<&'static Tables, OBSERVER_FLASH_BYTES>(storage) {
+        Some(o) => step(o, u, out),
+        None => RFO_NOT_INITIALISED,
     }
-    step(&mut (*slot).observer, u, out)
 }
 
 /// Bytes an observer with its tables in flash needs on this target.
 #[no_mangle]
 pub extern "C" fn rfo_observer_flash_size() -> u32 {
-    size_of::<SlotFlash>() as u32
+    size_of::<Slot<&'static Tables>>() as u32
 }
 
 /// One sample period: the checks, the filter, the outputs.
@@ -316,15 +333,14 @@ pub unsafe extern "C" fn rfo_step(
     let (Some(storage), Some(u), Some(out)) = (storage.as_mut(), inputs.as_ref(), outputs.as_mut()) else {
         return RFO_NULL_POINTER;
     };
-    let slot = storage.bytes.as_mut_ptr().cast::<Slot>();
-    if core::ptr::addr_of!((*slot).magic).read() != MAGIC {
-        return RFO_NOT_INITIALISED;
+    match initialised::<Tables, OBSERVER_BYTES>(storage) {
+        Some(o) => step(o, u, out),
+        None => RFO_NOT_INITIALISED,
     }
-    step(&mut (*slot).observer, u, out)
 }
 
 /// One sample of either kind of observer.
-fn step<T: core::borrow::Borrow<Tables>>(o: &mut Observer<T>, u: &RfoInputs, out: &mut RfoOutputs) -> i32 {
+fn step<T: Borrow<Tables>>(o: &mut Observer<T>, u: &RfoInputs, out: &mut RfoOutputs) -> i32 {
     let inputs = Inputs {
         t_em: u.t_em,
         t_sen: u.t_sen,
