@@ -157,7 +157,11 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--short", action="store_true", help="1 s of the car record, Cortex-M7 only")
     parser.add_argument("--write-docs", action="store_true", help="write the table into docs/ecu.md and README.md")
+    parser.add_argument("--check-docs", action="store_true",
+                        help="fail when the tables in docs/ecu.md or README.md differ from this run's")
     args = parser.parse_args(argv)
+    if args.short and (args.write_docs or args.check_docs):
+        parser.error("--write-docs and --check-docs need the full run (not --short)")
     for tool in ("qemu-system-arm", "arm-none-eabi-gcc"):
         if shutil.which(tool) is None:
             print(f"error: {tool} not found (make ecu installs it through tools/ensure-system-deps.sh)", file=sys.stderr)
@@ -223,15 +227,21 @@ def main(argv=None) -> int:
                          f"{' + %.0f kB of tables' % (fig['tables_flash'] / 1024) if fig['tables_flash'] else ''} |")
     print()
     print(table)
-    if args.write_docs:
+    if args.write_docs or args.check_docs:
         for path, content in ((ROOT / "docs" / "ecu.md", table), (ROOT / "README.md", "\n".join(short))):
             text = path.read_text()
             head, rest = text.split(DOCS_BEGIN, 1)
             _, tail = rest.split(DOCS_END, 1)
-            path.write_text(f"{head}{DOCS_BEGIN}\n{content}\n{DOCS_END}{tail}")
-        print("wrote the tables into docs/ecu.md and README.md")
+            new = f"{head}{DOCS_BEGIN}\n{content}\n{DOCS_END}{tail}"
+            if args.write_docs:
+                path.write_text(new)
+            elif new != text:
+                print(f"error: the ECU table of {path} is stale; run `ECU_DOCS=1 make ecu`", file=sys.stderr)
+                ok = False
+        if args.write_docs:
+            print("wrote the tables into docs/ecu.md and README.md")
     if not ok:
-        print("error: a target or the FMU differs from the host's core", file=sys.stderr)
+        print("error: a target or the FMU differs from the host's core, or a table is stale", file=sys.stderr)
         return 1
     return 0
 

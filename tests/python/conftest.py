@@ -9,6 +9,7 @@ sys.path.insert(0, str(ROOT / "validation"))
 SLOW_FIRST = (
     "test_readme_validation_tables_are_current",
     "test_long_weave",
+    "test_the_ecu_tables_of_the_readme_and_docs_are_current",
     "test_packaging_without_cross_toolchains",
     "test_two_workers_and_serial_give_the_same_table",
     "test_a_killed_worker_s_tasks_are_rerun",

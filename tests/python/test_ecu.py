@@ -33,3 +33,12 @@ def test_the_cortex_m7_core_is_bit_identical_with_linux64_and_the_fmu():
         assert 500 < float(row[6].split("/")[0]) < 1e6, row
     designed, flash = (int(row[10]) for row in rows)
     assert flash < designed / 3, (designed, flash)
+
+
+def test_the_ecu_tables_of_the_readme_and_docs_are_current():
+    # A staleness check: the full `make ecu` (both records and the paper's observer, Cortex-M7 and
+    # M4F, both ways to the tables; QEMU's instruction count makes every figure reproducible) must
+    # give the tables docs/ecu.md and the README carry, and everything bit-identical.
+    out = subprocess.run([sys.executable, str(ROOT / "validation" / "ecu.py"), "--check-docs"], cwd=ROOT,
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
