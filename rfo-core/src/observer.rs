@@ -174,18 +174,11 @@ impl Design {
 }
 
 impl<T: Borrow<Tables>> Design<T> {
-    /// The extended observer's design for `v` around gain tables computed beforehand (on the
-    /// host, kept in an ECU's flash): every check and the small parts, not the tables, nor the
-    /// paper's observer (whose gain this design leaves zero: a program that uses only this links
-    /// neither design). The tables must be those of `v` ([`Tables::design_into`]); the C API
-    /// checks that by a hash of the parameters.
-    pub fn with_tables(v: &Params, tables: T) -> Result<Design<T>, Error> {
-        let mut d = Design::empty_with(tables);
-        d.configure_around_tables(v)?;
-        Ok(d)
-    }
-
-    /// [`Design::with_tables`] in place, around the tables this design holds.
+    /// The extended observer's design for `v` in place, around the gain tables this design holds
+    /// (computed beforehand on the host, kept in an ECU's flash): every check and the small
+    /// parts, not the tables, nor the paper's observer (whose gain this design leaves zero: a
+    /// program that uses only this links neither design). The tables must be those of `v`
+    /// ([`Tables::design_into`]); the C API checks that by a hash of the parameters.
     pub fn configure_around_tables(&mut self, v: &Params) -> Result<(), Error> {
         if v.observer_model != 2.0 {
             self.extended_on = false;
@@ -280,7 +273,8 @@ impl<T: Borrow<Tables>> Design<T> {
             return Err(Error::new(Kind::ObserverModel(model)));
         }
         if model == 2.0 {
-            extended(&mut self.two, v, i_apa, ts, fill)
+            extended_spec(v, i_apa, ts)
+                .and_then(|spec| fill(&mut self.two, &spec, ts))
                 .map_err(|e| e.context("extended observer (observer_model 2)"))?;
         }
         let monitor = monitor_design(v, ts)?;
@@ -467,14 +461,9 @@ fn friction_of(v: &Params, [c, s, vs, v96, b]: [P; 5]) -> Friction {
     }
 }
 
-/// The extended observer's design from the plant-named parameters (see [`two_mass`]), into `two`.
-fn extended<T: Borrow<Tables>>(
-    two: &mut TwoMass<T>,
-    v: &Params,
-    i_apa: f64,
-    ts: f64,
-    fill: impl FnOnce(&mut TwoMass<T>, &two_mass::Spec, f64) -> Result<(), Error>,
-) -> Result<(), Error> {
+/// What the extended observer is designed from, checked, from the plant-named parameters (see
+/// [`two_mass`]).
+fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Error> {
     let positive = [
         P::c_sc,
         P::c_be,
@@ -580,7 +569,7 @@ fn extended<T: Borrow<Tables>>(
         let start = learn::Coefficients::from(LEARNED_START.map(|p| v.get(p)));
         (design, start, v.sigma_v_load)
     });
-    fill(two, &two_mass::Spec { phys, weights, adapt, learning }, ts)
+    Ok(two_mass::Spec { phys, weights, adapt, learning })
 }
 
 /// An observer with its state, for a host that samples it every T_s (an ECU task): the inputs
@@ -615,20 +604,14 @@ impl Observer {
 }
 
 impl<T: Borrow<Tables>> Observer<T> {
-    /// The observer for `params` around tables computed beforehand ([`Design::with_tables`]).
-    pub fn with_tables(params: &Params, tables: T) -> Result<Observer<T>, Error> {
-        let mut o = Observer::empty_with(tables);
-        o.configure_around_tables(params)?;
-        Ok(o)
-    }
-
     /// An observer of zeros around `tables`, for [`Observer::configure_around_tables`] in place
     /// (an ECU's static storage: nothing of the observer is a value on the stack then).
     pub fn empty_with(tables: T) -> Observer<T> {
         Observer { design: Design::empty_with(tables), est: Estimate::default(), next: 0, started: false }
     }
 
-    /// [`Observer::with_tables`] in place.
+    /// The observer for `params` in place, around the tables it holds
+    /// ([`Design::configure_around_tables`]), its state reset.
     pub fn configure_around_tables(&mut self, params: &Params) -> Result<(), Error> {
         self.design.configure_around_tables(params)?;
         self.reset();
