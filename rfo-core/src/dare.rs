@@ -127,7 +127,8 @@ mod tests {
         // set of weights: the doubling runs to a relative change of 1e-15, so the residual sits at
         // rounding (measured at most 1.5e-16 of |P|). With the convergence test loosened to 1e-4
         // the small weights stop one doubling early: 1.2e-14 of |P|, which the bound catches.
-        use crate::ldo::{discretise, OneMass};
+        use crate::design::paper::discretise;
+        use crate::ldo::OneMass;
         use nalgebra::{Matrix2x3, Matrix3};
         let (ad, _) = discretise(&OneMass { inertia: 2.6766e-4, damping: 1.1246e-4, i_apa: 2468.4 }, 1e-3);
         let c = Matrix2x3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0);

@@ -19,6 +19,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod dare;
+pub mod design;
 pub mod error;
 pub mod expm;
 pub mod friction;

@@ -23,14 +23,12 @@ use core::borrow::Borrow;
 
 use nalgebra::Vector3;
 
-use crate::error::{Error, Kind, Rule};
 use crate::friction::Friction;
-use crate::ldo::{Ldo, OneMass, Sensors, Weights};
+use crate::ldo::{Ldo, OneMass};
 use crate::learn::{self, Vehicle};
-use crate::math;
-use crate::monitor::{self, Event, Filter, Limits, Monitor, MonitorState};
+use crate::monitor::{Event, Filter, Monitor, MonitorState};
 use crate::motor::{self, MotorPath};
-use crate::params::{Params, P};
+use crate::params::P;
 use crate::two_mass::{self, Tables, TwoMass};
 
 /// The start parameters of the learned coefficients, in learn.rs's order.
@@ -46,7 +44,7 @@ pub const LEARNED_START: [P; learn::K] = [
 
 /// Parameters after checking, and what is derived from them.
 #[derive(Clone, Debug)]
-pub struct Design<T: Borrow<Tables> = Tables> {
+pub struct Design<T = Tables> {
     pub one_mass: OneMass,
     /// i_pi / i_APA (eq. 7)
     pub sensor_ratio: f64,
@@ -60,8 +58,8 @@ pub struct Design<T: Borrow<Tables> = Tables> {
     pub monitor: Monitor,
     /// The extended observer's design, in use with observer_model = 2 ([`Design::extended`]);
     /// designed in place, its 17 kB of tables never on the stack.
-    two: TwoMass<T>,
-    extended_on: bool,
+    pub(crate) two: TwoMass<T>,
+    pub(crate) extended_on: bool,
 }
 
 /// The observer's state between samples.
@@ -130,69 +128,7 @@ pub fn dead_zone(w: f64, width: f64) -> f64 {
     }
 }
 
-/// Refuses the first of `ps` that breaks `rule` (NaN breaks both), with its name.
-fn check(v: &Params, ps: &[P], rule: Rule) -> Result<(), Error> {
-    let broken = |x: f64| match rule {
-        Rule::Positive => !(x > 0.0),
-        Rule::NonNegative => !(x >= 0.0),
-    };
-    match ps.iter().find(|&&p| broken(v.get(p))) {
-        Some(&p) => Err(Error::new(Kind::Parameter { name: p.name(), value: v.get(p), rule })),
-        None => Ok(()),
-    }
-}
-
-fn static_not_below_coulomb(v: &Params, pairs: &[(P, P)]) -> Result<(), Error> {
-    match pairs.iter().find(|(s, c)| v.get(*s) < v.get(*c)) {
-        Some(&(s, c)) => Err(Error::new(Kind::StaticBelowCoulomb {
-            stiction: s.name(),
-            stiction_value: v.get(s),
-            coulomb: c.name(),
-            coulomb_value: v.get(c),
-        })),
-        None => Ok(()),
-    }
-}
-
-impl Design {
-    /// Checks the parameters and designs the observer they ask for (the gains by LQE).
-    pub fn new(v: &Params) -> Result<Design, Error> {
-        let mut d = Design::empty();
-        d.configure(v)?;
-        Ok(d)
-    }
-
-    /// A design of zeros, for [`Design::configure`] in place.
-    pub fn empty() -> Design {
-        Design::empty_with(Tables::zeros())
-    }
-
-    /// [`Design::new`] in place. On an error the design is not usable (configure it again).
-    pub fn configure(&mut self, v: &Params) -> Result<(), Error> {
-        self.configure_with::<true>(v, |two, spec, ts| two.design_into(spec, ts))
-    }
-}
-
-impl<T: Borrow<Tables>> Design<T> {
-    /// The extended observer's design for `v` in place, around the gain tables this design holds
-    /// (computed beforehand on the host, kept in an ECU's flash): every check and the small
-    /// parts, not the tables, nor the paper's observer (whose gain this design leaves zero: a
-    /// program that uses only this links neither design). The tables must be those of `v`
-    /// ([`Tables::design_into`]); the C API checks that by a hash of the parameters.
-    pub fn configure_around_tables(&mut self, v: &Params) -> Result<(), Error> {
-        if v.observer_model != 2.0 {
-            self.extended_on = false;
-            return Err(
-                "gain tables are the extended observer's (observer_model 2); design the paper's observer on the target"
-                    .into(),
-            );
-        }
-        self.configure_with::<false>(v, |two, spec, _| {
-            two.set_parts(spec);
-            Ok(())
-        })
-    }
-
+impl<T> Design<T> {
     /// A design of zeros around `tables`, for [`Design::configure_around_tables`] in place.
     pub fn empty_with(tables: T) -> Design<T> {
         Design {
@@ -215,88 +151,6 @@ impl<T: Borrow<Tables>> Design<T> {
         self.extended_on.then_some(&self.two)
     }
 
-    /// The checks and the design, `fill` completing the extended observer's; the paper's
-    /// observer's gain (by LQE) with `PAPER` only.
-    fn configure_with<const PAPER: bool>(
-        &mut self,
-        v: &Params,
-        fill: impl FnOnce(&mut TwoMass<T>, &two_mass::Spec, f64) -> Result<(), Error>,
-    ) -> Result<(), Error> {
-        self.extended_on = false;
-        let positive = [
-            P::m_r,
-            P::J_wh,
-            P::i_li0,
-            P::J_ba,
-            P::i_sc,
-            P::J_ro,
-            P::i_be,
-            P::i_pi,
-            P::omega_s_1m,
-            P::omega_96_1m,
-            P::T_s,
-            P::sigma_w_phi,
-            P::sigma_w_omega,
-            P::sigma_w_F,
-            P::sigma_v_phi,
-            P::sigma_v_omega,
-        ];
-        check(v, &positive, Rule::Positive)?;
-        check(v, &[P::T_c_1m, P::T_s_1m, P::b_1m, P::omega_dz, P::tau_em, P::T_t], Rule::NonNegative)?;
-        static_not_below_coulomb(v, &[(P::T_s_1m, P::T_c_1m)])?;
-        let i_apa = v.i_be * v.i_sc; // eq. 1g
-        let inertia = v.m_r / (i_apa * i_apa) + math::sq(v.i_li0 / i_apa) * v.J_wh + v.J_ro + v.J_ba / math::sq(v.i_be); // eq. 8a
-        if !(inertia.is_finite() && i_apa.is_finite() && (v.i_pi / i_apa).is_finite()) {
-            return Err(Error::new(Kind::FarOutOfRange { inertia, i_apa }));
-        }
-        let one_mass = OneMass { inertia, damping: v.b_1m, i_apa };
-        let sensors = if v.angle_only != 0.0 { Sensors::AngleOnly } else { Sensors::AngleAndSpeed };
-        let weights = Weights {
-            process: Vector3::new(v.sigma_w_phi, v.sigma_w_omega, v.sigma_w_F),
-            measurement: [v.sigma_v_phi, v.sigma_v_omega],
-        };
-        let ts = v.T_s;
-        if !(1e-6..=1.0).contains(&ts) {
-            return Err(Error::new(Kind::SamplePeriod(ts)));
-        }
-        let ldo = if PAPER {
-            Ldo::design(&one_mass, ts, &weights, sensors).map_err(|e| e.context("LQE gain"))?
-        } else {
-            Ldo::default()
-        };
-        if !(ldo.gain.iter().chain(ldo.ad.iter()).chain(ldo.bd.iter()).all(|x| x.is_finite())) {
-            return Err("the LQE design is not finite for these parameters and weights".into());
-        }
-        let motor = MotorPath::new(v.T_t, v.tau_em, ts)?;
-        let model = v.observer_model;
-        if model != 1.0 && model != 2.0 {
-            return Err(Error::new(Kind::ObserverModel(model)));
-        }
-        if model == 2.0 {
-            extended_spec(v, i_apa, ts)
-                .and_then(|spec| fill(&mut self.two, &spec, ts))
-                .map_err(|e| e.context("extended observer (observer_model 2)"))?;
-        }
-        let monitor = monitor_design(v, ts)?;
-        self.one_mass = one_mass;
-        self.sensor_ratio = v.i_pi / i_apa;
-        self.friction = Friction {
-            coulomb: v.T_c_1m,
-            stiction: v.T_s_1m,
-            stribeck_speed: v.omega_s_1m,
-            speed_96: v.omega_96_1m,
-            viscous: 0.0,
-        };
-        self.compensate = v.friction_compensation != 0.0;
-        self.dead_zone = v.omega_dz;
-        self.ts = ts;
-        self.ldo = ldo;
-        self.motor = motor;
-        self.monitor = monitor;
-        self.extended_on = model == 2.0;
-        Ok(())
-    }
-
     /// The state at the first sample: the estimate starts at the measured angle and speed (zero
     /// where they are not finite).
     pub fn initial(&self, phi: f64, omega: f64) -> Estimate {
@@ -308,7 +162,9 @@ impl<T: Borrow<Tables>> Design<T> {
             ..Default::default()
         }
     }
+}
 
+impl<T: Borrow<Tables>> Design<T> {
     /// The input checks of a new set of inputs (see [`monitor`]), `sample` its sample's index:
     /// once per set, with the first sample that sees it.
     pub fn check_inputs(&self, est: &mut Estimate, inputs: &Inputs, sample: u64) -> u32 {
@@ -413,217 +269,31 @@ impl<T: Borrow<Tables>> Design<T> {
     }
 }
 
-/// The plausibility checks' limits from their parameters (see [`monitor`]).
-fn monitor_design(v: &Params, ts: f64) -> Result<Monitor, Error> {
-    let limits = [
-        P::T_em_range,
-        P::T_sen_range,
-        P::omega_ro_range,
-        P::consistency_bound,
-        P::T_sen_rate_max,
-        P::T_sen_noise_max,
-        P::frozen_time,
-        P::nis_max,
-        P::nis_mean_max,
-        P::recovery_time,
-        P::fault_decay,
-    ];
-    check(v, &limits, Rule::NonNegative)?;
-    let samples = |t: f64| math::round(t / ts).max(1.0).min(u32::MAX as f64) as u32;
-    let decay = v.fault_decay;
-    Ok(Monitor {
-        limits: Limits {
-            on: v.fault_detection != 0.0,
-            t_em_range: v.T_em_range,
-            t_sen_range: v.T_sen_range,
-            omega_range: v.omega_ro_range,
-            consistency: v.consistency_bound,
-            t_sen_rate: v.T_sen_rate_max,
-            t_sen_noise: v.T_sen_noise_max,
-            frozen: v.frozen_time,
-            nis_max: v.nis_max,
-            nis_mean_max: v.nis_mean_max,
-            recovery: samples(v.recovery_time),
-            settle: samples(monitor::SETTLE_TIME),
-            decay: if decay > 0.0 { math::exp(-ts / decay) } else { 0.0 },
-        },
-        ts,
-    })
-}
-
-fn friction_of(v: &Params, [c, s, vs, v96, b]: [P; 5]) -> Friction {
-    Friction {
-        coulomb: v.get(c),
-        stiction: v.get(s),
-        stribeck_speed: v.get(vs),
-        speed_96: v.get(v96),
-        viscous: v.get(b),
-    }
-}
-
-/// What the extended observer is designed from, checked, from the plant-named parameters (see
-/// [`two_mass`]).
-fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Error> {
-    let positive = [
-        P::c_sc,
-        P::c_be,
-        P::v_s_r,
-        P::v_96_r,
-        P::omega_s_ba,
-        P::omega_96_ba,
-        P::omega_s_ro,
-        P::omega_96_ro,
-        P::sigma_w_xm,
-        P::sigma_w_vm,
-        P::sigma_w_xr,
-        P::sigma_w_vr,
-        P::sigma_w_Fr,
-        P::sigma_w_dFr,
-        P::sigma_v_omega_2,
-        P::sigma_v_phi_2,
-        P::adapt_window,
-    ];
-    check(v, &positive, Rule::Positive)?;
-    let non_negative = [
-        P::b_sc,
-        P::b_be,
-        P::F_c_r,
-        P::F_s_r,
-        P::b_r,
-        P::T_c_ba,
-        P::T_s_ba,
-        P::b_ba,
-        P::T_c_ro,
-        P::T_s_ro,
-        P::b_ro,
-        P::adapt_gain,
-        P::beta_Fr,
-        P::beta_dFr,
-        P::sigma_v_stick,
-        P::learn_settle,
-    ];
-    check(v, &non_negative, Rule::NonNegative)?;
-    check(
-        v,
-        &[P::learn_memory, P::learn_residual, P::sigma_v_load, P::learn_filter, P::learn_balance_time, P::learn_speed],
-        Rule::Positive,
-    )?;
-    static_not_below_coulomb(v, &[(P::F_s_r, P::F_c_r), (P::T_s_ba, P::T_c_ba), (P::T_s_ro, P::T_c_ro)])?;
-    let (i_sc, i_be) = (v.i_sc, v.i_be);
-    // Ball screw and belt in series, at the rack; dampers weighted by each spring's compliance share.
-    let c_belt = v.c_be * i_sc * i_sc;
-    let stiffness = 1.0 / (1.0 / v.c_sc + 1.0 / c_belt);
-    let damping = v.b_sc * math::sq(stiffness / v.c_sc) + v.b_be * i_sc * i_sc * math::sq(stiffness / c_belt);
-    let phys = two_mass::Physical {
-        i_apa,
-        i_pi: v.i_pi,
-        i_be,
-        rotor_mass: (v.J_ro + v.J_ba / (i_be * i_be)) * i_apa * i_apa,
-        rack_mass: v.m_r + math::sq(v.i_li0) * v.J_wh,
-        stiffness,
-        damping,
-        rack: friction_of(v, [P::F_c_r, P::F_s_r, P::v_s_r, P::v_96_r, P::b_r]),
-        nut: friction_of(v, [P::T_c_ba, P::T_s_ba, P::omega_s_ba, P::omega_96_ba, P::b_ba]),
-        rotor: friction_of(v, [P::T_c_ro, P::T_s_ro, P::omega_s_ro, P::omega_96_ro, P::b_ro]),
-    };
-    if ![phys.rotor_mass, phys.rack_mass, phys.stiffness, phys.damping].iter().all(|x| x.is_finite()) {
-        return Err(
-            "the parameters make the 2-mass model's masses or stiffness non-finite; some value is far out of range"
-                .into(),
-        );
-    }
-    let weights = two_mass::Weights {
-        process: [v.sigma_w_xm, v.sigma_w_vm, v.sigma_w_xr, v.sigma_w_vr, v.sigma_w_Fr, v.sigma_w_dFr],
-        measurement: [v.sigma_v_phi_2, v.sigma_v_omega_2],
-        decay: [v.beta_Fr, v.beta_dFr],
-        stick_speed: v.sigma_v_stick,
-    };
-    let samples = |t: f64| math::round(t / ts).max(1.0) as usize;
-    let learning = v.learn_gear != 0.0;
-    let adapt = (v.adapt_friction != 0.0 && !learning).then(|| two_mass::Adaptation {
-        gain: v.adapt_gain,
-        window: samples(v.adapt_window),
-        settle: samples(0.02),
-        max_gap: samples(0.1),
-        min: 0.2,
-        max: 5.0,
-        // Measured on the bench and car sweeps (issue 11): 1.5 % of the friction's jump keeps
-        // the fast force sweep's reversals out and the torque sweep's in.
-        max_residual: 0.015,
-        max_step: 0.5,
-    });
-    let learning = learning.then(|| {
-        let design = learn::Learning {
-            friction_level: phys.nominal_friction(4.0 * phys.rack.speed_96),
-            settle: math::round(v.learn_settle / ts),
-            walk: ts / v.learn_memory,
-            residual: v.learn_residual,
-            smoothing: (ts / learn::CONFIDENCE_TIME).min(1.0),
-            filter: 1.0 - math::exp(-ts / v.learn_filter),
-            ts,
-            min_updates: 500.0,
-            min_confidence: v.learn_confidence_min,
-            sliding_speed: v.learn_speed,
-            balance: (ts / v.learn_balance_time).min(1.0),
-        };
-        let start = learn::Coefficients::from(LEARNED_START.map(|p| v.get(p)));
-        (design, start, v.sigma_v_load)
-    });
-    Ok(two_mass::Spec { phys, weights, adapt, learning })
-}
-
 /// An observer with its state, for a host that samples it every T_s (an ECU task): the inputs
 /// are checked at every sample.
 #[derive(Clone, Debug)]
-pub struct Observer<T: Borrow<Tables> = Tables> {
+pub struct Observer<T = Tables> {
     pub design: Design<T>,
     pub est: Estimate,
-    next: u64,
-    started: bool,
+    pub(crate) next: u64,
+    pub(crate) started: bool,
 }
 
-impl Observer {
-    pub fn new(params: &Params) -> Result<Observer, Error> {
-        let mut o = Observer::empty();
-        o.configure(params)?;
-        Ok(o)
-    }
-
-    /// An observer of zeros, for [`Observer::configure`] in place (an ECU's static storage).
-    pub fn empty() -> Observer {
-        Observer { design: Design::empty(), est: Estimate::default(), next: 0, started: false }
-    }
-
-    /// Designs the observer in place and resets its state; on an error it is not usable until
-    /// configured again.
-    pub fn configure(&mut self, params: &Params) -> Result<(), Error> {
-        self.design.configure(params)?;
-        self.reset();
-        Ok(())
-    }
-}
-
-impl<T: Borrow<Tables>> Observer<T> {
+impl<T> Observer<T> {
     /// An observer of zeros around `tables`, for [`Observer::configure_around_tables`] in place
     /// (an ECU's static storage: nothing of the observer is a value on the stack then).
     pub fn empty_with(tables: T) -> Observer<T> {
         Observer { design: Design::empty_with(tables), est: Estimate::default(), next: 0, started: false }
     }
 
-    /// The observer for `params` in place, around the tables it holds
-    /// ([`Design::configure_around_tables`]), its state reset.
-    pub fn configure_around_tables(&mut self, params: &Params) -> Result<(), Error> {
-        self.design.configure_around_tables(params)?;
-        self.reset();
-        Ok(())
-    }
-
-    fn reset(&mut self) {
+    pub(crate) fn reset(&mut self) {
         self.est = self.design.initial(0.0, 0.0);
         self.next = 0;
         self.started = false;
     }
+}
 
+impl<T: Borrow<Tables>> Observer<T> {
     /// One sample: the checks, the filter, the outputs; the first sample starts the estimate at
     /// its measured angle and speed.
     pub fn step(&mut self, inputs: &Inputs) -> (Outputs, Option<Event>) {
@@ -641,6 +311,7 @@ impl<T: Borrow<Tables>> Observer<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Params;
 
     #[test]
     fn dead_zone_shifts_outside_and_zeroes_inside() {
