@@ -10,7 +10,9 @@
  *   inputs.bin   a double n, then n rfo_inputs, raw
  *   outputs.bin  written: n rfo_outputs, raw
  * Built with -DRFO_TABLES and a generated rfo_tables.c, the observer uses gain tables computed on
- * the host (rfo_init_tables) instead of designing them (rfo_init). */
+ * the host (rfo_init_tables) instead of designing them (rfo_init); with -DRFO_F32 and an
+ * rfo_tables_f32 it is the f32 observer (rfo_init_tables_f32): the inputs are rounded to float
+ * before the step, outputs.bin holds rfo_outputs_f32. */
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
@@ -27,7 +29,15 @@ extern volatile uint32_t systick_wraps;
 
 /* The instance's static RAM: designed on the target by rfo_init, or (RFO_TABLES) around gain
    tables computed on the host and linked in as a constant (rfo_tables.c, in flash). */
-#ifdef RFO_TABLES
+#if defined(RFO_F32)
+extern const rfo_tables_f32 rfo_tables_data;
+static rfo_observer_f32 observer;
+#define INIT(p, m, n) rfo_init_tables_f32(&observer, (p), &rfo_tables_data, (m), (n))
+#define STEP(u, y) rfo_step_tables_f32(&observer, (u), (y))
+#define SIZE() rfo_observer_f32_size()
+typedef rfo_inputs_f32 step_inputs;
+typedef rfo_outputs_f32 step_outputs;
+#elif defined(RFO_TABLES)
 extern const rfo_tables rfo_tables_data;
 static rfo_observer_flash observer;
 #define INIT(p, m, n) rfo_init_tables(&observer, (p), &rfo_tables_data, (m), (n))
@@ -38,6 +48,25 @@ static rfo_observer observer;
 #define INIT(p, m, n) rfo_init(&observer, (p), (m), (n))
 #define STEP(u, y) rfo_step(&observer, (u), (y))
 #define SIZE() rfo_observer_size()
+#endif
+#ifndef RFO_F32
+typedef rfo_inputs step_inputs;
+typedef rfo_outputs step_outputs;
+#endif
+
+/* A record's sample as the step takes it: for the f32 observer rounded to float, the rotor angle
+   split into whole turns (phi_ro_base) and the rest (rfo-ecu's replay example splits it alike). */
+#ifdef RFO_F32
+#include <math.h>
+static step_inputs to_step(const rfo_inputs *d) {
+    const double turn = 6.283185307179586;
+    float base = (float)(turn * floor(d->phi_ro / turn + 0.5));
+    step_inputs u = {(float)d->T_em, (float)d->T_sen, (float)(d->phi_ro - (double)base), (float)d->omega_ro,
+                     (float)d->v_x, (float)d->a_y, (float)d->omega_z, base};
+    return u;
+}
+#else
+static step_inputs to_step(const rfo_inputs *d) { return *d; }
 #endif
 
 static uint64_t ticks(void) {
@@ -123,12 +152,13 @@ int main(void) {
     uint64_t step_ticks = 0, worst = 0;
     uint32_t n = (uint32_t)count, events = 0;
     for (uint32_t k = 0; k < n; k++) {
-        rfo_inputs u;
-        rfo_outputs y;
-        if (fread(&u, sizeof u, 1, in) != 1) {
+        rfo_inputs d;
+        step_outputs y;
+        if (fread(&d, sizeof d, 1, in) != 1) {
             fprintf(stderr, "rfo-ecu: inputs.bin ends at sample %u of %u\n", (unsigned)k, (unsigned)n);
             return 2;
         }
+        step_inputs u = to_step(&d);
         t0 = ticks();
         rc = STEP(&u, &y);
         uint64_t dt = ticks() - t0;

@@ -4,11 +4,14 @@
 #   tools/ecu.sh m7   Cortex-M7, double-precision FPU (QEMU's mps2-an500)
 #   tools/ecu.sh m4   Cortex-M4F, single-precision FPU; f64 in software (mps2-an386)
 #   tools/ecu.sh m7 TABLES.c   the program with gain tables computed on the host (rfo_init_tables)
-# Writes target/ecu/<cpu>/librfo_ecu.a and target/ecu/<cpu>/run.elf (run-tables.elf with TABLES.c).
+#   tools/ecu.sh m4 TABLES_F32.c f32   the f32 observer around float tables (rfo_init_tables_f32)
+# Writes target/ecu/<cpu>/librfo_ecu.a and target/ecu/<cpu>/run.elf (run-tables.elf with TABLES.c,
+# run-f32.elf with f32).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cpu=${1:?usage: tools/ecu.sh m7|m4 [TABLES.c]}
+cpu=${1:?usage: tools/ecu.sh m7|m4 [TABLES.c [f32]]}
 tables=${2:-}
+precision=${3:-f64}
 case "$cpu" in
     m7) rust_cpu=cortex-m7; gcc_cpu=(-mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard) ;;
     m4) rust_cpu=cortex-m4; gcc_cpu=(-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard) ;;
@@ -20,7 +23,9 @@ mkdir -p "$out"
 RUSTFLAGS="-C target-cpu=$rust_cpu" cargo rustc --quiet -p rfo-ecu --profile ecu --target thumbv7em-none-eabihf \
     --target-dir "$out/cargo" --crate-type staticlib
 cp "$out/cargo/thumbv7em-none-eabihf/ecu/librfo_ecu.a" "$out/librfo_ecu.a"
-if [ -n "$tables" ]; then
+if [ -n "$tables" ] && [ "$precision" = f32 ]; then
+    extra=(-DRFO_F32 "$tables"); program=run-f32
+elif [ -n "$tables" ]; then
     extra=(-DRFO_TABLES "$tables"); program=run-tables
 else
     extra=(); program=run

@@ -44,13 +44,13 @@ def struct_fields(name: str) -> list[tuple[str, str, int]]:
     text = HEADER.read_text()
     body = re.search(r"typedef struct %s \{(.*?)\} %s;" % (name, name), text, re.S).group(1)
     out = []
-    for ty, field, count in re.findall(r"^\s+(double|uint32_t|uint64_t) (\w+)(?:\[(\d+)\])?;", body, re.M):
+    for ty, field, count in re.findall(r"^\s+(double|float|uint32_t|uint64_t) (\w+)(?:\[(\d+)\])?;", body, re.M):
         out.append((ty, field, int(count or 1)))
     return out
 
 
 def dtype(name: str) -> np.dtype:
-    types = {"double": "<f8", "uint32_t": "<u4", "uint64_t": "<u8"}
+    types = {"double": "<f8", "float": "<f4", "uint32_t": "<u4", "uint64_t": "<u8"}
     return np.dtype([(f, types[t], (n,)) if n > 1 else (f, types[t]) for t, f, n in struct_fields(name)])
 
 
@@ -111,6 +111,7 @@ def host_replay(folder: Path) -> np.ndarray:
 
 
 def qemu_replay(cpu: str, folder: Path, program: str = "run") -> tuple[np.ndarray, dict]:
+    """The record through `program` under QEMU: its outputs (rfo_outputs_f32 for run-f32) and figures."""
     machine, core = BOARDS[cpu]
     elf = ROOT / "target" / "ecu" / cpu / f"{program}.elf"
     out = subprocess.run(["qemu-system-arm", "-M", machine, "-cpu", core, "-nographic", "-monitor", "none",
@@ -125,7 +126,8 @@ def qemu_replay(cpu: str, folder: Path, program: str = "run") -> tuple[np.ndarra
     figures["init_instructions"] = figures["init_ticks"] * per_tick
     figures["step_instructions_mean"] = figures["step_ticks"] * per_tick / max(figures["samples"], 1)
     figures["step_instructions_max"] = figures["step_ticks_max"] * per_tick
-    return np.fromfile(folder / "outputs.bin", dtype("rfo_outputs")), figures
+    kind = "rfo_outputs_f32" if program == "run-f32" else "rfo_outputs"
+    return np.fromfile(folder / "outputs.bin", dtype(kind)), figures
 
 
 def library_flash(cpu: str, program: str = "run") -> int:

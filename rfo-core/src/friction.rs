@@ -1,28 +1,30 @@
 //! Friction of one body: Coulomb, static (Stribeck) and viscous parts (eq. 4 and 5); the law of
 //! the plant's bodies and of the observers' friction compensation.
 
-use crate::math;
+use super::Real;
+
+use super::math;
 
 /// T_f(w) = (T_c + (T_s - T_c) exp(-|w| / w_s)) tanh(2 w / w_96) + b w.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Friction {
     /// T_c or F_c (N m or N)
-    pub coulomb: f64,
+    pub coulomb: Real,
     /// T_s or F_s, breakaway (N m or N)
-    pub stiction: f64,
+    pub stiction: Real,
     /// w_s: speed at which stiction - Coulomb has fallen by 63 % (rad/s or m/s)
-    pub stribeck_speed: f64,
+    pub stribeck_speed: Real,
     /// w_96: speed at which tanh reaches 96 % (rad/s or m/s)
-    pub speed_96: f64,
+    pub speed_96: Real,
     /// b: viscous coefficient (N m s/rad or N s/m)
-    pub viscous: f64,
+    pub viscous: Real,
 }
 
 /// tanh from one `exp` (libm's tanh goes through expm1 and costs twice as much; the friction
 /// law runs several times per internal step for every body). Series to x^13 below |x| = 0.1
 /// (truncation < 2e-17 relative), 1 - 2/(e^2|x| + 1) above (rounding < 4e-15 relative).
 #[inline]
-pub fn tanh(x: f64) -> f64 {
+pub fn tanh(x: Real) -> Real {
     let a = x.abs();
     let t = if a < 0.1 {
         let a2 = a * a;
@@ -41,21 +43,21 @@ pub fn tanh(x: f64) -> f64 {
 impl Friction {
     /// Friction torque or force at speed `w` and its derivative d/dw (eq. 4, 5).
     #[inline]
-    pub fn eval(&self, w: f64) -> (f64, f64) {
+    pub fn eval(&self, w: Real) -> (Real, Real) {
         self.law::<true>(w)
     }
 
     /// Friction torque or force at speed `w` alone (eq. 4, 5): what the integrator's stages
     /// need, which do not use the slope.
     #[inline]
-    pub fn force(&self, w: f64) -> f64 {
+    pub fn force(&self, w: Real) -> Real {
         self.law::<false>(w).0
     }
 
     /// The law, with its slope when `SLOPE` (else 0). One body of code for both, so the force
     /// with and without the slope is the same number.
     #[inline(always)]
-    fn law<const SLOPE: bool>(&self, w: f64) -> (f64, f64) {
+    fn law<const SLOPE: bool>(&self, w: Real) -> (Real, Real) {
         let x = w.abs() / self.stribeck_speed;
         // Beyond 40 Stribeck speeds exp(-x) < 4.3e-18: below the last bit of the level.
         let stribeck = if x < 40.0 { (self.stiction - self.coulomb) * math::exp(-x) } else { 0.0 };
@@ -71,6 +73,8 @@ impl Friction {
         (force, slope)
     }
 }
+
+precision!(crate::friction::Friction => Friction { coulomb, stiction, stribeck_speed, speed_96, viscous });
 
 #[cfg(test)]
 mod tests {

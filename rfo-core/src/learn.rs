@@ -46,7 +46,9 @@
 //! `min_confidence`; [`super::two_mass`] tabulates the gains): there the steering signals cannot
 //! tell F_r from friction and the estimate rests on it (`load_share`).
 
-use crate::math;
+use super::Real;
+
+use super::math;
 use nalgebra::{SMatrix, SVector};
 
 use crate::error::{Error, Kind};
@@ -58,8 +60,8 @@ pub const K: usize = 7;
 const FILTERS: usize = K;
 /// The yaw rate's place among the filtered signals.
 const FILTERED_YAW_RATE: usize = 5;
-pub type Coefficients = SVector<f64, K>;
-type Cov = SMatrix<f64, K, K>;
+pub type Coefficients = SVector<Real, K>;
+type Cov = SMatrix<Real, K, K>;
 
 pub const FRICTION: usize = 0;
 pub const STIFFNESS: usize = 1;
@@ -70,66 +72,66 @@ pub const DAMPING: usize = 5;
 pub const YAW_RATE: usize = 6;
 
 /// Bounds of the friction scale.
-pub const SCALE_MIN: f64 = 0.3;
-pub const SCALE_MAX: f64 = 3.0;
+pub const SCALE_MIN: Real = 0.3;
+pub const SCALE_MAX: Real = 3.0;
 /// The least share of the recent time the rack must have slid in each direction.
-pub const MIN_BALANCE: f64 = 0.05;
+pub const MIN_BALANCE: Real = 0.05;
 /// Time over which the fit's confidence is smoothed (s, of learned samples).
-pub const CONFIDENCE_TIME: f64 = 10.0;
+pub const CONFIDENCE_TIME: Real = 10.0;
 /// The confidence from which on the learned friction is used (measured: 0.2-0.26 on the
 /// bench's force sweep, whose rack force no load model of x and v describes; 0.9 and more in the
 /// car and on the bench's torque sweep, from the first seconds on a worn gear).
-pub const FRICTION_CONFIDENCE: f64 = 0.6;
+pub const FRICTION_CONFIDENCE: Real = 0.6;
 /// The friction scale's standard deviation below which the learned scale is used.
-pub const MAX_SCALE_SD: f64 = 0.03;
+pub const MAX_SCALE_SD: Real = 0.03;
 /// Samples whose innovation exceeds GATE standard deviations of its predicted spread are not
 /// learned from.
-pub const GATE: f64 = 4.0;
+pub const GATE: Real = 4.0;
 /// Nothing is learned where the load exceeds this many times the friction level.
-pub const FORCE_RATIO: f64 = 10.0;
+pub const FORCE_RATIO: Real = 10.0;
 /// Below this vehicle speed (m/s) the vehicle signals are absent: steering-only.
-pub const MIN_SPEED_X: f64 = 1.0;
+pub const MIN_SPEED_X: Real = 1.0;
 /// The regressors' units: x in 10 mm, x^3 in (30 mm)^3, a_y in m/s^2, the yaw acceleration in
 /// rad/s^2, v in 10 mm/s, the yaw rate in 0.1 rad/s; the friction's in its sliding level
 /// `Learning::friction_level`.
-const UNITS: [f64; K] = [1.0, 0.01, 2.7e-5, 1.0, 1.0, 0.01, 0.1];
+const UNITS: [Real; K] = [1.0, 0.01, 2.7e-5, 1.0, 1.0, 0.01, 0.1];
 /// Prior standard deviation of the load coefficients in N per regressor unit.
-const LOAD_PRIOR: f64 = 1000.0;
+const LOAD_PRIOR: Real = 1000.0;
 /// Prior standard deviation of the friction scale.
-const SCALE_PRIOR: f64 = 0.5;
+const SCALE_PRIOR: Real = 0.5;
 
 /// The design: the parameters after checking.
 #[derive(Clone, Copy, Debug)]
 pub struct Learning {
     /// The friction's sliding level F_nom(4 v_96) (N): the friction regressor's unit.
-    pub friction_level: f64,
+    pub friction_level: Real,
     /// Samples sliding in one direction before a sample counts.
-    pub settle: f64,
+    pub settle: Real,
     /// Random walk of the friction's normalised coefficient per update, relative to its prior
     /// variance (T_s / learn_memory).
-    pub walk: f64,
+    pub walk: Real,
     /// Standard deviation of the fit's residual (N).
-    pub residual: f64,
+    pub residual: Real,
     /// Smoothing of the confidence per update (T_s / CONFIDENCE_TIME).
-    pub smoothing: f64,
+    pub smoothing: Real,
     /// The regression filter's gain per sample, 1 - exp(-T_s / filter), and T_s (s).
-    pub filter: f64,
-    pub ts: f64,
+    pub filter: Real,
+    pub ts: Real,
     /// Updates before the friction scale and the load model are used.
-    pub min_updates: f64,
-    pub min_confidence: f64,
+    pub min_updates: Real,
+    pub min_confidence: Real,
     /// The rack speed beyond which it slides (m/s).
-    pub sliding_speed: f64,
+    pub sliding_speed: Real,
     /// Smoothing per sample of the share of time sliding each way (T_s / balance time).
-    pub balance: f64,
+    pub balance: Real,
 }
 
 /// The vehicle signals of one sample (m/s, m/s^2, rad/s).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Vehicle {
-    pub v_x: f64,
-    pub a_y: f64,
-    pub omega_z: f64,
+    pub v_x: Real,
+    pub a_y: Real,
+    pub omega_z: Real,
 }
 
 /// What has been learned, and the learning's state.
@@ -141,17 +143,17 @@ pub struct Learned {
     /// Covariance of the normalised coefficients.
     pub p: Cov,
     /// Samples the rack has slid in its direction (signed: + or - direction).
-    pub run: f64,
+    pub run: Real,
     /// Updates so far, the smoothed squared residual and squared load (N^2).
-    pub updates: f64,
-    pub residual: f64,
-    pub power: f64,
+    pub updates: Real,
+    pub residual: Real,
+    pub power: Real,
     /// The regression filter's two states per signal (F_nom, x, x^3, a_y, v, omega_z, y) and
     /// whether it has started.
-    pub filt: [[f64; 2]; FILTERS],
-    pub started: f64,
+    pub filt: [[Real; 2]; FILTERS],
+    pub started: Real,
     /// The recent share of time sliding in + and in - direction.
-    pub sliding: [f64; 2],
+    pub sliding: [Real; 2],
 }
 
 impl Default for Learned {
@@ -182,14 +184,14 @@ impl Learned {
         Learned { c: start, p, ..Learned::default() }
     }
 
-    pub fn save(&self, out: &mut impl Extend<f64>) {
+    pub fn save(&self, out: &mut impl Extend<Real>) {
         out.extend(self.c.iter().copied());
         out.extend(self.p.iter().copied());
         out.extend([self.run, self.updates, self.residual, self.power, self.started, self.sliding[0], self.sliding[1]]);
         out.extend(self.filt.iter().flatten().copied());
     }
 
-    pub fn load(words: &[f64]) -> Result<Learned, Error> {
+    pub fn load(words: &[Real]) -> Result<Learned, Error> {
         if words.len() != Self::WORDS || !words.iter().all(|x| x.is_finite()) {
             return Err(Error::new(Kind::StateLength {
                 what: "learning state",
@@ -223,7 +225,7 @@ impl Learned {
     }
 
     /// 1 - residual / power of the fit over the memory, 0 before `min_updates`.
-    pub fn confidence(&self, d: &Learning) -> f64 {
+    pub fn confidence(&self, d: &Learning) -> Real {
         if self.updates < d.min_updates || !(self.power > 0.0) {
             return 0.0;
         }
@@ -234,7 +236,7 @@ impl Learned {
     /// deviation is below `MAX_SCALE_SD` and the fit explains the load (its confidence at least
     /// `FRICTION_CONFIDENCE`: where the load model cannot describe the rack force, as on a force
     /// sweep, its misfit would pass for friction).
-    pub fn scale(&self, d: &Learning, start: f64) -> f64 {
+    pub fn scale(&self, d: &Learning, start: Real) -> Real {
         if self.updates < d.min_updates
             || math::sqrt(self.p[(FRICTION, FRICTION)]) > MAX_SCALE_SD * d.friction_level
             || self.confidence(d) < FRICTION_CONFIDENCE
@@ -247,7 +249,7 @@ impl Learned {
 }
 
 /// Prior standard deviation of normalised coefficient i (N).
-fn prior(d: &Learning, i: usize) -> f64 {
+fn prior(d: &Learning, i: usize) -> Real {
     if i == FRICTION {
         SCALE_PRIOR * d.friction_level
     } else {
@@ -257,7 +259,7 @@ fn prior(d: &Learning, i: usize) -> f64 {
 
 /// The regressors in physical units: F_nom (N), x, x^3, a_y, omega_z', v, omega_z; without
 /// vehicle signals the vehicle's are 0.
-pub fn regressors(f_nom: f64, x: f64, v: f64, vehicle: &Vehicle, yaw_acc: f64) -> Coefficients {
+pub fn regressors(f_nom: Real, x: Real, v: Real, vehicle: &Vehicle, yaw_acc: Real) -> Coefficients {
     let (a_y, yaw_acc, yaw) = if present(vehicle) { (vehicle.a_y, yaw_acc, vehicle.omega_z) } else { (0.0, 0.0, 0.0) };
     Coefficients::from([f_nom, x, x * x * x, a_y, yaw_acc, v, yaw])
 }
@@ -276,13 +278,13 @@ impl Learning {
     }
 
     /// The yaw acceleration of the regression filter (rad/s^2): the derivative of its yaw rate.
-    pub fn yaw_acceleration(&self, s: &Learned) -> f64 {
+    pub fn yaw_acceleration(&self, s: &Learned) -> Real {
         let [a, b] = s.filt[FILTERED_YAW_RATE];
         (a - b) * self.filter / (1.0 - self.filter) / self.ts
     }
 
     /// One step of the regression filter over the signals `u`; returns the filtered ones.
-    fn filter(&self, s: &mut Learned, u: &[f64; FILTERS]) -> [f64; FILTERS] {
+    fn filter(&self, s: &mut Learned, u: &[Real; FILTERS]) -> [Real; FILTERS] {
         if s.started == 0.0 {
             s.started = 1.0;
             for (f, x) in s.filt.iter_mut().zip(u) {
@@ -300,7 +302,7 @@ impl Learning {
     }
 
     /// The load model's force at the regressors (N): the estimate of F_r of the vehicle path.
-    pub fn load(&self, s: &Learned, phi: &Coefficients) -> f64 {
+    pub fn load(&self, s: &Learned, phi: &Coefficients) -> Real {
         (1..K).map(|i| s.c[i] * phi[i]).sum()
     }
 
@@ -308,7 +310,7 @@ impl Learning {
     /// regressors `phi` (the yaw acceleration is the filter's own), counts the sliding run and,
     /// where the rack has slid `settle` samples in one direction and `learn` allows, updates
     /// the fit. `scale` is the friction scale the filter used.
-    pub fn sample(&self, s: &mut Learned, phi: &Coefficients, f_est: f64, v: f64, scale: f64, learn: bool) {
+    pub fn sample(&self, s: &mut Learned, phi: &Coefficients, f_est: Real, v: Real, scale: Real, learn: bool) {
         let y = f_est + scale * phi[FRICTION];
         let signals = [phi[FRICTION], phi[STIFFNESS], phi[PROGRESSION], phi[LATERAL], phi[DAMPING], phi[YAW_RATE], y];
         let f = self.filter(s, &signals);
@@ -326,7 +328,7 @@ impl Learning {
         } else {
             s.run = if sliding { v.signum() } else { 0.0 };
         }
-        let ways = [(sliding && v > 0.0) as u8 as f64, (sliding && v < 0.0) as u8 as f64];
+        let ways = [(sliding && v > 0.0) as u8 as Real, (sliding && v < 0.0) as u8 as Real];
         for (share, way) in s.sliding.iter_mut().zip(ways) {
             *share += self.balance * (way - *share);
         }
@@ -380,6 +382,8 @@ impl Learning {
         s.updates += 1.0;
     }
 }
+
+precision!(crate::learn::Learning => Learning { friction_level, settle, walk, residual, smoothing, filter, ts, min_updates, min_confidence, sliding_speed, balance });
 
 #[cfg(test)]
 mod tests {

@@ -18,6 +18,8 @@
 // NaN-aware checks: `!(x > 0.0)` also refuses NaN, which `x <= 0.0` would let through.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+#[macro_use]
+mod precision;
 pub mod dare;
 pub mod design;
 pub mod error;
@@ -33,6 +35,21 @@ pub mod params;
 pub mod poles;
 pub mod two_mass;
 
+/// The f32 step on the f64 design (see [`precision`]); not in the unit tests, whose expected
+/// values are f64's (the f32 step is tested against the f64 one from the integration tests).
+#[cfg(not(test))]
+// Loading the step's files a second time is the point: one source, two precisions.
+#[allow(clippy::duplicate_mod)]
+pub mod single;
+
+/// The precision of the per-sample code at the crate's root (the FMU's).
+pub type Real = f64;
+
+/// The relative change of a ramp's steps that is rounding, not a change: an angle sampled in
+/// this precision jitters by a few of its last bits ([`monitor`]'s frozen-speed check).
+pub const RAMP_ROUNDING: Real = 1e-9;
+
 pub use error::Error;
 pub use observer::{Design, Estimate, Inputs, Observer, Outputs};
 pub use params::{Params, P};
+pub use precision::{Elementary, ToPrecision};

@@ -1,67 +1,71 @@
 //! The elementary functions of the observers, from libm: the same bits on the host and on an ECU
-//! (std's would be the host's C library's). Square roots are IEEE's, exact everywhere.
+//! (std's would be the host's C library's). Square roots are IEEE's, exact everywhere. In the
+//! f32 step ([`crate::single`]) libm's f32 functions.
+
+use super::Real;
+use crate::Elementary;
 
 #[inline]
-pub fn exp(x: f64) -> f64 {
-    libm::exp(x)
+pub fn exp(x: Real) -> Real {
+    <Real as Elementary>::exp(x)
 }
 
 #[inline]
-pub fn exp_m1(x: f64) -> f64 {
-    libm::expm1(x)
+pub fn exp_m1(x: Real) -> Real {
+    <Real as Elementary>::exp_m1(x)
 }
 
 #[inline]
-pub fn ln(x: f64) -> f64 {
-    libm::log(x)
+pub fn ln(x: Real) -> Real {
+    <Real as Elementary>::ln(x)
 }
 
 #[inline]
-pub fn ln_1p(x: f64) -> f64 {
-    libm::log1p(x)
+pub fn ln_1p(x: Real) -> Real {
+    <Real as Elementary>::ln_1p(x)
 }
 
 #[inline]
-pub fn sqrt(x: f64) -> f64 {
-    libm::sqrt(x)
+pub fn sqrt(x: Real) -> Real {
+    <Real as Elementary>::sqrt(x)
 }
 
 #[inline]
-pub fn pow(x: f64, y: f64) -> f64 {
-    libm::pow(x, y)
+pub fn pow(x: Real, y: Real) -> Real {
+    <Real as Elementary>::pow(x, y)
 }
 
 #[inline]
-pub fn round(x: f64) -> f64 {
-    libm::round(x)
+pub fn round(x: Real) -> Real {
+    <Real as Elementary>::round(x)
 }
 
 /// The fractional part, x - trunc(x) (NaN for an infinite x, as std's `fract`).
 #[inline]
-pub fn fract(x: f64) -> f64 {
-    x - libm::trunc(x)
+pub fn fract(x: Real) -> Real {
+    x - <Real as Elementary>::trunc(x)
 }
 
 /// |re + i im| without overflow (what `Complex::norm` computes).
 #[inline]
-pub fn hypot(x: f64, y: f64) -> f64 {
-    libm::hypot(x, y)
+pub fn hypot(x: Real, y: Real) -> Real {
+    <Real as Elementary>::hypot(x, y)
 }
 
 #[inline]
-pub fn atan2(y: f64, x: f64) -> f64 {
-    libm::atan2(y, x)
+pub fn atan2(y: Real, x: Real) -> Real {
+    <Real as Elementary>::atan2(y, x)
 }
 
 /// x^2 (what std's `powi(2)` computes: one product).
 #[inline]
-pub fn sq(x: f64) -> f64 {
+pub fn sq(x: Real) -> Real {
     x * x
 }
 
 /// x^n by squaring (what std's `powi` computes for the small constant powers used here).
 #[inline]
-pub fn powi(mut x: f64, n: i32) -> f64 {
+pub fn powi(mut x: Real, n: i32) -> Real {
     let mut k = n.unsigned_abs();
     let mut r = 1.0;
     loop {

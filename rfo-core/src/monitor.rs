@@ -30,17 +30,19 @@
 //! the held force and settles for [`SETTLE_TIME`] (innovations not judged, the estimate still
 //! held); then the estimate is valid again.
 //!
-//! No allocation, no `std`: plain f64 arithmetic on fixed arrays.
+//! No allocation, no `std`: plain Real arithmetic on fixed arrays.
 
-use crate::math;
+use super::Real;
+
+use super::math;
 
 /// Samples in the consistency, noise and innovation windows.
 pub const WINDOW: usize = 20;
 /// rad/s: the speed above which the rotor counts as moving (a frozen torque signal is implausible).
-pub const MOVING: f64 = 2.0;
+pub const MOVING: Real = 2.0;
 /// s: how long the restarted filter settles before its estimate is valid (its slowest sliding
 /// pole is near 10 Hz).
-pub const SETTLE_TIME: f64 = 0.02;
+pub const SETTLE_TIME: Real = 0.02;
 
 /// The checks' bits in `fault_code`.
 pub const NON_FINITE: u32 = 1;
@@ -68,25 +70,25 @@ pub struct Limits {
     /// `fault_detection`: false turns every check off (the estimate is always valid).
     pub on: bool,
     /// `T_em_range`, `T_sen_range` (N m), `omega_ro_range` (rad/s).
-    pub t_em_range: f64,
-    pub t_sen_range: f64,
-    pub omega_range: f64,
+    pub t_em_range: Real,
+    pub t_sen_range: Real,
+    pub omega_range: Real,
     /// `consistency_bound` (rad over the window).
-    pub consistency: f64,
+    pub consistency: Real,
     /// `T_sen_rate_max` (N m/s).
-    pub t_sen_rate: f64,
+    pub t_sen_rate: Real,
     /// `T_sen_noise_max` (N m).
-    pub t_sen_noise: f64,
+    pub t_sen_noise: Real,
     /// `frozen_time` (s); 0: no frozen check.
-    pub frozen: f64,
+    pub frozen: Real,
     /// `nis_max`, `nis_mean_max`.
-    pub nis_max: f64,
-    pub nis_mean_max: f64,
+    pub nis_max: Real,
+    pub nis_mean_max: Real,
     /// `recovery_time` and [`SETTLE_TIME`] in samples.
     pub recovery: u32,
     pub settle: u32,
     /// exp(-T_s / `fault_decay`): the held estimate's factor per sample.
-    pub decay: f64,
+    pub decay: Real,
 }
 
 /// Where the monitor stands.
@@ -112,7 +114,7 @@ pub enum Event {
 
 /// Keeps `sorted` the sorted copy of a ring whose slot holding `old` now holds `new`: one
 /// removal and one insertion (total order, so a NaN has its place too).
-fn replace_sorted(sorted: &mut [f64; WINDOW], old: f64, new: f64) {
+fn replace_sorted(sorted: &mut [Real; WINDOW], old: Real, new: Real) {
     // `old` is in the ring, hence in `sorted`; were it not, the largest value goes instead.
     let i = sorted.iter().position(|x| x.to_bits() == old.to_bits()).unwrap_or(WINDOW - 1);
     sorted.copy_within(i + 1.., i);
@@ -126,34 +128,34 @@ fn replace_sorted(sorted: &mut [f64; WINDOW], old: f64, new: f64) {
 pub struct MonitorState {
     /// The previous input set (T_em, T_sen, phi_ro, omega_ro), whether there is one, and the
     /// sample it came with.
-    pub last: [f64; 4],
+    pub last: [Real; 4],
     pub have_last: bool,
     pub last_sample: u64,
     /// T_sen two samples back (the second difference), and whether there is one.
-    pub t_sen_before: f64,
+    pub t_sen_before: Real,
     pub have_before: bool,
     /// Rings over the window: the consistency discrepancy (rad) and the absolute second difference
     /// of T_sen (N m), their next slot and how many slots are filled since the last reset
     /// (slots not filled are 0); the NIS, likewise.
-    pub discrepancy: [f64; WINDOW],
-    pub roughness: [f64; WINDOW],
+    pub discrepancy: [Real; WINDOW],
+    pub roughness: [Real; WINDOW],
     /// `roughness` sorted (total order): kept up to date by one removal and one insertion per
     /// sample, so the median needs no sort. Not serialised; [`MonitorState::load`] rebuilds it.
-    pub roughness_sorted: [f64; WINDOW],
+    pub roughness_sorted: [Real; WINDOW],
     /// The speed of each input set in the window (rad/s).
-    pub speeds: [f64; WINDOW],
+    pub speeds: [Real; WINDOW],
     pub head: usize,
     pub filled: usize,
-    pub nis: [f64; WINDOW],
+    pub nis: [Real; WINDOW],
     pub nis_head: usize,
     pub nis_filled: usize,
     /// How long T_sen has been exactly repeated while the rotor moves (s).
-    pub repeats: f64,
+    pub repeats: Real,
     /// How long omega_ro has been exactly repeated, whether the angle's steps changed meanwhile,
     /// and the last angle step (rad).
-    pub speed_repeats: f64,
+    pub speed_repeats: Real,
     pub angle_varied: bool,
-    pub last_angle_step: f64,
+    pub last_angle_step: Real,
     pub phase: Phase,
     /// The bits of this sample's checks, and of the whole episode.
     pub code: u32,
@@ -161,9 +163,9 @@ pub struct MonitorState {
     /// Samples since the episode began.
     pub fault_samples: u64,
     /// The estimate held while the monitor is not valid (N).
-    pub held: f64,
+    pub held: Real,
     /// The last finite motor torque command (what the torque path gets while T_em is not).
-    pub last_t_em: f64,
+    pub last_t_em: Real,
 }
 
 impl Default for MonitorState {
@@ -201,51 +203,51 @@ impl MonitorState {
     /// Words in the serialised state.
     pub const WORDS: usize = 4 + 4 + 4 * WINDOW + 4 + 8 + 3;
 
-    pub fn save(&self, out: &mut impl Extend<f64>) {
+    pub fn save(&self, out: &mut impl Extend<Real>) {
         let (phase, count) = match self.phase {
             Phase::Valid => (0.0, 0.0),
-            Phase::Faulted { agree } => (1.0, agree as f64),
-            Phase::Settling { count } => (2.0, count as f64),
+            Phase::Faulted { agree } => (1.0, agree as Real),
+            Phase::Settling { count } => (2.0, count as Real),
         };
         out.extend(self.last);
         out.extend([
-            self.have_last as u8 as f64,
-            self.last_sample as f64,
+            self.have_last as u8 as Real,
+            self.last_sample as Real,
             self.t_sen_before,
-            self.have_before as u8 as f64,
+            self.have_before as u8 as Real,
         ]);
         out.extend(self.discrepancy);
         out.extend(self.roughness);
         out.extend(self.speeds);
         out.extend(self.nis);
-        out.extend([self.head, self.filled, self.nis_head, self.nis_filled].map(|n| n as f64));
-        out.extend([self.repeats, self.speed_repeats, self.angle_varied as u8 as f64, self.last_angle_step]);
-        out.extend([phase, count, self.code as f64, self.episode as f64]);
-        out.extend([self.fault_samples as f64, self.held, self.last_t_em]);
+        out.extend([self.head, self.filled, self.nis_head, self.nis_filled].map(|n| n as Real));
+        out.extend([self.repeats, self.speed_repeats, self.angle_varied as u8 as Real, self.last_angle_step]);
+        out.extend([phase, count, self.code as Real, self.episode as Real]);
+        out.extend([self.fault_samples as Real, self.held, self.last_t_em]);
     }
 
     /// Restores what [`MonitorState::save`] wrote, or says why it cannot be.
-    pub fn load(data: &[f64]) -> Result<MonitorState, &'static str> {
+    pub fn load(data: &[Real]) -> Result<MonitorState, &'static str> {
         if data.len() != Self::WORDS {
             return Err("the monitor's state has the wrong length");
         }
         let mut words = data.iter().copied();
-        let mut next = || words.next().unwrap_or(f64::NAN);
+        let mut next = || words.next().unwrap_or(Real::NAN);
         // A count in [0, max], whole.
-        let count = |x: f64, max: f64| -> Result<f64, &'static str> {
+        let count = |x: Real, max: Real| -> Result<Real, &'static str> {
             if x >= 0.0 && x <= max && math::fract(x) == 0.0 {
                 Ok(x)
             } else {
                 Err("the monitor's state holds an invalid count or flag")
             }
         };
-        let w = WINDOW as f64;
+        let w = WINDOW as Real;
         let mut s = MonitorState::default();
         for x in s.last.iter_mut() {
             *x = next();
         }
         s.have_last = count(next(), 1.0)? == 1.0;
-        s.last_sample = count(next(), math::powi(2f64, 53))? as u64;
+        s.last_sample = count(next(), math::powi(2.0, 53))? as u64;
         s.t_sen_before = next();
         s.have_before = count(next(), 1.0)? == 1.0;
         for ring in [&mut s.discrepancy, &mut s.roughness, &mut s.speeds, &mut s.nis] {
@@ -254,7 +256,7 @@ impl MonitorState {
             }
         }
         s.roughness_sorted = s.roughness;
-        s.roughness_sorted.sort_unstable_by(f64::total_cmp);
+        s.roughness_sorted.sort_unstable_by(Real::total_cmp);
         s.head = count(next(), w - 1.0)? as usize;
         s.filled = count(next(), w)? as usize;
         s.nis_head = count(next(), w - 1.0)? as usize;
@@ -267,7 +269,7 @@ impl MonitorState {
         s.angle_varied = count(next(), 1.0)? == 1.0;
         s.last_angle_step = next();
         let phase = count(next(), 2.0)?;
-        let n = count(next(), u32::MAX as f64)? as u32;
+        let n = count(next(), u32::MAX as Real)? as u32;
         s.phase = match phase as u8 {
             0 => Phase::Valid,
             1 => Phase::Faulted { agree: n },
@@ -275,7 +277,7 @@ impl MonitorState {
         };
         s.code = count(next(), 127.0)? as u32;
         s.episode = count(next(), 127.0)? as u32;
-        s.fault_samples = count(next(), math::powi(2f64, 53))? as u64;
+        s.fault_samples = count(next(), math::powi(2.0, 53))? as u64;
         s.held = next();
         s.last_t_em = next();
         if !(s.held.is_finite() && s.last_t_em.is_finite()) {
@@ -315,13 +317,13 @@ impl MonitorState {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Monitor {
     pub limits: Limits,
-    pub ts: f64,
+    pub ts: Real,
 }
 
 impl Monitor {
     /// The input checks of a new input set `u` = (T_em, T_sen, phi_ro, omega_ro), which came
     /// with sample `sample`: updates the windows and returns the bits that fired.
-    pub fn inputs(&self, s: &mut MonitorState, u: [f64; 4], sample: u64) -> u32 {
+    pub fn inputs(&self, s: &mut MonitorState, u: [Real; 4], sample: u64) -> u32 {
         let l = &self.limits;
         if !l.on {
             return 0;
@@ -338,7 +340,7 @@ impl Monitor {
         }
         if s.have_last {
             let [_, t_sen_last, phi_last, omega_last] = s.last;
-            let dt = sample.saturating_sub(s.last_sample).max(1) as f64 * self.ts;
+            let dt = sample.saturating_sub(s.last_sample).max(1) as Real * self.ts;
             // The angle's change against the speed's trapezoid integral since the last inputs.
             s.discrepancy[s.head] = (phi - phi_last) - 0.5 * dt * (omega + omega_last);
             let step = t_sen - t_sen_last;
@@ -353,7 +355,7 @@ impl Monitor {
             s.speeds[s.head] = omega;
             s.head = (s.head + 1) % WINDOW;
             s.filled = (s.filled + 1).min(WINDOW);
-            let sum: f64 = s.discrepancy.iter().sum();
+            let sum: Real = s.discrepancy.iter().sum();
             if sum.abs() > l.consistency + slack {
                 code |= INCONSISTENT;
             }
@@ -362,7 +364,7 @@ impl Monitor {
                 let median = 0.5 * (sorted[WINDOW / 2 - 1] + sorted[WINDOW / 2]);
                 // White noise of standard deviation sigma has a second difference of sqrt(6)
                 // sigma, whose absolute value has the median 0.6745 sqrt(6) sigma.
-                if median / (0.6745 * math::sqrt(6f64)) > l.t_sen_noise {
+                if median / (0.6745 * math::sqrt(6.0)) > l.t_sen_noise {
                     code |= NOISY;
                 }
             }
@@ -374,11 +376,12 @@ impl Monitor {
             } else {
                 s.speed_repeats += dt;
                 // Changed by more than the rounding of a ramp's steps (once there is a step before).
-                s.angle_varied |= s.have_before && (angle_step - s.last_angle_step).abs() > 1e-9 * (1.0 + phi.abs());
+                s.angle_varied |=
+                    s.have_before && (angle_step - s.last_angle_step).abs() > super::RAMP_ROUNDING * (1.0 + phi.abs());
             }
             s.last_angle_step = angle_step;
             // (A margin of a tenth of a sample: the repeated time is a sum of whole samples.)
-            let frozen = |time: f64| l.frozen > 0.0 && time >= l.frozen - 0.1 * self.ts;
+            let frozen = |time: Real| l.frozen > 0.0 && time >= l.frozen - 0.1 * self.ts;
             if frozen(s.repeats) || (frozen(s.speed_repeats) && s.angle_varied) {
                 code |= FROZEN;
             }
@@ -394,15 +397,15 @@ impl Monitor {
 
     /// The innovation check of one sample: records the NIS and returns INNOVATION if it is
     /// implausible, alone or over the window.
-    pub fn innovation(&self, s: &mut MonitorState, nis: f64) -> u32 {
+    pub fn innovation(&self, s: &mut MonitorState, nis: Real) -> u32 {
         let l = &self.limits;
         if !l.on {
             return 0;
         }
-        s.nis[s.nis_head] = if nis.is_finite() { nis } else { f64::MAX };
+        s.nis[s.nis_head] = if nis.is_finite() { nis } else { Real::MAX };
         s.nis_head = (s.nis_head + 1) % WINDOW;
         s.nis_filled = (s.nis_filled + 1).min(WINDOW);
-        let mean = s.nis.iter().sum::<f64>() / s.nis_filled as f64;
+        let mean = s.nis.iter().sum::<Real>() / s.nis_filled as Real;
         if !(nis <= l.nis_max) || (s.nis_filled == WINDOW && !(mean <= l.nis_mean_max)) {
             INNOVATION
         } else {
@@ -414,7 +417,7 @@ impl Monitor {
     /// estimate `estimate` (N): what to do with the filter and what to report. `innovation` says
     /// whether `code` holds the innovation check (the filter ran its prediction) or only the
     /// input checks.
-    pub fn step(&self, s: &mut MonitorState, code: u32, estimate: f64) -> Verdict {
+    pub fn step(&self, s: &mut MonitorState, code: u32, estimate: Real) -> Verdict {
         s.code = code;
         match s.phase {
             Phase::Valid if code == 0 => Verdict { filter: Filter::Run, event: None },
@@ -499,6 +502,9 @@ pub fn describe(code: u32, out: &mut impl core::fmt::Write) -> core::fmt::Result
     }
     Ok(())
 }
+
+precision!(crate::monitor::Limits => Limits { on, t_em_range, t_sen_range, omega_range, consistency, t_sen_rate, t_sen_noise, frozen, nis_max, nis_mean_max, recovery, settle, decay });
+precision!(crate::monitor::Monitor => Monitor { limits, ts });
 
 #[cfg(test)]
 mod tests {

@@ -2,26 +2,28 @@
 //! delayed by whole samples, then the first-order lag solved exactly. The torque handed to the
 //! 1-mass model is the lag's mean over the sample, the input that a zero-order-hold model needs.
 
+use super::Real;
+
+use super::math;
 use crate::error::{Error, Kind};
-use crate::math;
 
 /// Longest dead time the delay line holds, in samples.
 pub const MAX_DELAY_SAMPLES: usize = 64;
 
 #[derive(Clone, Copy, Debug)]
 pub struct MotorPath {
-    delay: usize,
+    pub(crate) delay: usize,
     /// exp(-T_s / tau) and the mean factor tau / T_s (1 - a); no lag when tau = 0.
-    decay: f64,
-    mean: f64,
+    pub(crate) decay: Real,
+    pub(crate) mean: Real,
 }
 
 /// Delay line (ring buffer) and lag state.
 #[derive(Clone, Copy, Debug)]
 pub struct MotorState {
-    line: [f64; MAX_DELAY_SAMPLES],
+    line: [Real; MAX_DELAY_SAMPLES],
     head: usize,
-    torque: f64,
+    torque: Real,
 }
 
 impl Default for MotorState {
@@ -38,26 +40,12 @@ impl Default for MotorPath {
 }
 
 impl MotorPath {
-    pub fn new(dead_time: f64, tau: f64, ts: f64) -> Result<Self, Error> {
-        let delay = math::round(dead_time / ts);
-        if delay as usize >= MAX_DELAY_SAMPLES {
-            return Err(Error::new(Kind::DeadTime { dead_time, samples: delay, max: MAX_DELAY_SAMPLES - 1 }));
-        }
-        let (decay, mean) = if tau > 0.0 {
-            let a = math::exp(-ts / tau);
-            (a, tau / ts * (1.0 - a))
-        } else {
-            (0.0, 1.0)
-        };
-        Ok(MotorPath { delay: delay as usize, decay, mean })
-    }
-
     pub fn initial(&self) -> MotorState {
         MotorState::default()
     }
 
     /// Takes the commanded torque of this sample; returns the mean motor torque over it.
-    pub fn sample(&self, s: &mut MotorState, command: f64) -> f64 {
+    pub fn sample(&self, s: &mut MotorState, command: Real) -> Real {
         let slot = s.head;
         s.line[slot] = command;
         let delayed = s.line[(slot + MAX_DELAY_SAMPLES - self.delay) % MAX_DELAY_SAMPLES];
@@ -71,7 +59,7 @@ impl MotorPath {
         mean
     }
 
-    pub fn load(&self, words: &[f64]) -> Result<MotorState, Error> {
+    pub fn load(&self, words: &[Real]) -> Result<MotorState, Error> {
         if words.len() != MAX_DELAY_SAMPLES + 2 {
             return Err(Error::new(Kind::StateLength {
                 what: "observer motor state",
@@ -93,11 +81,13 @@ impl MotorPath {
 }
 
 impl MotorState {
-    pub fn save(&self, out: &mut impl Extend<f64>) {
+    pub fn save(&self, out: &mut impl Extend<Real>) {
         out.extend(self.line);
-        out.extend([self.head as f64, self.torque]);
+        out.extend([self.head as Real, self.torque]);
     }
 }
+
+precision!(crate::motor::MotorPath => MotorPath { delay, decay, mean });
 
 #[cfg(test)]
 mod tests {

@@ -19,17 +19,19 @@
 //! same dead time (in whole samples) and lag to its input, with the plant's parameter names
 //! `T_t` and `tau_em`; 0 for both gives the paper's observer.
 
+use super::Real;
+
 use core::borrow::Borrow;
 
 use nalgebra::Vector3;
 
-use crate::friction::Friction;
-use crate::ldo::{Ldo, OneMass};
-use crate::learn::{self, Vehicle};
-use crate::monitor::{Event, Filter, Monitor, MonitorState};
-use crate::motor::{self, MotorPath};
+use super::friction::Friction;
+use super::ldo::{Ldo, OneMass};
+use super::learn::{self, Vehicle};
+use super::monitor::{Event, Filter, Monitor, MonitorState};
+use super::motor::{self, MotorPath};
+use super::two_mass::{self, Tables, TwoMass};
 use crate::params::P;
-use crate::two_mass::{self, Tables, TwoMass};
 
 /// The start parameters of the learned coefficients, in learn.rs's order.
 pub const LEARNED_START: [P; learn::K] = [
@@ -47,11 +49,11 @@ pub const LEARNED_START: [P; learn::K] = [
 pub struct Design<T = Tables> {
     pub one_mass: OneMass,
     /// i_pi / i_APA (eq. 7)
-    pub sensor_ratio: f64,
+    pub sensor_ratio: Real,
     pub friction: Friction,
     pub compensate: bool,
-    pub dead_zone: f64,
-    pub ts: f64,
+    pub dead_zone: Real,
+    pub ts: Real,
     pub ldo: Ldo,
     pub motor: MotorPath,
     /// The plausibility checks.
@@ -66,29 +68,36 @@ pub struct Design<T = Tables> {
 #[derive(Clone, Debug, Default)]
 pub struct Estimate {
     /// Prediction [phi_ro, omega_ro, F_r] for the next sample (the paper's observer).
-    pub x: Vector3<f64>,
-    pub t_f: f64,
+    pub x: Vector3<Real>,
+    pub t_f: Real,
     /// The torque path's delay line and lag state.
     pub motor: motor::MotorState,
     /// The extended observer's state (observer_model = 2).
     pub two: two_mass::Estimate,
     /// The plausibility checks' state, and the last sample's normalised innovation squared.
     pub mon: MonitorState,
-    pub nis: f64,
+    pub nis: Real,
+    /// The angle (rad) the angle states are relative to: the inputs' `phi_ro_base`.
+    pub origin: Real,
 }
 
 /// One sample's signals: the ECU's [T_em, T_sen, phi_ro, omega_ro] and the vehicle bus.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Inputs {
-    pub t_em: f64,
-    pub t_sen: f64,
-    pub phi_ro: f64,
-    pub omega_ro: f64,
+    pub t_em: Real,
+    pub t_sen: Real,
+    /// rad: the rotor angle is `phi_ro_base + phi_ro`. The base is a coarse part of it (2 pi
+    /// times a resolver's turn count, say) that the angle states are kept relative to, so that
+    /// they keep their precision in f32 (its last bit is 4e-6 rad at 50 rad, 2.4e-7 within a
+    /// turn); 0 in the FMU.
+    pub phi_ro: Real,
+    pub omega_ro: Real,
+    pub phi_ro_base: Real,
     pub vehicle: Vehicle,
 }
 
 impl Inputs {
-    pub fn steering(&self) -> [f64; 4] {
+    pub fn steering(&self) -> [Real; 4] {
         [self.t_em, self.t_sen, self.phi_ro, self.omega_ro]
     }
 }
@@ -97,28 +106,28 @@ impl Inputs {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Outputs {
     /// N: the estimate; held at its last valid value while the checks say not valid.
-    pub f_r_est: f64,
-    pub phi_ro_est: f64,
-    pub omega_ro_est: f64,
+    pub f_r_est: Real,
+    pub phi_ro_est: Real,
+    pub omega_ro_est: Real,
     /// N m: the friction torque removed, at the rotor.
-    pub t_f_est: f64,
-    pub x_r_est: f64,
-    pub v_r_est: f64,
+    pub t_f_est: Real,
+    pub x_r_est: Real,
+    pub v_r_est: Real,
     /// N: the rack friction of the extended observer (the paper's: T_f_est at the rack).
-    pub f_f_est: f64,
+    pub f_f_est: Real,
     /// The friction scale in use, then the load model's coefficients (learn.rs's order).
-    pub learned: [f64; learn::K],
-    pub f_r_load: f64,
-    pub learn_updates: f64,
-    pub load_share: f64,
-    pub learn_confidence: f64,
+    pub learned: [Real; learn::K],
+    pub f_r_load: Real,
+    pub learn_updates: Real,
+    pub load_share: Real,
+    pub learn_confidence: Real,
     pub estimate_valid: bool,
     pub fault_code: u32,
-    pub nis: f64,
+    pub nis: Real,
 }
 
 /// The standard dead zone: zero inside +-width, shifted by the width outside.
-pub fn dead_zone(w: f64, width: f64) -> f64 {
+pub fn dead_zone(w: Real, width: Real) -> Real {
     if w > width {
         w - width
     } else if w < -width {
@@ -153,7 +162,7 @@ impl<T> Design<T> {
 
     /// The state at the first sample: the estimate starts at the measured angle and speed (zero
     /// where they are not finite).
-    pub fn initial(&self, phi: f64, omega: f64) -> Estimate {
+    pub fn initial(&self, phi: Real, omega: Real) -> Estimate {
         let (phi, omega) = if phi.is_finite() && omega.is_finite() { (phi, omega) } else { (0.0, 0.0) };
         Estimate {
             x: Vector3::new(phi, omega, 0.0),
@@ -168,12 +177,30 @@ impl<T: Borrow<Tables>> Design<T> {
     /// The input checks of a new set of inputs (see [`monitor`]), `sample` its sample's index:
     /// once per set, with the first sample that sees it.
     pub fn check_inputs(&self, est: &mut Estimate, inputs: &Inputs, sample: u64) -> u32 {
-        self.monitor.inputs(&mut est.mon, inputs.steering(), sample)
+        self.rebase(est, inputs.phi_ro_base);
+        let mut u = inputs.steering();
+        if !inputs.phi_ro_base.is_finite() {
+            u[2] = Real::NAN; // the angle is not finite
+        }
+        self.monitor.inputs(&mut est.mon, u, sample)
+    }
+
+    /// Makes the angle states relative to `base` (rad) when it changed: the filters' angle and
+    /// rack position and the monitor's last angle move by the change, once.
+    pub fn rebase(&self, est: &mut Estimate, base: Real) {
+        if base != est.origin && base.is_finite() {
+            let shift = est.origin - base;
+            est.x[0] += shift;
+            est.two.x[2] += shift / self.one_mass.i_apa;
+            est.mon.last[2] += shift;
+            est.origin = base;
+        }
     }
 
     /// One sample with the inputs' check result `code_in`: the innovation check, the verdict,
     /// then the filter (held, run, settling or restarted). Returns the monitor's event, if any.
     pub fn sample(&self, est: &mut Estimate, inputs: &Inputs, code_in: u32) -> Option<Event> {
+        self.rebase(est, inputs.phi_ro_base);
         let [t_em, t_sen, phi, omega] = inputs.steering();
         let t_motor = self.motor.sample(&mut est.motor, if t_em.is_finite() { t_em } else { est.mon.last_t_em });
         let y = [phi, omega];
@@ -206,7 +233,8 @@ impl<T: Borrow<Tables>> Design<T> {
         if let Some(learn) = learn {
             match self.extended() {
                 Some(t) => {
-                    t.sample(&mut est.two, y, t_motor, t_sen, learn, &inputs.vehicle);
+                    let origin = est.origin / self.one_mass.i_apa;
+                    t.sample(&mut est.two, y, t_motor, t_sen, learn, &inputs.vehicle, origin);
                 }
                 None => {
                     // The compensation at this sample's measured speed (eq. 9a).
@@ -233,11 +261,11 @@ impl<T: Borrow<Tables>> Design<T> {
         let mut o = Outputs::default();
         if let Some(t) = self.extended() {
             let e = &est.two;
-            o.phi_ro_est = e.x[0] * i_apa;
-            o.omega_ro_est = e.x[1] * i_apa;
+            o.phi_ro_est = (e.x[0] + e.x[2]) * i_apa + est.origin;
+            o.omega_ro_est = (e.x[1] + e.x[3]) * i_apa;
             o.f_r_est = e.x[4];
             o.t_f_est = e.rotor_friction + e.rack_friction / i_apa;
-            o.x_r_est = e.x[2];
+            o.x_r_est = e.x[2] + est.origin / i_apa;
             o.v_r_est = e.x[3];
             o.f_f_est = e.rack_friction;
             let l = &e.learned;
@@ -249,11 +277,11 @@ impl<T: Borrow<Tables>> Design<T> {
             o.load_share = e.load_share;
             o.learn_confidence = t.learning.as_ref().map_or(0.0, |p| l.confidence(&p.design));
         } else {
-            o.phi_ro_est = est.x[0];
+            o.phi_ro_est = est.x[0] + est.origin;
             o.omega_ro_est = est.x[1];
             o.f_r_est = est.x[2];
             o.t_f_est = est.t_f;
-            o.x_r_est = est.x[0] / i_apa;
+            o.x_r_est = (est.x[0] + est.origin) / i_apa;
             o.v_r_est = est.x[1] / i_apa;
             o.f_f_est = est.t_f * i_apa;
             o.learned[learn::FRICTION] = 1.0;
@@ -300,11 +328,42 @@ impl<T: Borrow<Tables>> Observer<T> {
         if !self.started {
             self.started = true;
             self.est = self.design.initial(inputs.phi_ro, inputs.omega_ro);
+            if inputs.phi_ro_base.is_finite() {
+                self.est.origin = inputs.phi_ro_base;
+            }
         }
         let code = self.design.check_inputs(&mut self.est, inputs, self.next);
         let event = self.design.sample(&mut self.est, inputs, code);
         self.next += 1;
         (self.design.outputs(&self.est), event)
+    }
+}
+
+impl<T> Design<T> {
+    /// The f64 design `d` in this precision, around `self`'s tables (which must be `d`'s,
+    /// rounded: [`Tables::round_from`]).
+    pub fn round_from<U>(&mut self, d: &crate::observer::Design<U>) {
+        use crate::ToPrecision;
+        self.one_mass = d.one_mass.to_precision();
+        self.sensor_ratio = d.sensor_ratio.to_precision();
+        self.friction = d.friction.to_precision();
+        self.compensate = d.compensate;
+        self.dead_zone = d.dead_zone.to_precision();
+        self.ts = d.ts.to_precision();
+        self.ldo = d.ldo.to_precision();
+        self.motor = d.motor.to_precision();
+        self.monitor = d.monitor.to_precision();
+        self.two.round_parts_from(&d.two);
+        self.extended_on = d.extended_on;
+    }
+}
+
+impl<T: Borrow<Tables>> Observer<T> {
+    /// The observer of the f64 design `d` in this precision, its state reset; `self`'s tables
+    /// must be `d`'s, rounded.
+    pub fn round_from<U>(&mut self, d: &crate::observer::Design<U>) {
+        self.design.round_from(d);
+        self.reset();
     }
 }
 
@@ -347,6 +406,7 @@ mod tests {
                     t_sen: 1.5 * (3.0 * t).cos(),
                     phi_ro: -30.0 / 7.0 * (7.0 * t).cos(),
                     omega_ro: omega,
+                    phi_ro_base: 0.0,
                     vehicle: Default::default(),
                 };
                 let (out, event) = o.step(&inputs);

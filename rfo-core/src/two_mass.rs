@@ -20,7 +20,11 @@
 //! Gauss-Markov force. The decay of the rate lowers the rise of the estimate's gain towards
 //! the observer's bandwidth that a pure double integrator gives (docs/observer.md, frequency response).
 //!
-//! State [x_m, v_m, x, v, F_r, F_r']; measurements phi_ro = i_APA x_m, omega_ro = i_APA v_m.
+//! State [x_m, v_m, x, v, F_r, F_r'], measurements phi_ro = i_APA x_m, omega_ro = i_APA v_m. The
+//! step keeps the rotor side relative to the rack, z = [x_m - x, v_m - v, x, v, F_r, F_r']: the
+//! spring force c_s (x_m - x) is then a product of a small state, not a difference of two rack
+//! positions, whose rounding is 0.01 N in f64's last bits but 0.1 N per sample in f32's (50 N at
+//! the rack per micrometre; the tables are designed in x and transformed, z = T x).
 //! T_f,m is the rotor's and the nut's friction (eq. 4) at the estimated rotor speed, F_f,r the
 //! rack's (eq. 5) at the estimated rack speed. The rack's friction is stiff near zero speed (its
 //! slope 2 F_s / v_96 = 1.2e6 N s/m makes a 0.13 ms time constant with m_2), so a friction force
@@ -47,37 +51,39 @@
 //! where the rack sticks (slope from `STICK_SLOPE` on); each entry also holds the share of a
 //! constant load measurement in the estimate, the DC gain [(I - A (I - L C))^-1 A L]_(F, load).
 //!
-use crate::math;
+
+use super::math;
+use super::Real;
 use core::borrow::Borrow;
 
 use nalgebra::{SMatrix, SVector};
 
+use super::friction::Friction;
+use super::learn::{self, Coefficients, Learned, Learning, Vehicle};
 use crate::error::{Error, Kind};
-use crate::friction::Friction;
-use crate::learn::{self, Coefficients, Learned, Learning, Vehicle};
 
 pub const N: usize = 6;
 /// Inputs of the discretised model: motor torque, T_sen, rack friction force, rotor-side
 /// friction torque.
 pub const INPUTS: usize = 4;
-pub type State = SVector<f64, N>;
-type Ad = SMatrix<f64, N, N>;
-type Bd = SMatrix<f64, N, INPUTS>;
-type Gain = SMatrix<f64, N, 2>;
+pub type State = SVector<Real, N>;
+type Ad = SMatrix<Real, N, N>;
+type Bd = SMatrix<Real, N, INPUTS>;
+type Gain = SMatrix<Real, N, 2>;
 /// The gain with the load model's force as a third measurement (`learn`).
-type Gain3 = SMatrix<f64, N, 3>;
+type Gain3 = SMatrix<Real, N, 3>;
 
 /// Slopes of the rack friction (N s/m) at which the model is tabulated: 0 and 21 values from
 /// 1e2 to 1e7, evenly spaced in log.
 pub const SLOPES: usize = 22;
 /// The rack friction's slope (N s/m) from which on the load model is a measurement of F_r: the
 /// rack sticks (below about half of v_96 with the nominal friction).
-pub const STICK_SLOPE: f64 = 1e4;
+pub const STICK_SLOPE: Real = 1e4;
 
-pub fn slope_grid() -> [f64; SLOPES] {
+pub fn slope_grid() -> [Real; SLOPES] {
     let mut s = [0.0; SLOPES];
     for (k, v) in s.iter_mut().enumerate().skip(1) {
-        *v = math::pow(10.0, 2.0 + 5.0 * (k - 1) as f64 / (SLOPES - 2) as f64);
+        *v = math::pow(10.0, 2.0 + 5.0 * (k - 1) as Real / (SLOPES - 2) as Real);
     }
     s
 }
@@ -85,15 +91,15 @@ pub fn slope_grid() -> [f64; SLOPES] {
 /// The physical parameters of the 2-mass model (the plant's names and units).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Physical {
-    pub i_apa: f64,
-    pub i_pi: f64,
-    pub i_be: f64,
+    pub i_apa: Real,
+    pub i_pi: Real,
+    pub i_be: Real,
     /// M_m and m_2 (kg, rack coordinates)
-    pub rotor_mass: f64,
-    pub rack_mass: f64,
+    pub rotor_mass: Real,
+    pub rack_mass: Real,
     /// c_s (N/m), b_s (N s/m)
-    pub stiffness: f64,
-    pub damping: f64,
+    pub stiffness: Real,
+    pub damping: Real,
     pub rack: Friction,
     pub nut: Friction,
     pub rotor: Friction,
@@ -102,8 +108,8 @@ pub struct Physical {
 impl Physical {
     /// The dry friction of rack and rotor side at the rack, unscaled, at rack speed v (the
     /// adaptation's and the learning's regressor).
-    pub fn nominal_friction(&self, v: f64) -> f64 {
-        let dry = |f: &Friction, speed: f64| Friction { viscous: 0.0, ..*f }.eval(speed).0;
+    pub fn nominal_friction(&self, v: Real) -> Real {
+        let dry = |f: &Friction, speed: Real| Friction { viscous: 0.0, ..*f }.eval(speed).0;
         let omega = v * self.i_apa;
         dry(&self.rack, v) + (dry(&self.rotor, omega) + dry(&self.nut, omega / self.i_be) / self.i_be) * self.i_apa
     }
@@ -116,34 +122,34 @@ impl Physical {
 /// process, and beta_F > 0 with a small rate weight the force itself.
 #[derive(Clone, Copy, Debug)]
 pub struct Weights {
-    pub process: [f64; N],
-    pub measurement: [f64; 2],
-    pub decay: [f64; 2],
+    pub process: [Real; N],
+    pub measurement: [Real; 2],
+    pub decay: [Real; 2],
     /// The uncertainty of the rack speed at which the rack friction is linearised (m/s): at a
     /// friction slope s the friction is uncertain by s times it, at most the static friction,
     /// and that force enters the rack's speed as process noise of the table entry for s: large
     /// where the rack sticks (s large), nothing while it slides (s = 0).
-    pub stick_speed: f64,
+    pub stick_speed: Real,
 }
 
 /// The gain schedule: per rack friction slope of the grid ([`slope_grid`], interpolated in
 /// log(1 + s)) the discretised model, the Kalman gain and the innovation covariance's inverse;
 /// with learning also the gains with the load model as a third measurement and the share of a
-/// constant load measurement in the estimate (the DC gain from it to F_r). Plain f64 arrays in a
+/// constant load measurement in the estimate (the DC gain from it to F_r). Plain Real arrays in a
 /// fixed order (`repr(C)`): an ECU can keep them in flash as a constant, computed on the host
 /// ([`Tables::words`]).
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
 pub struct Tables {
-    pub log_slopes: [f64; SLOPES],
+    pub log_slopes: [Real; SLOPES],
     pub ad: [Ad; SLOPES],
     pub bd: [Bd; SLOPES],
     pub gain: [Gain; SLOPES],
     /// The inverse of each entry's innovation covariance S = C P C' + R (the monitor's
     /// normalised innovation squared).
-    pub s_inv: [SMatrix<f64, 2, 2>; SLOPES],
+    pub s_inv: [SMatrix<Real, 2, 2>; SLOPES],
     pub load_gain: [Gain3; SLOPES],
-    pub load_share: [f64; SLOPES],
+    pub load_share: [Real; SLOPES],
 }
 
 /// What the extended observer is designed from, besides the sample period: the physical model,
@@ -154,7 +160,7 @@ pub struct Spec {
     pub phys: Physical,
     pub weights: Weights,
     pub adapt: Option<Adaptation>,
-    pub learning: Option<(Learning, Coefficients, f64)>,
+    pub learning: Option<(Learning, Coefficients, Real)>,
 }
 
 /// The tabulated design: the tables (owned, or a reference to a constant in an ECU's flash) and
@@ -162,7 +168,7 @@ pub struct Spec {
 #[derive(Clone, Debug)]
 pub struct TwoMass<T = Tables> {
     pub phys: Physical,
-    pub(crate) c: SMatrix<f64, 2, N>,
+    pub(crate) c: SMatrix<Real, 2, N>,
     pub adapt: Option<Adaptation>,
     /// Learning the gear: the design and the coefficients to start from.
     pub learning: Option<LoadPath>,
@@ -178,20 +184,20 @@ pub struct LoadPath {
 #[derive(Clone, Copy, Debug)]
 pub struct Adaptation {
     /// Fraction of each reversal's measured friction error applied to theta (1).
-    pub gain: f64,
+    pub gain: Real,
     /// Samples in each of the two windows (at most RING), the settling time after the rack
     /// slides again and the longest gap between the windows, in samples.
     pub window: usize,
     pub settle: usize,
     pub max_gap: usize,
     /// Bounds of theta.
-    pub min: f64,
-    pub max: f64,
+    pub min: Real,
+    pub max: Real,
     /// The largest residual of a fit, relative to the nominal friction's jump across a
     /// reversal, that counts as a measurement; the largest friction error one measurement
     /// applies.
-    pub max_residual: f64,
-    pub max_step: f64,
+    pub max_residual: Real,
+    pub max_step: Real,
 }
 
 /// Length of the ring of recent samples that holds the window before a reversal.
@@ -208,18 +214,18 @@ pub struct Estimate {
     /// Prediction for the next sample.
     pub x: State,
     /// Friction scale theta.
-    pub scale: f64,
+    pub scale: Real,
     /// The rack friction force and rotor-side friction torque of the last sample.
-    pub rack_friction: f64,
-    pub rotor_friction: f64,
+    pub rack_friction: Real,
+    pub rotor_friction: Real,
     /// The adaptation: measurements applied so far, and where it stands (see [`Reversal`]).
-    pub reversals: f64,
+    pub reversals: Real,
     pub watch: Reversal,
     /// Learning the gear ([`learn`]); the load model's force of the last sample (N) and the
     /// share of the estimate that rests on it (0 when it was not used).
     pub learned: Learned,
-    pub load: f64,
-    pub load_share: f64,
+    pub load: Real,
+    pub load_share: Real,
 }
 
 impl Default for Estimate {
@@ -244,14 +250,14 @@ impl Default for Estimate {
 /// from the window's origin, and the least-squares sums.
 #[derive(Clone, Copy, Debug)]
 pub struct Reversal {
-    pub ring: [[f64; 2]; RING],
-    pub head: f64,
-    pub phase: f64,
-    pub direction: f64,
-    pub count: f64,
-    pub run: f64,
-    pub tau: f64,
-    pub sums: [f64; SUMS],
+    pub ring: [[Real; 2]; RING],
+    pub head: Real,
+    pub phase: Real,
+    pub direction: Real,
+    pub count: Real,
+    pub run: Real,
+    pub tau: Real,
+    pub sums: [Real; SUMS],
 }
 
 impl Default for Reversal {
@@ -272,7 +278,7 @@ impl Default for Reversal {
 impl Reversal {
     const WORDS: usize = 2 * RING + 6 + SUMS;
 
-    fn add(&mut self, tau: f64, f_est: f64, f_nom: f64) {
+    fn add(&mut self, tau: Real, f_est: Real, f_nom: Real) {
         let phi = [1.0, tau, tau * tau, f_nom];
         let mut k = 0;
         for i in 0..4 {
@@ -289,8 +295,8 @@ impl Reversal {
 
     /// The friction error d of the fit and the RMS of its residual (N), if the windows
     /// determine it.
-    fn solve(&self, samples: f64) -> Option<(f64, f64)> {
-        let mut n = nalgebra::Matrix4::<f64>::zeros();
+    fn solve(&self, samples: Real) -> Option<(Real, Real)> {
+        let mut n = nalgebra::Matrix4::<Real>::zeros();
         let mut k = 0;
         for i in 0..4 {
             for j in 0..=i {
@@ -317,7 +323,7 @@ impl Tables {
             ad: [Ad::zeros(); SLOPES],
             bd: [Bd::zeros(); SLOPES],
             gain: [Gain::zeros(); SLOPES],
-            s_inv: [SMatrix::<f64, 2, 2>::zeros(); SLOPES],
+            s_inv: [SMatrix::<Real, 2, 2>::zeros(); SLOPES],
             load_gain: [Gain3::zeros(); SLOPES],
             load_share: [0.0; SLOPES],
         }
@@ -325,7 +331,7 @@ impl Tables {
 
     /// Every number in memory order (the fields in order, each matrix by columns): what a C
     /// array of `WORDS` doubles holding the tables is.
-    pub fn words(&self) -> impl Iterator<Item = f64> + '_ {
+    pub fn words(&self) -> impl Iterator<Item = Real> + '_ {
         self.log_slopes
             .iter()
             .copied()
@@ -338,15 +344,18 @@ impl Tables {
     }
 
     pub fn all_finite(&self) -> bool {
-        self.words().all(f64::is_finite)
+        self.words().all(Real::is_finite)
     }
 }
 
 /// phi_ro = i_APA x_m, omega_ro = i_APA v_m.
-pub(crate) fn measurement(p: &Physical) -> SMatrix<f64, 2, N> {
-    let mut c = SMatrix::<f64, 2, N>::zeros();
+/// phi_ro = i_APA (z_0 + z_2), omega_ro = i_APA (z_1 + z_3) (the state's coordinates, module doc).
+pub(crate) fn measurement(p: &Physical) -> SMatrix<Real, 2, N> {
+    let mut c = SMatrix::<Real, 2, N>::zeros();
     c[(0, 0)] = p.i_apa;
+    c[(0, 2)] = p.i_apa;
     c[(1, 1)] = p.i_apa;
+    c[(1, 3)] = p.i_apa;
     c
 }
 
@@ -360,7 +369,7 @@ impl TwoMass {
 impl<T> TwoMass<T> {
     /// A design around given tables, its small parts not set yet ([`TwoMass::set_parts`]).
     pub fn with_tables(tables: T) -> TwoMass<T> {
-        TwoMass { phys: Physical::default(), c: SMatrix::<f64, 2, N>::zeros(), adapt: None, learning: None, tables }
+        TwoMass { phys: Physical::default(), c: SMatrix::<Real, 2, N>::zeros(), adapt: None, learning: None, tables }
     }
 
     /// The parts besides the tables (the tables must be those of `spec`, see
@@ -372,12 +381,10 @@ impl<T> TwoMass<T> {
         self.adapt = spec.adapt;
     }
 
-    pub fn initial(&self, phi: f64, omega: f64) -> Estimate {
+    pub fn initial(&self, phi: Real, omega: Real) -> Estimate {
         let mut x = State::zeros();
-        x[0] = phi / self.phys.i_apa;
-        x[2] = x[0];
-        x[1] = omega / self.phys.i_apa;
-        x[3] = x[1];
+        x[2] = phi / self.phys.i_apa;
+        x[3] = omega / self.phys.i_apa;
         match &self.learning {
             Some(l) => Estimate {
                 x,
@@ -401,7 +408,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
     }
 
     /// Index and weight of a slope in the table (linear in log(1 + s)).
-    fn locate(&self, slope: f64) -> (usize, f64) {
+    fn locate(&self, slope: Real) -> (usize, Real) {
         let z = math::ln_1p(slope.max(0.0));
         let mut k = 0;
         while k + 2 < SLOPES && self.t().log_slopes[k + 1] < z {
@@ -411,31 +418,31 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         (k, w)
     }
 
-    fn scaled(f: &Friction, scale: f64) -> Friction {
+    fn scaled(f: &Friction, scale: Real) -> Friction {
         Friction { coulomb: f.coulomb * scale, stiction: f.stiction * scale, ..*f }
     }
 
     /// The rack friction's slope beyond its viscous part at speed v (N s/m).
-    fn rack_slope(&self, rack: &Friction, v: f64) -> f64 {
+    fn rack_slope(&self, rack: &Friction, v: Real) -> Real {
         rack.eval(v).1 - rack.viscous
     }
 
     /// Friction of the rotor side at the rotor speed: the rotor's and the nut's (at omega /
     /// i_be, referred to the rotor), N m.
-    fn rotor_side_friction(&self, scale: f64, omega: f64) -> f64 {
+    fn rotor_side_friction(&self, scale: Real, omega: Real) -> Real {
         let p = &self.phys;
         Self::scaled(&p.rotor, scale).eval(omega).0 + Self::scaled(&p.nut, scale).eval(omega / p.i_be).0 / p.i_be
     }
 
     /// The unscaled dry friction (the part theta scales) of rack and rotor side at a rack speed,
     /// as a force at the rack (N): the regressor of the adaptation.
-    pub fn nominal_friction(&self, v: f64) -> f64 {
+    pub fn nominal_friction(&self, v: Real) -> Real {
         self.phys.nominal_friction(v)
     }
 
     /// The normalised innovation squared nu' S^-1 nu of y = (phi_ro, omega_ro) against the
     /// prediction, S interpolated like the gain at the predicted rack speed's friction slope.
-    pub fn nis(&self, e: &Estimate, y: [f64; 2]) -> f64 {
+    pub fn nis(&self, e: &Estimate, y: [Real; 2]) -> Real {
         let rack = Self::scaled(&self.phys.rack, e.scale);
         let (k, w) = self.locate(self.rack_slope(&rack, e.x[3]));
         let s_inv = self.t().s_inv[k] * (1.0 - w) + self.t().s_inv[k + 1] * w;
@@ -446,14 +453,25 @@ impl<T: Borrow<Tables>> TwoMass<T> {
     /// One sample: measurement update with y = (phi_ro, omega_ro) at the gain of the predicted
     /// rack speed, friction at the filtered speeds, time update with the motor torque t_m and
     /// T_sen; the friction adaptation learns from it if `learn`. Returns the filtered state.
-    pub fn sample(&self, e: &mut Estimate, y: [f64; 2], t_m: f64, t_sen: f64, learn: bool, vehicle: &Vehicle) -> State {
+    /// `origin`: the rack position (m) of the angle's base (the state's position is relative to it).
+    #[allow(clippy::too_many_arguments)] // the sample's signals, each its own argument
+    pub fn sample(
+        &self,
+        e: &mut Estimate,
+        y: [Real; 2],
+        t_m: Real,
+        t_sen: Real,
+        learn: bool,
+        vehicle: &Vehicle,
+        origin: Real,
+    ) -> State {
         let rack = Self::scaled(&self.phys.rack, e.scale);
         let (k, w) = self.locate(self.rack_slope(&rack, e.x[3]));
         let innovation = nalgebra::Vector2::new(y[0], y[1]) - self.c * e.x;
         let xf = match &self.learning {
             Some(l) => {
                 let yaw_acc = l.design.yaw_acceleration(&e.learned);
-                let phi = learn::regressors(self.nominal_friction(e.x[3]), e.x[2], e.x[3], vehicle, yaw_acc);
+                let phi = learn::regressors(self.nominal_friction(e.x[3]), e.x[2] + origin, e.x[3], vehicle, yaw_acc);
                 e.load = l.design.load(&e.learned, &phi);
                 // Only with vehicle signals: without them (the bench, parking, a car that gives
                 // none) the load model of x and v alone is no model of a car's rack force.
@@ -477,14 +495,14 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         let bd = self.t().bd[k] * (1.0 - w) + self.t().bd[k + 1] * w;
         // F_f,r(v) = (force - s v0) + s v: the slope is in A_d, the rest an input held over the sample.
         let held_rack = force - s * v0;
-        let rotor = self.rotor_side_friction(e.scale, xf[1] * self.phys.i_apa);
-        let u = SVector::<f64, INPUTS>::new(t_m, t_sen, held_rack, rotor);
+        let rotor = self.rotor_side_friction(e.scale, (xf[1] + xf[3]) * self.phys.i_apa);
+        let u = SVector::<Real, INPUTS>::new(t_m, t_sen, held_rack, rotor);
         e.x = ad * xf + bd * u;
         e.rack_friction = force;
         e.rotor_friction = rotor;
         match (&self.learning, &self.adapt) {
             (Some(l), _) => {
-                let phi = learn::regressors(self.nominal_friction(xf[3]), xf[2], xf[3], vehicle, 0.0);
+                let phi = learn::regressors(self.nominal_friction(xf[3]), xf[2] + origin, xf[3], vehicle, 0.0);
                 l.design.sample(&mut e.learned, &phi, xf[4], xf[3], e.scale, learn);
                 e.scale = e.learned.scale(&l.design, l.start[learn::FRICTION]);
             }
@@ -497,7 +515,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
     /// A restart after a sensor fault: the state from the measured angle and speed with the
     /// rack force `force` (N), no rate; the friction scale kept, the adaptation's watch of the
     /// reversals started again.
-    pub fn restart(&self, e: &mut Estimate, phi: f64, omega: f64, force: f64) {
+    pub fn restart(&self, e: &mut Estimate, phi: Real, omega: Real, force: Real) {
         let scale = e.scale;
         let reversals = e.reversals;
         let learned = e.learned;
@@ -523,8 +541,8 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         let window = a.window.clamp(2, RING);
         let head = w.head as usize % RING;
         w.ring[head] = [f_est, f_nom];
-        w.head = ((head + 1) % RING) as f64;
-        let to_window = 1.0 / window as f64;
+        w.head = ((head + 1) % RING) as Real;
+        let to_window = 1.0 / window as Real;
         match w.phase as u8 {
             1 if sliding && direction == w.direction => w.run += 1.0,
             1 | 2 if !sliding => {
@@ -535,7 +553,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
                     let n = (w.run as usize).min(window);
                     for i in 0..n {
                         let [f, g] = w.ring[(head + RING - 1 - i) % RING];
-                        w.add(-(i as f64) * to_window, f, g);
+                        w.add(-(i as Real) * to_window, f, g);
                     }
                     w.tau = 0.0;
                     w.count = 0.0;
@@ -543,7 +561,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
                 }
                 w.tau += 1.0;
                 w.count += 1.0;
-                if w.count > a.max_gap as f64 {
+                if w.count > a.max_gap as Real {
                     w.phase = 0.0;
                 }
             }
@@ -558,7 +576,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
                 w.tau += 1.0;
                 if w.phase == 3.0 {
                     w.count += 1.0;
-                    if w.count > a.settle as f64 {
+                    if w.count > a.settle as Real {
                         w.phase = 4.0;
                         w.count = 0.0;
                     }
@@ -566,11 +584,11 @@ impl<T: Borrow<Tables>> TwoMass<T> {
                 if w.phase == 4.0 {
                     w.add(w.tau * to_window, f_est, f_nom);
                     w.count += 1.0;
-                    if w.count >= window as f64 {
+                    if w.count >= window as Real {
                         // A rack force that is not smooth over the windows (a fast sweep) shows
                         // in the residual: no measurement then.
                         let jump = self.nominal_friction(self.phys.rack.speed_96 * 4.0) * 2.0;
-                        match w.solve(2.0 * window as f64) {
+                        match w.solve(2.0 * window as Real) {
                             Some((d, residual)) if residual < a.max_residual * jump => {
                                 e.scale = (e.scale + a.gain * d.clamp(-a.max_step, a.max_step)).clamp(a.min, a.max);
                                 e.reversals += 1.0;
@@ -578,7 +596,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
                             _ => {}
                         }
                         w.phase = 1.0;
-                        w.run = window as f64;
+                        w.run = window as Real;
                     }
                 }
             }
@@ -595,7 +613,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
 impl Estimate {
     pub const WORDS: usize = N + 4 + Reversal::WORDS + Learned::WORDS + 2;
 
-    pub fn save(&self, out: &mut impl Extend<f64>) {
+    pub fn save(&self, out: &mut impl Extend<Real>) {
         out.extend(self.x.iter().copied());
         out.extend([self.scale, self.rack_friction, self.rotor_friction, self.reversals]);
         let w = &self.watch;
@@ -606,7 +624,7 @@ impl Estimate {
         out.extend([self.load, self.load_share]);
     }
 
-    pub fn load(words: &[f64]) -> Result<Estimate, Error> {
+    pub fn load(words: &[Real]) -> Result<Estimate, Error> {
         if words.len() != Self::WORDS || !words.iter().all(|x| x.is_finite()) {
             return Err(Error::new(Kind::StateLength {
                 what: "2-mass observer state",
@@ -626,7 +644,7 @@ impl Estimate {
             *slot = [pair[0], pair[1]];
         }
         let index = scalars[0];
-        if !(0.0..RING as f64).contains(&index) || math::fract(index) != 0.0 || !(0.0..=4.0).contains(&scalars[1]) {
+        if !(0.0..RING as Real).contains(&index) || math::fract(index) != 0.0 || !(0.0..=4.0).contains(&scalars[1]) {
             return Err("2-mass observer state: the adaptation's ring index or phase is out of range".into());
         }
         [watch.head, watch.phase, watch.direction, watch.count, watch.run, watch.tau] =
@@ -643,6 +661,39 @@ impl Estimate {
             load: load[0],
             load_share: load[1],
         })
+    }
+}
+
+precision!(crate::two_mass::Physical => Physical { i_apa, i_pi, i_be, rotor_mass, rack_mass, stiffness, damping, rack, nut, rotor });
+precision!(crate::two_mass::Adaptation => Adaptation { gain, window, settle, max_gap, min, max, max_residual, max_step });
+precision!(crate::two_mass::LoadPath => LoadPath { design, start });
+
+impl Tables {
+    /// The f64 design's tables `d` in this precision, entry by entry into `self` (no copy of
+    /// the tables on the stack).
+    pub fn round_from(&mut self, d: &crate::two_mass::Tables) {
+        use crate::ToPrecision;
+        for k in 0..SLOPES {
+            self.log_slopes[k] = d.log_slopes[k].to_precision();
+            self.ad[k] = d.ad[k].to_precision();
+            self.bd[k] = d.bd[k].to_precision();
+            self.gain[k] = d.gain[k].to_precision();
+            self.s_inv[k] = d.s_inv[k].to_precision();
+            self.load_gain[k] = d.load_gain[k].to_precision();
+            self.load_share[k] = d.load_share[k].to_precision();
+        }
+    }
+}
+
+impl<T> TwoMass<T> {
+    /// The small parts of the f64 design `d` in this precision, around `self`'s tables (which
+    /// must be `d`'s, rounded: [`Tables::round_from`]).
+    pub fn round_parts_from<U>(&mut self, d: &crate::two_mass::TwoMass<U>) {
+        use crate::ToPrecision;
+        self.phys = d.phys.to_precision();
+        self.c = d.c.to_precision();
+        self.adapt = d.adapt.to_precision();
+        self.learning = d.learning.to_precision();
     }
 }
 
@@ -719,7 +770,7 @@ mod tests {
         }
         let mut e = t.initial(0.0, 0.0);
         e.x[3] = 0.5 * (lo + hi);
-        e.x[1] = e.x[3];
+        e.x[1] = 0.0; // the rotor side as fast as the rack
         let (k, w) = t.locate(t.rack_slope(&rack, e.x[3]));
         assert_eq!(k, 12);
         assert!(w > 0.3 && w < 0.7, "{w}");
@@ -727,7 +778,7 @@ mod tests {
         let nu = nalgebra::Vector2::new(y[0], y[1]) - t.c * e.x;
         let expected = e.x + (t.tables.gain[12] * (1.0 - w) + t.tables.gain[13] * w) * nu;
         let lower = e.x + t.tables.gain[12] * nu;
-        let xf = t.sample(&mut e.clone(), y, 0.2, 0.3, false, &Vehicle::default());
+        let xf = t.sample(&mut e.clone(), y, 0.2, 0.3, false, &Vehicle::default(), 0.0);
         assert_eq!(xf, expected);
         assert!((xf - lower).norm() > 1e-6 * xf.norm(), "the neighbours' gains differ enough to tell");
     }
@@ -738,14 +789,14 @@ mod tests {
         // prediction): the rotor side's friction torque is the law at the estimate.
         let t = design_with(5.3e-4, None);
         let mut e = t.initial(0.0, 0.0);
-        e.x[1] = 0.5 / t.phys.i_apa; // 0.5 rad/s at the rotor, predicted
-        e.x[3] = e.x[1];
+        e.x[3] = 0.5 / t.phys.i_apa; // 0.5 rad/s at the rotor and the rack, predicted
         let measured = 30.0; // rad/s
-        let xf = t.sample(&mut e, [0.0, measured], 0.0, 0.0, false, &Vehicle::default());
-        let at_estimate = t.rotor_side_friction(1.0, xf[1] * t.phys.i_apa);
+        let xf = t.sample(&mut e, [0.0, measured], 0.0, 0.0, false, &Vehicle::default(), 0.0);
+        let omega = (xf[1] + xf[3]) * t.phys.i_apa;
+        let at_estimate = t.rotor_side_friction(1.0, omega);
         let at_measurement = t.rotor_side_friction(1.0, measured);
         assert_eq!(e.rotor_friction, at_estimate);
-        assert!((xf[1] * t.phys.i_apa - measured).abs() > 1.0, "the estimate is not the measurement");
+        assert!((omega - measured).abs() > 1.0, "the estimate is not the measurement");
         assert!((at_estimate - at_measurement).abs() > 1e-3, "{at_estimate} against {at_measurement}");
     }
 
@@ -758,7 +809,7 @@ mod tests {
             let mut e = t.initial(0.0, 0.0);
             for k in 0..400 {
                 let s = (k as f64 * 1e-3 * 2.0 * std::f64::consts::PI * 3.0).sin();
-                t.sample(&mut e, [s * 0.5, s * 40.0], 0.3 * s, 0.5 * s, learn, &Vehicle::default());
+                t.sample(&mut e, [s * 0.5, s * 40.0], 0.3 * s, 0.5 * s, learn, &Vehicle::default(), 0.0);
             }
             e
         };
@@ -767,14 +818,15 @@ mod tests {
         assert_eq!(quiet.watch.ring, [[0.0; 2]; RING]);
         assert_eq!((quiet.scale, quiet.reversals), (1.0, 0.0));
         assert!(learning.watch.ring != [[0.0; 2]; RING]);
-        assert!(quiet.x.iter().all(|x| x.is_finite()) && quiet.x[0] != 0.0); // the filter itself ran
-                                                                             // The restart keeps what was learned and watches the reversals afresh.
+        // The filter itself ran.
+        assert!(quiet.x.iter().all(|x| x.is_finite()) && quiet.x[2] != 0.0);
+        // The restart keeps what was learned and watches the reversals afresh.
         let mut e = learning;
         e.scale = 1.7;
         t.restart(&mut e, 0.2, 3.0, 450.0);
         assert_eq!((e.scale, e.reversals, e.x[4], e.x[5]), (1.7, learning.reversals, 450.0, 0.0));
         assert_eq!(e.watch.phase, 0.0);
-        assert_eq!((e.x[0], e.x[1]), (0.2 / t.phys.i_apa, 3.0 / t.phys.i_apa));
+        assert_eq!((e.x[0], e.x[1], e.x[2], e.x[3]), (0.0, 0.0, 0.2 / t.phys.i_apa, 3.0 / t.phys.i_apa));
     }
 
     #[test]

@@ -46,7 +46,7 @@ proptest! {
     #[test]
     fn any_parameters_are_designed_or_refused_and_any_signals_stepped(
         p in params(),
-        u in proptest::collection::vec(proptest::array::uniform7(signal()), 50),
+        u in proptest::collection::vec(proptest::array::uniform8(signal()), 50),
     ) {
         if let Ok(mut o) = Observer::new(&p) {
             for s in &u {
@@ -55,7 +55,23 @@ proptest! {
                     t_sen: s[1],
                     phi_ro: s[2],
                     omega_ro: s[3],
+                    phi_ro_base: s[7],
                     vehicle: Vehicle { v_x: s[4], a_y: s[5], omega_z: s[6] },
+                };
+                let _ = o.step(&inputs);
+            }
+        }
+        // The f32 step on the same design, rounded (f64 values beyond f32's range become inf).
+        if let Ok(mut o) = rfo_core::single::Observer::new(&p) {
+            for s in &u {
+                let f = |i: usize| s[i] as f32;
+                let inputs = rfo_core::single::Inputs {
+                    t_em: f(0),
+                    t_sen: f(1),
+                    phi_ro: f(2),
+                    omega_ro: f(3),
+                    phi_ro_base: f(7),
+                    vehicle: rfo_core::single::learn::Vehicle { v_x: f(4), a_y: f(5), omega_z: f(6) },
                 };
                 let _ = o.step(&inputs);
             }

@@ -23,6 +23,9 @@ extern "C" {
 /* Doubles of the extended observer's gain tables; their magic. */
 #define RFO_TABLE_WORDS 2112
 #define RFO_TABLES_MAGIC 0x52464f5f54424c31ull
+/* Bytes of an f32 observer (its gain tables in flash, floats); its tables' magic. */
+#define RFO_OBSERVER_F32_BYTES 3072
+#define RFO_TABLES_F32_MAGIC 0x52464f5f54425331ull
 
 #define RFO_OK (0) /* done */
 #define RFO_EVENT (1) /* rfo_step: a fault episode began or ended at this sample */
@@ -150,6 +153,36 @@ typedef struct rfo_outputs {
     uint32_t fault_code; /* the checks that fired in the current episode (bits) */
 } rfo_outputs;
 
+/* The f32 observer's signals (rfo_init_tables_f32): the same fields in float. */
+typedef struct rfo_inputs_f32 {
+    float T_em; /* N.m: motor torque the ECU commands */
+    float T_sen; /* N.m: torque sensor */
+    float phi_ro; /* rad: rotor angle */
+    float omega_ro; /* rad/s: rotor speed */
+    float v_x; /* m/s: vehicle speed (0: no vehicle signals) */
+    float a_y; /* m/s^2: lateral acceleration */
+    float omega_z; /* rad/s: yaw rate */
+    float phi_ro_base; /* rad: the angle's coarse part (2 pi turns); the angle is phi_ro_base + phi_ro */
+} rfo_inputs_f32;
+
+typedef struct rfo_outputs_f32 {
+    float F_r_est; /* N: the rack force estimate */
+    float phi_ro_est; /* rad */
+    float omega_ro_est; /* rad/s */
+    float T_f_est; /* N.m: friction removed, at the rotor */
+    float x_r_est; /* m */
+    float v_r_est; /* m/s */
+    float F_f_est; /* N: rack friction */
+    float learned[7]; /* friction_scale, load_k_x, load_k_x3, load_k_ay, load_k_yaw, load_b, load_k_r */
+    float F_r_load; /* N: the load model's prediction */
+    float learn_updates; /* samples learned from */
+    float load_share; /* 1: the vehicle path's share */
+    float learn_confidence; /* 1 */
+    float nis; /* 1: normalised innovation squared */
+    uint32_t estimate_valid; /* 1 while the checks trust the estimate */
+    uint32_t fault_code; /* the checks that fired in the current episode (bits) */
+} rfo_outputs_f32;
+
 /* An observer's storage, owned by the caller (static RAM on an ECU). */
 typedef struct rfo_observer {
     uint64_t words[RFO_OBSERVER_BYTES / 8];
@@ -169,6 +202,18 @@ typedef struct rfo_tables {
     double words[RFO_TABLE_WORDS];
 } rfo_tables;
 
+/* An f32 observer's storage, owned by the caller. */
+typedef struct rfo_observer_f32 {
+    uint64_t words[RFO_OBSERVER_F32_BYTES / 8];
+} rfo_observer_f32;
+
+/* The same tables rounded to float (the tables tool with --f32), for rfo_init_tables_f32. */
+typedef struct rfo_tables_f32 {
+    uint64_t magic;
+    uint64_t params_hash;
+    float words[RFO_TABLE_WORDS];
+} rfo_tables_f32;
+
 int32_t rfo_params_nominal(rfo_params *out);
 uint32_t rfo_observer_size(void);
 int32_t rfo_init(rfo_observer *storage, const rfo_params *params, char *message, size_t message_len);
@@ -179,6 +224,12 @@ uint32_t rfo_observer_flash_size(void);
 int32_t rfo_init_tables(rfo_observer_flash *storage, const rfo_params *params, const rfo_tables *tables,
                         char *message, size_t message_len);
 int32_t rfo_step_tables(rfo_observer_flash *storage, const rfo_inputs *inputs, rfo_outputs *outputs);
+
+/* The step in f32 (a single-precision FPU), on the f64 design rounded: tables in flash. */
+uint32_t rfo_observer_f32_size(void);
+int32_t rfo_init_tables_f32(rfo_observer_f32 *storage, const rfo_params *params, const rfo_tables_f32 *tables,
+                            char *message, size_t message_len);
+int32_t rfo_step_tables_f32(rfo_observer_f32 *storage, const rfo_inputs_f32 *inputs, rfo_outputs_f32 *outputs);
 
 #ifdef __cplusplus
 }

@@ -6,7 +6,7 @@ use core::mem::{align_of, size_of, MaybeUninit};
 
 use rfo_core::learn::{Vehicle, K};
 use rfo_core::two_mass::Tables;
-use rfo_core::{Inputs, Observer, Params};
+use rfo_core::{single, Inputs, Observer, Params};
 
 /// Bytes of an `rfo_observer` (the header's RFO_OBSERVER_BYTES); the build fails on a target
 /// where the observer does not fit.
@@ -25,8 +25,8 @@ impl<const N: usize> Storage<N> {
     /// A storage not initialised yet (what `rfo_init` and `rfo_init_tables` take), for a Rust host.
     pub const UNINIT: Storage<N> = Storage { bytes: [MaybeUninit::uninit(); N] };
 
-    fn slot<T: Borrow<Tables>>(&mut self) -> *mut Slot<T> {
-        self.bytes.as_mut_ptr().cast::<Slot<T>>()
+    fn slot<O>(&mut self) -> *mut Slot<O> {
+        self.bytes.as_mut_ptr().cast::<Slot<O>>()
     }
 }
 
@@ -40,18 +40,35 @@ pub const OBSERVER_FLASH_BYTES: usize = 5120;
 /// An `rfo_observer_flash`: the observer around gain tables in flash.
 pub type RfoObserverFlash = Storage<OBSERVER_FLASH_BYTES>;
 
+/// Bytes of an `rfo_observer_f32`: the f32 observer around f32 gain tables in flash.
+pub const OBSERVER_F32_BYTES: usize = 3072;
+
+/// An `rfo_observer_f32`.
+pub type RfoObserverF32 = Storage<OBSERVER_F32_BYTES>;
+
+/// The observer of an `rfo_observer_f32`.
+type F32Observer = single::Observer<&'static single::two_mass::Tables>;
+
 #[repr(C)]
-struct Slot<T: Borrow<Tables>> {
+struct Slot<O> {
     magic: u64,
-    observer: Observer<T>,
+    observer: O,
 }
 
-const _: () = assert!(size_of::<Slot<Tables>>() <= OBSERVER_BYTES, "RFO_OBSERVER_BYTES is too small for this target");
+const _: () = assert!(size_of::<Slot<Observer>>() <= OBSERVER_BYTES, "RFO_OBSERVER_BYTES is too small for this target");
 const _: () = assert!(
-    size_of::<Slot<&'static Tables>>() <= OBSERVER_FLASH_BYTES,
+    size_of::<Slot<Observer<&'static Tables>>>() <= OBSERVER_FLASH_BYTES,
     "RFO_OBSERVER_FLASH_BYTES is too small for this target"
 );
-const _: () = assert!(align_of::<Slot<Tables>>() <= 8 && align_of::<Slot<&'static Tables>>() <= 8);
+const _: () = assert!(
+    size_of::<Slot<F32Observer>>() <= OBSERVER_F32_BYTES,
+    "RFO_OBSERVER_F32_BYTES is too small for this target"
+);
+const _: () = assert!(
+    align_of::<Slot<Observer>>() <= 8
+        && align_of::<Slot<Observer<&'static Tables>>>() <= 8
+        && align_of::<Slot<F32Observer>>() <= 8
+);
 
 /// Marks an `rfo_tables` (and its layout's version).
 pub const TABLES_MAGIC: u64 = 0x5246_4f5f_5442_4c31; // "RFO_TBL1"
@@ -67,6 +84,56 @@ pub struct RfoTables {
 }
 
 const _: () = assert!(size_of::<RfoTables>() == 16 + 8 * Tables::WORDS);
+
+/// Marks an `rfo_tables_f32`.
+pub const TABLES_F32_MAGIC: u64 = 0x5246_4f5f_5442_5331; // "RFO_TBS1"
+
+/// The gain tables of the f64 design rounded to f32 (`rfo_tables_f32`), for `rfo_init_tables_f32`.
+#[repr(C)]
+pub struct RfoTablesF32 {
+    pub magic: u64,
+    pub params_hash: u64,
+    pub tables: single::two_mass::Tables,
+}
+
+const _: () = assert!(size_of::<RfoTablesF32>() == 16 + 4 * Tables::WORDS);
+
+/// rfo_inputs in f32 (rfo_inputs_f32), and the rotor angle's coarse part: the angle is
+/// `phi_ro_base + phi_ro`, so that a float keeps its precision at any steering angle (see
+/// `rfo_core::Inputs`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RfoInputsF32 {
+    pub t_em: f32,
+    pub t_sen: f32,
+    pub phi_ro: f32,
+    pub omega_ro: f32,
+    pub v_x: f32,
+    pub a_y: f32,
+    pub omega_z: f32,
+    pub phi_ro_base: f32,
+}
+
+/// rfo_outputs in f32 (rfo_outputs_f32).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RfoOutputsF32 {
+    pub f_r_est: f32,
+    pub phi_ro_est: f32,
+    pub omega_ro_est: f32,
+    pub t_f_est: f32,
+    pub x_r_est: f32,
+    pub v_r_est: f32,
+    pub f_f_est: f32,
+    pub learned: [f32; K],
+    pub f_r_load: f32,
+    pub learn_updates: f32,
+    pub load_share: f32,
+    pub learn_confidence: f32,
+    pub nis: f32,
+    pub estimate_valid: u32,
+    pub fault_code: u32,
+}
 
 /// One sample's signals (rfo_inputs): SI units, v_x = 0 for no vehicle signals.
 #[repr(C)]
@@ -103,25 +170,40 @@ pub struct RfoOutputs {
     pub fault_code: u32,
 }
 
-impl RfoOutputs {
-    /// The struct's bytes as a C host sees them (little-endian, in field order, no padding).
-    pub fn le_bytes(&self) -> [u8; size_of::<RfoOutputs>()] {
-        let mut out = [0u8; size_of::<RfoOutputs>()];
-        let words =
-            [self.f_r_est, self.phi_ro_est, self.omega_ro_est, self.t_f_est, self.x_r_est, self.v_r_est, self.f_f_est]
+/// `le_bytes` of an outputs struct whose numbers are `$w` bytes each.
+macro_rules! le_bytes {
+    ($t:ty, $w:expr) => {
+        impl $t {
+            /// The struct's bytes as a C host sees them (little-endian, in field order, no padding).
+            pub fn le_bytes(&self) -> [u8; size_of::<$t>()] {
+                let mut out = [0u8; size_of::<$t>()];
+                let words = [
+                    self.f_r_est,
+                    self.phi_ro_est,
+                    self.omega_ro_est,
+                    self.t_f_est,
+                    self.x_r_est,
+                    self.v_r_est,
+                    self.f_f_est,
+                ]
                 .into_iter()
                 .chain(self.learned)
                 .chain([self.f_r_load, self.learn_updates, self.load_share, self.learn_confidence, self.nis]);
-        let mut at = 0;
-        for w in words {
-            out[at..at + 8].copy_from_slice(&w.to_le_bytes());
-            at += 8;
+                let mut at = 0;
+                for w in words {
+                    out[at..at + $w].copy_from_slice(&w.to_le_bytes());
+                    at += $w;
+                }
+                out[at..at + 4].copy_from_slice(&self.estimate_valid.to_le_bytes());
+                out[at + 4..at + 8].copy_from_slice(&self.fault_code.to_le_bytes());
+                out
+            }
         }
-        out[at..at + 4].copy_from_slice(&self.estimate_valid.to_le_bytes());
-        out[at + 4..at + 8].copy_from_slice(&self.fault_code.to_le_bytes());
-        out
-    }
+    };
 }
+
+le_bytes!(RfoOutputs, 8);
+le_bytes!(RfoOutputsF32, 4);
 
 /// Return codes.
 pub const RFO_OK: i32 = 0;
@@ -169,7 +251,7 @@ pub unsafe extern "C" fn rfo_params_nominal(out: *mut Params) -> i32 {
 /// Bytes the observer needs on this target (at most RFO_OBSERVER_BYTES).
 #[no_mangle]
 pub extern "C" fn rfo_observer_size() -> u32 {
-    size_of::<Slot<Tables>>() as u32
+    size_of::<Slot<Observer>>() as u32
 }
 
 /// Designs the observer into `storage`; on refusal writes why into `message` (may be null).
@@ -196,15 +278,15 @@ pub unsafe extern "C" fn rfo_init(
 ///
 /// # Safety
 /// `message` is null or points to `message_len` writable bytes.
-unsafe fn init_in_place<T: Borrow<Tables>, const N: usize>(
+unsafe fn init_in_place<O, const N: usize>(
     storage: &mut Storage<N>,
-    empty: Observer<T>,
-    configure: impl FnOnce(&mut Observer<T>) -> Result<(), rfo_core::Error>,
+    empty: O,
+    configure: impl FnOnce(&mut O) -> Result<(), rfo_core::Error>,
     message: *mut u8,
     message_len: usize,
 ) -> i32 {
-    let slot = storage.slot::<T>();
-    // SAFETY: Storage<N> holds a Slot<T> (size and alignment checked at compile time).
+    let slot = storage.slot::<O>();
+    // SAFETY: Storage<N> holds a Slot<O> (size and alignment checked at compile time).
     slot.write(Slot { magic: 0, observer: empty });
     let slot = &mut *slot;
     match configure(&mut slot.observer) {
@@ -222,16 +304,16 @@ unsafe fn init_in_place<T: Borrow<Tables>, const N: usize>(
 /// The observer in `storage` if an init succeeded there.
 ///
 /// # Safety
-/// `storage` holds a Slot<T> written by `init_in_place`, or its marker word is not MAGIC.
-unsafe fn initialised<T: Borrow<Tables>, const N: usize>(storage: &mut Storage<N>) -> Option<&mut Observer<T>> {
-    let slot = storage.slot::<T>();
+/// `storage` holds a Slot<O> written by `init_in_place`, or its marker word is not MAGIC.
+unsafe fn initialised<O, const N: usize>(storage: &mut Storage<N>) -> Option<&mut O> {
+    let slot = storage.slot::<O>();
     (core::ptr::addr_of!((*slot).magic).read() == MAGIC).then(|| &mut (*slot).observer)
 }
 
 /// Marks `storage` as holding no observer (before an init's own checks).
-fn forget<T: Borrow<Tables>, const N: usize>(storage: &mut Storage<N>) {
+fn forget<O, const N: usize>(storage: &mut Storage<N>) {
     // SAFETY: the marker word lies within the storage and is aligned (checked at compile time).
-    unsafe { core::ptr::addr_of_mut!((*storage.slot::<T>()).magic).write(0) }
+    unsafe { core::ptr::addr_of_mut!((*storage.slot::<O>()).magic).write(0) }
 }
 
 /// Writes `text` into the caller's buffer (cut to fit, terminated), if there is one.
@@ -264,16 +346,46 @@ pub unsafe extern "C" fn rfo_init_tables(
     let (Some(storage), Some(params)) = (storage.as_mut(), params.as_ref()) else {
         return RFO_NULL_POINTER;
     };
-    forget::<&'static Tables, OBSERVER_FLASH_BYTES>(storage);
+    forget::<Observer<&'static Tables>, OBSERVER_FLASH_BYTES>(storage);
+    let tables = match checked_tables(tables, params, message, message_len, |t: &RfoTables| {
+        (t.magic == TABLES_MAGIC, t.params_hash, t.tables.all_finite())
+    }) {
+        Ok(t) => t,
+        Err(code) => return code,
+    };
+    init_in_place(
+        storage,
+        Observer::empty_with(&tables.tables),
+        |o| o.configure_around_tables(params),
+        message,
+        message_len,
+    )
+}
+
+/// The tables at `tables` if they are aligned, carry their magic and the fingerprint of `params`
+/// and are finite (`parts`: magic right, fingerprint, finite); else the refusal's code, its text
+/// in `message`.
+///
+/// # Safety
+/// `tables` is null or points to a `X` that lives as long as the observer is used; `message` as
+/// in rfo_init.
+unsafe fn checked_tables<X>(
+    tables: *const X,
+    params: &Params,
+    message: *mut u8,
+    message_len: usize,
+    parts: impl FnOnce(&X) -> (bool, u64, bool),
+) -> Result<&'static X, i32> {
     if tables.is_null() {
-        return RFO_NULL_POINTER;
+        return Err(RFO_NULL_POINTER);
     }
-    if tables.align_offset(align_of::<RfoTables>()) != 0 {
-        tell(message, message_len, format_args!("the tables are not aligned to 8 bytes"));
-        return RFO_BAD_TABLES;
+    if tables.align_offset(align_of::<X>()) != 0 {
+        tell(message, message_len, format_args!("the tables are not aligned to {} bytes", align_of::<X>()));
+        return Err(RFO_BAD_TABLES);
     }
-    let tables: &'static RfoTables = &*tables;
-    if tables.magic != TABLES_MAGIC || tables.params_hash != params.fingerprint() || !tables.tables.all_finite() {
+    let tables: &'static X = &*tables;
+    let (magic, hash, finite) = parts(tables);
+    if !magic || hash != params.fingerprint() || !finite {
         tell(
             message,
             message_len,
@@ -283,15 +395,9 @@ pub unsafe extern "C" fn rfo_init_tables(
                 params.fingerprint()
             ),
         );
-        return RFO_BAD_TABLES;
+        return Err(RFO_BAD_TABLES);
     }
-    init_in_place(
-        storage,
-        Observer::empty_with(&tables.tables),
-        |o| o.configure_around_tables(params),
-        message,
-        message_len,
-    )
+    Ok(tables)
 }
 
 /// rfo_step for an observer with its tables in flash.
@@ -307,7 +413,7 @@ pub unsafe extern "C" fn rfo_step_tables(
     let (Some(storage), Some(u), Some(out)) = (storage.as_mut(), inputs.as_ref(), outputs.as_mut()) else {
         return RFO_NULL_POINTER;
     };
-    match initialised::<&'static Tables, OBSERVER_FLASH_BYTES>(storage) {
+    match initialised::<Observer<&'static Tables>, OBSERVER_FLASH_BYTES>(storage) {
         Some(o) => step(o, u, out),
         None => RFO_NOT_INITIALISED,
     }
@@ -316,7 +422,102 @@ pub unsafe extern "C" fn rfo_step_tables(
 /// Bytes an observer with its tables in flash needs on this target.
 #[no_mangle]
 pub extern "C" fn rfo_observer_flash_size() -> u32 {
-    size_of::<Slot<&'static Tables>>() as u32
+    size_of::<Slot<Observer<&'static Tables>>>() as u32
+}
+
+/// Bytes an f32 observer needs on this target.
+#[no_mangle]
+pub extern "C" fn rfo_observer_f32_size() -> u32 {
+    size_of::<Slot<F32Observer>>() as u32
+}
+
+/// The f32 observer for `params` around `tables`, the f64 design's gain tables rounded to f32 on
+/// the host (an `rfo_tables_f32`): every check and the small parts are designed here in f64 (a
+/// few hundred thousand instructions on a single-precision FPU, once) and rounded.
+///
+/// # Safety
+/// As rfo_init_tables, with an `rfo_observer_f32` and an `rfo_tables_f32`.
+#[no_mangle]
+pub unsafe extern "C" fn rfo_init_tables_f32(
+    storage: *mut RfoObserverF32,
+    params: *const Params,
+    tables: *const RfoTablesF32,
+    message: *mut u8,
+    message_len: usize,
+) -> i32 {
+    let (Some(storage), Some(params)) = (storage.as_mut(), params.as_ref()) else {
+        return RFO_NULL_POINTER;
+    };
+    forget::<F32Observer, OBSERVER_F32_BYTES>(storage);
+    let tables = match checked_tables(tables, params, message, message_len, |t: &RfoTablesF32| {
+        (t.magic == TABLES_F32_MAGIC, t.params_hash, t.tables.all_finite())
+    }) {
+        Ok(t) => t,
+        Err(code) => return code,
+    };
+    init_in_place(
+        storage,
+        F32Observer::empty_with(&tables.tables),
+        |o| o.configure_around_tables(params),
+        message,
+        message_len,
+    )
+}
+
+/// rfo_step of an f32 observer: inputs and outputs in f32.
+///
+/// # Safety
+/// As rfo_step, with an `rfo_observer_f32`.
+#[no_mangle]
+pub unsafe extern "C" fn rfo_step_tables_f32(
+    storage: *mut RfoObserverF32,
+    inputs: *const RfoInputsF32,
+    outputs: *mut RfoOutputsF32,
+) -> i32 {
+    let (Some(storage), Some(u), Some(out)) = (storage.as_mut(), inputs.as_ref(), outputs.as_mut()) else {
+        return RFO_NULL_POINTER;
+    };
+    let Some(o) = initialised::<F32Observer, OBSERVER_F32_BYTES>(storage) else {
+        return RFO_NOT_INITIALISED;
+    };
+    let inputs = single::Inputs {
+        t_em: u.t_em,
+        t_sen: u.t_sen,
+        phi_ro: u.phi_ro,
+        omega_ro: u.omega_ro,
+        phi_ro_base: u.phi_ro_base,
+        vehicle: single::learn::Vehicle { v_x: u.v_x, a_y: u.a_y, omega_z: u.omega_z },
+    };
+    let (y, event) = o.step(&inputs);
+    *out = RfoOutputsF32 {
+        f_r_est: y.f_r_est,
+        phi_ro_est: y.phi_ro_est,
+        omega_ro_est: y.omega_ro_est,
+        t_f_est: y.t_f_est,
+        x_r_est: y.x_r_est,
+        v_r_est: y.v_r_est,
+        f_f_est: y.f_f_est,
+        learned: y.learned,
+        f_r_load: y.f_r_load,
+        learn_updates: y.learn_updates,
+        load_share: y.load_share,
+        learn_confidence: y.learn_confidence,
+        nis: y.nis,
+        estimate_valid: y.estimate_valid as u32,
+        fault_code: y.fault_code,
+    };
+    status(o.design.finite(&o.est), event.is_some())
+}
+
+/// rfo_step's return code: not finite, an event, or done.
+fn status(finite: bool, event: bool) -> i32 {
+    if !finite {
+        RFO_NOT_FINITE
+    } else if event {
+        RFO_EVENT
+    } else {
+        RFO_OK
+    }
 }
 
 /// One sample period: the checks, the filter, the outputs.
@@ -333,7 +534,7 @@ pub unsafe extern "C" fn rfo_step(
     let (Some(storage), Some(u), Some(out)) = (storage.as_mut(), inputs.as_ref(), outputs.as_mut()) else {
         return RFO_NULL_POINTER;
     };
-    match initialised::<Tables, OBSERVER_BYTES>(storage) {
+    match initialised::<Observer, OBSERVER_BYTES>(storage) {
         Some(o) => step(o, u, out),
         None => RFO_NOT_INITIALISED,
     }
@@ -346,6 +547,7 @@ fn step<T: Borrow<Tables>>(o: &mut Observer<T>, u: &RfoInputs, out: &mut RfoOutp
         t_sen: u.t_sen,
         phi_ro: u.phi_ro,
         omega_ro: u.omega_ro,
+        phi_ro_base: 0.0,
         vehicle: Vehicle { v_x: u.v_x, a_y: u.a_y, omega_z: u.omega_z },
     };
     let (y, event) = o.step(&inputs);
@@ -366,13 +568,7 @@ fn step<T: Borrow<Tables>>(o: &mut Observer<T>, u: &RfoInputs, out: &mut RfoOutp
         estimate_valid: y.estimate_valid as u32,
         fault_code: y.fault_code,
     };
-    if !o.design.finite(&o.est) {
-        RFO_NOT_FINITE
-    } else if event.is_some() {
-        RFO_EVENT
-    } else {
-        RFO_OK
-    }
+    status(o.design.finite(&o.est), event.is_some())
 }
 
 /// The C declarations of this module, for `include/rfo.h` (written and held current by a test).
@@ -383,48 +579,59 @@ pub mod header {
     use rfo_core::P;
     use std::string::String;
 
-    /// (C name, Rust offset, unit and meaning) of each field, in the C order.
-    fn inputs() -> Vec<(&'static str, usize, &'static str)> {
-        vec![
-            ("T_em", offset_of!(RfoInputs, t_em), "N.m: motor torque the ECU commands"),
-            ("T_sen", offset_of!(RfoInputs, t_sen), "N.m: torque sensor"),
-            ("phi_ro", offset_of!(RfoInputs, phi_ro), "rad: rotor angle"),
-            ("omega_ro", offset_of!(RfoInputs, omega_ro), "rad/s: rotor speed"),
-            ("v_x", offset_of!(RfoInputs, v_x), "m/s: vehicle speed (0: no vehicle signals)"),
-            ("a_y", offset_of!(RfoInputs, a_y), "m/s^2: lateral acceleration"),
-            ("omega_z", offset_of!(RfoInputs, omega_z), "rad/s: yaw rate"),
-        ]
+    /// (C name, Rust offset, unit and meaning) of each field of an rfo_inputs type, in the C order.
+    macro_rules! inputs {
+        ($t:ty) => {
+            [
+                ("T_em", offset_of!($t, t_em), "N.m: motor torque the ECU commands"),
+                ("T_sen", offset_of!($t, t_sen), "N.m: torque sensor"),
+                ("phi_ro", offset_of!($t, phi_ro), "rad: rotor angle"),
+                ("omega_ro", offset_of!($t, omega_ro), "rad/s: rotor speed"),
+                ("v_x", offset_of!($t, v_x), "m/s: vehicle speed (0: no vehicle signals)"),
+                ("a_y", offset_of!($t, a_y), "m/s^2: lateral acceleration"),
+                ("omega_z", offset_of!($t, omega_z), "rad/s: yaw rate"),
+            ]
+        };
     }
 
-    fn outputs() -> Vec<(&'static str, usize, &'static str)> {
-        vec![
-            ("F_r_est", offset_of!(RfoOutputs, f_r_est), "N: the rack force estimate"),
-            ("phi_ro_est", offset_of!(RfoOutputs, phi_ro_est), "rad"),
-            ("omega_ro_est", offset_of!(RfoOutputs, omega_ro_est), "rad/s"),
-            ("T_f_est", offset_of!(RfoOutputs, t_f_est), "N.m: friction removed, at the rotor"),
-            ("x_r_est", offset_of!(RfoOutputs, x_r_est), "m"),
-            ("v_r_est", offset_of!(RfoOutputs, v_r_est), "m/s"),
-            ("F_f_est", offset_of!(RfoOutputs, f_f_est), "N: rack friction"),
-            (
-                "learned[7]",
-                offset_of!(RfoOutputs, learned),
-                "friction_scale, load_k_x, load_k_x3, load_k_ay, load_k_yaw, load_b, load_k_r",
-            ),
-            ("F_r_load", offset_of!(RfoOutputs, f_r_load), "N: the load model's prediction"),
-            ("learn_updates", offset_of!(RfoOutputs, learn_updates), "samples learned from"),
-            ("load_share", offset_of!(RfoOutputs, load_share), "1: the vehicle path's share"),
-            ("learn_confidence", offset_of!(RfoOutputs, learn_confidence), "1"),
-            ("nis", offset_of!(RfoOutputs, nis), "1: normalised innovation squared"),
-        ]
+    /// The same for an rfo_outputs type (its two integers follow).
+    macro_rules! outputs {
+        ($t:ty) => {
+            [
+                ("F_r_est", offset_of!($t, f_r_est), "N: the rack force estimate"),
+                ("phi_ro_est", offset_of!($t, phi_ro_est), "rad"),
+                ("omega_ro_est", offset_of!($t, omega_ro_est), "rad/s"),
+                ("T_f_est", offset_of!($t, t_f_est), "N.m: friction removed, at the rotor"),
+                ("x_r_est", offset_of!($t, x_r_est), "m"),
+                ("v_r_est", offset_of!($t, v_r_est), "m/s"),
+                ("F_f_est", offset_of!($t, f_f_est), "N: rack friction"),
+                (
+                    "learned[7]",
+                    offset_of!($t, learned),
+                    "friction_scale, load_k_x, load_k_x3, load_k_ay, load_k_yaw, load_b, load_k_r",
+                ),
+                ("F_r_load", offset_of!($t, f_r_load), "N: the load model's prediction"),
+                ("learn_updates", offset_of!($t, learn_updates), "samples learned from"),
+                ("load_share", offset_of!($t, load_share), "1: the vehicle path's share"),
+                ("learn_confidence", offset_of!($t, learn_confidence), "1"),
+                ("nis", offset_of!($t, nis), "1: normalised innovation squared"),
+            ]
+        };
     }
+
+    const FLAGS: [(&str, &str, &str); 2] = [
+        ("uint32_t", "estimate_valid", "1 while the checks trust the estimate"),
+        ("uint32_t", "fault_code", "the checks that fired in the current episode (bits)"),
+    ];
 
     fn fields(out: &mut String, name: &str, ty: &str, list: &[(&str, usize, &str)], tail: &[(&str, &str, &str)]) {
         let _ = writeln!(out, "typedef struct {name} {{");
         let mut offset = 0;
+        let size = if ty == "double" { 8 } else { 4 };
         for (field, at, doc) in list {
             assert_eq!(*at, offset, "{name}.{field}: the C order is not the Rust order");
             let _ = writeln!(out, "    {ty} {field}; /* {doc} */");
-            offset += if field.ends_with("[7]") { 7 * 8 } else { 8 };
+            offset += if field.ends_with("[7]") { 7 * size } else { size };
         }
         for (t, field, doc) in tail {
             let _ = writeln!(out, "    {t} {field}; /* {doc} */");
@@ -452,7 +659,10 @@ pub mod header {
         let _ = writeln!(h, "#define RFO_OBSERVER_FLASH_BYTES {OBSERVER_FLASH_BYTES}");
         let _ = writeln!(h, "/* Doubles of the extended observer's gain tables; their magic. */");
         let _ = writeln!(h, "#define RFO_TABLE_WORDS {}", Tables::WORDS);
-        let _ = writeln!(h, "#define RFO_TABLES_MAGIC 0x{TABLES_MAGIC:016x}ull\n");
+        let _ = writeln!(h, "#define RFO_TABLES_MAGIC 0x{TABLES_MAGIC:016x}ull");
+        let _ = writeln!(h, "/* Bytes of an f32 observer (its gain tables in flash, floats); its tables' magic. */");
+        let _ = writeln!(h, "#define RFO_OBSERVER_F32_BYTES {OBSERVER_F32_BYTES}");
+        let _ = writeln!(h, "#define RFO_TABLES_F32_MAGIC 0x{TABLES_F32_MAGIC:016x}ull\n");
         for (name, value, doc) in [
             ("RFO_OK", RFO_OK, "done"),
             ("RFO_EVENT", RFO_EVENT, "rfo_step: a fault episode began or ended at this sample"),
@@ -473,18 +683,20 @@ pub mod header {
             let _ = writeln!(h, "    double {}; /* {} */", p.name(), unit);
         }
         let _ = writeln!(h, "}} rfo_params;\n");
-        fields(&mut h, "rfo_inputs", "double", &inputs(), &[]);
+        fields(&mut h, "rfo_inputs", "double", &inputs!(RfoInputs), &[]);
+        fields(&mut h, "rfo_outputs", "double", &outputs!(RfoOutputs), &FLAGS);
+        assert_eq!(offset_of!(RfoOutputs, estimate_valid), 8 * (outputs!(RfoOutputs).len() + 6));
+        h.push_str("/* The f32 observer's signals (rfo_init_tables_f32): the same fields in float. */\n");
         fields(
             &mut h,
-            "rfo_outputs",
-            "double",
-            &outputs(),
-            &[
-                ("uint32_t", "estimate_valid", "1 while the checks trust the estimate"),
-                ("uint32_t", "fault_code", "the checks that fired in the current episode (bits)"),
-            ],
+            "rfo_inputs_f32",
+            "float",
+            &inputs!(RfoInputsF32),
+            &[("float", "phi_ro_base", "rad: the angle's coarse part (2 pi turns); the angle is phi_ro_base + phi_ro")],
         );
-        assert_eq!(offset_of!(RfoOutputs, estimate_valid), 8 * (outputs().len() + 6));
+        assert_eq!(offset_of!(RfoInputsF32, phi_ro_base), 4 * 7);
+        fields(&mut h, "rfo_outputs_f32", "float", &outputs!(RfoOutputsF32), &FLAGS);
+        assert_eq!(offset_of!(RfoOutputsF32, estimate_valid), 4 * (outputs!(RfoOutputsF32).len() + 6));
         h.push_str("/* An observer's storage, owned by the caller (static RAM on an ECU). */\n");
         h.push_str("typedef struct rfo_observer {\n    uint64_t words[RFO_OBSERVER_BYTES / 8];\n} rfo_observer;\n\n");
         h.push_str("/* An observer whose gain tables are a constant (rfo_init_tables), owned by the caller. */\n");
@@ -498,6 +710,13 @@ pub mod header {
             "typedef struct rfo_tables {\n    uint64_t magic;\n    uint64_t params_hash;\n    \
              double words[RFO_TABLE_WORDS];\n} rfo_tables;\n\n",
         );
+        h.push_str("/* An f32 observer's storage, owned by the caller. */\n");
+        h.push_str("typedef struct rfo_observer_f32 {\n    uint64_t words[RFO_OBSERVER_F32_BYTES / 8];\n} rfo_observer_f32;\n\n");
+        h.push_str(
+            "/* The same tables rounded to float (the tables tool with --f32), for rfo_init_tables_f32. */\n\
+             typedef struct rfo_tables_f32 {\n    uint64_t magic;\n    uint64_t params_hash;\n    \
+             float words[RFO_TABLE_WORDS];\n} rfo_tables_f32;\n\n",
+        );
         h.push_str(
             "int32_t rfo_params_nominal(rfo_params *out);\n\
              uint32_t rfo_observer_size(void);\n\
@@ -508,6 +727,11 @@ pub mod header {
              int32_t rfo_init_tables(rfo_observer_flash *storage, const rfo_params *params, const rfo_tables *tables,\n\
              \x20                       char *message, size_t message_len);\n\
              int32_t rfo_step_tables(rfo_observer_flash *storage, const rfo_inputs *inputs, rfo_outputs *outputs);\n\n\
+             /* The step in f32 (a single-precision FPU), on the f64 design rounded: tables in flash. */\n\
+             uint32_t rfo_observer_f32_size(void);\n\
+             int32_t rfo_init_tables_f32(rfo_observer_f32 *storage, const rfo_params *params, const rfo_tables_f32 *tables,\n\
+             \x20                           char *message, size_t message_len);\n\
+             int32_t rfo_step_tables_f32(rfo_observer_f32 *storage, const rfo_inputs_f32 *inputs, rfo_outputs_f32 *outputs);\n\n\
              #ifdef __cplusplus\n}\n#endif\n\n#endif /* RFO_H */\n",
         );
         h
@@ -667,6 +891,7 @@ mod tests {
                 t_sen: u.t_sen,
                 phi_ro: u.phi_ro,
                 omega_ro: u.omega_ro,
+                phi_ro_base: 0.0,
                 vehicle: Vehicle { v_x: u.v_x, a_y: u.a_y, omega_z: u.omega_z },
             };
             let (y, _) = core.step(&inputs);

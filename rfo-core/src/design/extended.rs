@@ -11,7 +11,7 @@ use crate::error::Error;
 use crate::expm::expm;
 use crate::math;
 use crate::poles;
-use crate::two_mass::{measurement, slope_grid, Physical, Spec, Tables, TwoMass, Weights, INPUTS, N, STICK_SLOPE};
+use crate::two_mass::{slope_grid, Physical, Spec, Tables, TwoMass, Weights, INPUTS, N, STICK_SLOPE};
 
 type Ad = SMatrix<f64, N, N>;
 type Bd = SMatrix<f64, N, INPUTS>;
@@ -52,6 +52,33 @@ pub(crate) fn discretise(a: &Ad, b: &Bd, ts: f64) -> Result<(Ad, Bd), Error> {
     Ok((e.fixed_view::<N, N>(0, 0).into_owned(), e.fixed_view::<N, INPUTS>(0, N).into_owned()))
 }
 
+/// phi_ro = i_APA x_m, omega_ro = i_APA v_m in the design's coordinates [x_m, v_m, x, v, F_r, F_r'].
+fn measurement(p: &Physical) -> SMatrix<f64, 2, N> {
+    let mut c = SMatrix::<f64, 2, N>::zeros();
+    c[(0, 0)] = p.i_apa;
+    c[(1, 1)] = p.i_apa;
+    c
+}
+
+/// T M for the step's coordinates z = T x = [x_m - x, v_m - v, x, v, F_r, F_r'] (the rows of a
+/// matrix that maps into the state).
+fn rows<const C: usize>(mut m: SMatrix<f64, N, C>) -> SMatrix<f64, N, C> {
+    for j in 0..C {
+        m[(0, j)] -= m[(2, j)];
+        m[(1, j)] -= m[(3, j)];
+    }
+    m
+}
+
+/// M T^-1 (the columns of a matrix that maps from the state): x_m = z_0 + z_2, v_m = z_1 + z_3.
+fn columns<const R: usize>(mut m: SMatrix<f64, R, N>) -> SMatrix<f64, R, N> {
+    for i in 0..R {
+        m[(i, 2)] += m[(i, 0)];
+        m[(i, 3)] += m[(i, 1)];
+    }
+    m
+}
+
 impl Tables {
     /// The tables of the 2-mass model `p` at sample period `ts` with weights `w`; with
     /// `load_noise` (learning: the load model's noise in N) also the load model's gains. Entry by
@@ -70,7 +97,8 @@ impl Tables {
             let mut q = q;
             q[(3, 3)] += math::powi(ts * (s * w.stick_speed).min(p.rack.stiction) / p.rack_mass, 2);
             let pr = solve_filter_dare(&a_d, &c, &q, &r).map_err(|e| e.at_slope(*s, false))?;
-            self.gain[k] = filter_gain(&c, &r, &pr).ok_or("C P C' + R is singular")?;
+            // Designed in [x_m, v_m, x, v, ...], tabulated in the step's coordinates (rows, columns).
+            self.gain[k] = rows(filter_gain(&c, &r, &pr).ok_or("C P C' + R is singular")?);
             self.s_inv[k] = (c * pr * c.transpose() + r).try_inverse().ok_or("C P C' + R is singular")?;
             // The load model measures F_r only where the rack sticks (the steering signals tell
             // it from friction everywhere else, better than the load model does).
@@ -87,7 +115,7 @@ impl Tables {
                     let closed = Ad::identity() - a_d * (Ad::identity() - l3 * c3);
                     let dc = closed.try_inverse().ok_or("the filter with the load model has a pole at 1")? * a_d * l3;
                     self.load_share[k] = dc[(4, 2)];
-                    self.load_gain[k] = l3;
+                    self.load_gain[k] = rows(l3);
                 }
                 None => {
                     self.load_share[k] = 0.0;
@@ -95,8 +123,8 @@ impl Tables {
                     self.load_gain[k].fixed_view_mut::<N, 2>(0, 0).copy_from(&self.gain[k]);
                 }
             }
-            self.ad[k] = a_d;
-            self.bd[k] = b_d;
+            self.ad[k] = columns(rows(a_d));
+            self.bd[k] = rows(b_d);
         }
         self.log_slopes = grid.map(math::ln_1p);
         if !self.all_finite() {

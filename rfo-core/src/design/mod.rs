@@ -16,7 +16,7 @@ use crate::ldo::{Ldo, OneMass, Sensors, Weights};
 use crate::learn;
 use crate::math;
 use crate::monitor::{self, Limits, Monitor};
-use crate::motor::MotorPath;
+use crate::motor::{MotorPath, MAX_DELAY_SAMPLES};
 use crate::observer::{Design, Estimate, Observer, LEARNED_START};
 use crate::params::{Params, P};
 use crate::two_mass::{self, Tables, TwoMass};
@@ -354,5 +354,22 @@ impl<T> Observer<T> {
         self.design.configure_around_tables(params)?;
         self.reset();
         Ok(())
+    }
+}
+
+impl MotorPath {
+    /// The torque path of a dead time and a lag time constant (s) at the sample period `ts`.
+    pub fn new(dead_time: f64, tau: f64, ts: f64) -> Result<MotorPath, Error> {
+        let delay = math::round(dead_time / ts);
+        if delay as usize >= MAX_DELAY_SAMPLES {
+            return Err(Error::new(Kind::DeadTime { dead_time, samples: delay, max: MAX_DELAY_SAMPLES - 1 }));
+        }
+        let (decay, mean) = if tau > 0.0 {
+            let a = math::exp(-ts / tau);
+            (a, tau / ts * (1.0 - a))
+        } else {
+            (0.0, 1.0)
+        };
+        Ok(MotorPath { delay: delay as usize, decay, mean })
     }
 }

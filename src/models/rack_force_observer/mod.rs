@@ -179,6 +179,8 @@ impl Model for RackForceObserver {
             t_sen: v.get(V::T_sen),
             phi_ro: v.get(V::phi_ro),
             omega_ro: v.get(V::omega_ro),
+            // The FMU's angle is whole: the state's angle is absolute.
+            phi_ro_base: 0.0,
             vehicle: learn::Vehicle { v_x: v.get(V::v_x), a_y: v.get(V::a_y), omega_z: v.get(V::omega_z) },
         };
         if !est.started {
@@ -285,6 +287,7 @@ impl Model for RackForceObserver {
                 two,
                 mon,
                 nis: *nis,
+                origin: 0.0,
             },
             t0: *t0,
             next: *next as u64,
