@@ -77,10 +77,11 @@ spread-scaling: fmus
 
 # The observer's core on the ECU targets (rfo-core, its C API rfo-ecu, ecu/run.c): built for a
 # Cortex-M7 and a Cortex-M4F, run under qemu-system-arm on a recorded car and bench run and compared
-# bit for bit with linux64 and the FMU; prints footprint, stack and instructions per sample.
+# bit for bit with linux64 and the FMU, in f64 and in f32; one hour of the car on linux64, f32 against
+# f64; prints footprint, stack and instructions per sample.
 # ECU_DOCS=1 writes the table into docs/ecu.md and the README; make test runs a short form.
 ecu: fmus
-	$(PY) validation/ecu.py $(if $(ECU_DOCS),--write-docs)
+	$(PY) validation/ecu.py --hour $(if $(ECU_DOCS),--write-docs)
 
 # The C host of examples/c (dlopen, no FMI header); tests/python/test_examples.py runs it.
 examples: target/examples/host

@@ -11,7 +11,8 @@
  *   outputs.bin  written: n rfo_outputs, raw
  * Built with -DRFO_TABLES and a generated rfo_tables.c, the observer uses gain tables computed on
  * the host (rfo_init_tables) instead of designing them (rfo_init); with -DRFO_F32 and an
- * rfo_tables_f32 it is the f32 observer (rfo_init_tables_f32): the inputs are rounded to float
+ * rfo_tables_f32 it is the f32 observer (rfo_init_tables_f32), with -DRFO_F32 -DRFO_F32_DESIGN the
+ * f32 paper's observer designed on the target (rfo_init_f32): the inputs are rounded to float
  * before the step, outputs.bin holds rfo_outputs_f32. */
 #include <stdint.h>
 #include <stdio.h>
@@ -30,10 +31,14 @@ extern volatile uint32_t systick_wraps;
 /* The instance's static RAM: designed on the target by rfo_init, or (RFO_TABLES) around gain
    tables computed on the host and linked in as a constant (rfo_tables.c, in flash). */
 #if defined(RFO_F32)
-extern const rfo_tables_f32 rfo_tables_data;
 static rfo_observer_f32 observer;
+#ifdef RFO_F32_DESIGN
+#define INIT(p, m, n) rfo_init_f32(&observer, (p), (m), (n))
+#else
+extern const rfo_tables_f32 rfo_tables_data;
 #define INIT(p, m, n) rfo_init_tables_f32(&observer, (p), &rfo_tables_data, (m), (n))
-#define STEP(u, y) rfo_step_tables_f32(&observer, (u), (y))
+#endif
+#define STEP(u, y) rfo_step_f32(&observer, (u), (y))
 #define SIZE() rfo_observer_f32_size()
 typedef rfo_inputs_f32 step_inputs;
 typedef rfo_outputs_f32 step_outputs;

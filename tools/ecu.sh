@@ -5,8 +5,9 @@
 #   tools/ecu.sh m4   Cortex-M4F, single-precision FPU; f64 in software (mps2-an386)
 #   tools/ecu.sh m7 TABLES.c   the program with gain tables computed on the host (rfo_init_tables)
 #   tools/ecu.sh m4 TABLES_F32.c f32   the f32 observer around float tables (rfo_init_tables_f32)
+#   tools/ecu.sh m4 - f32   the f32 paper's observer, designed on the target (rfo_init_f32)
 # Writes target/ecu/<cpu>/librfo_ecu.a and target/ecu/<cpu>/run.elf (run-tables.elf with TABLES.c,
-# run-f32.elf with f32).
+# run-f32.elf with f32, run-f32-design.elf with - and f32).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cpu=${1:?usage: tools/ecu.sh m7|m4 [TABLES.c [f32]]}
@@ -23,7 +24,9 @@ mkdir -p "$out"
 RUSTFLAGS="-C target-cpu=$rust_cpu" cargo rustc --quiet -p rfo-ecu --profile ecu --target thumbv7em-none-eabihf \
     --target-dir "$out/cargo" --crate-type staticlib
 cp "$out/cargo/thumbv7em-none-eabihf/ecu/librfo_ecu.a" "$out/librfo_ecu.a"
-if [ -n "$tables" ] && [ "$precision" = f32 ]; then
+if [ "$tables" = - ] && [ "$precision" = f32 ]; then
+    extra=(-DRFO_F32 -DRFO_F32_DESIGN); program=run-f32-design
+elif [ -n "$tables" ] && [ "$precision" = f32 ]; then
     extra=(-DRFO_F32 "$tables"); program=run-f32
 elif [ -n "$tables" ]; then
     extra=(-DRFO_TABLES "$tables"); program=run-tables

@@ -64,6 +64,8 @@ pub type Coefficients = SVector<Real, K>;
 type Cov = SMatrix<Real, K, K>;
 
 pub const FRICTION: usize = 0;
+// The friction's random walk is D_0's (the update in `Learning::sample`).
+const _: () = assert!(FRICTION == 0);
 pub const STIFFNESS: usize = 1;
 pub const PROGRESSION: usize = 2;
 pub const LATERAL: usize = 3;
@@ -140,7 +142,8 @@ pub struct Learned {
     /// Coefficients in physical units: scale (1), k_x (N/m), k_x3 (N/m^3), k_ay (N s^2/m),
     /// k_yaw (N s^2/rad), b (N s/m), k_r (N s/rad).
     pub c: Coefficients,
-    /// Covariance of the normalised coefficients.
+    /// Covariance of the normalised coefficients as its factors P = U D U' (U unit upper
+    /// triangular): D on the diagonal, U above it, zeros below ([`Learned::variance`]).
     pub p: Cov,
     /// Samples the rack has slid in its direction (signed: + or - direction).
     pub run: Real,
@@ -224,6 +227,15 @@ impl Learned {
         Ok(l)
     }
 
+    /// The variance of normalised coefficient i: (U D U')_ii = sum over k >= i of U_ik^2 D_k.
+    pub fn variance(&self, i: usize) -> Real {
+        let mut v = self.p[(i, i)];
+        for k in i + 1..K {
+            v += self.p[(i, k)] * self.p[(i, k)] * self.p[(k, k)];
+        }
+        v
+    }
+
     /// 1 - residual / power of the fit over the memory, 0 before `min_updates`.
     pub fn confidence(&self, d: &Learning) -> Real {
         if self.updates < d.min_updates || !(self.power > 0.0) {
@@ -238,7 +250,7 @@ impl Learned {
     /// sweep, its misfit would pass for friction).
     pub fn scale(&self, d: &Learning, start: Real) -> Real {
         if self.updates < d.min_updates
-            || math::sqrt(self.p[(FRICTION, FRICTION)]) > MAX_SCALE_SD * d.friction_level
+            || math::sqrt(self.variance(FRICTION)) > MAX_SCALE_SD * d.friction_level
             || self.confidence(d) < FRICTION_CONFIDENCE
         {
             start
@@ -246,6 +258,39 @@ impl Learned {
             self.c[FRICTION].clamp(SCALE_MIN, SCALE_MAX)
         }
     }
+}
+
+/// For the factors U D U' of a covariance P packed in `p` ([`Learned::p`]) and a regressor z:
+/// f = U' z, g = D f and the innovation's variance z' P z + r2 = f' g + r2.
+fn projected(p: &Cov, z: &Coefficients, r2: Real) -> (Coefficients, Coefficients, Real) {
+    let mut f = *z;
+    for j in (0..K).rev() {
+        for i in 0..j {
+            f[j] += p[(i, j)] * z[i];
+        }
+    }
+    let g = Coefficients::from_fn(|j, _| p[(j, j)] * f[j]);
+    (f, g, f.dot(&g) + r2)
+}
+
+/// Bierman's measurement update of the factors in `p` by a scalar measurement of noise variance
+/// r2 (f, g from [`projected`]): afterwards U D U' = P - P z z' P / (z' P z + r2). Returns
+/// P z (b) and z' P z + r2 (alpha): the gain is b / alpha.
+fn bierman(p: &mut Cov, f: &Coefficients, g: &Coefficients, r2: Real) -> (Coefficients, Real) {
+    let mut b = *g;
+    let mut alpha = r2;
+    for j in 0..K {
+        let before = alpha;
+        alpha += f[j] * g[j];
+        p[(j, j)] *= before / alpha;
+        let lambda = -f[j] / before;
+        for i in 0..j {
+            let u = p[(i, j)];
+            p[(i, j)] = u + b[i] * lambda;
+            b[i] += u * g[j];
+        }
+    }
+    (b, alpha)
 }
 
 /// Prior standard deviation of normalised coefficient i (N).
@@ -339,33 +384,42 @@ impl Learning {
         }
         let units = self.units();
         let z = phi.component_div(&units);
-        // Kalman update of the normalised coefficients theta_n = c .* units.
+        // Kalman update of the normalised coefficients theta_n = c .* units, on the covariance's
+        // U D U' factors ([`Learned::p`]): the covariance spans twelve orders of magnitude
+        // (directions the data hardly tell apart keep their prior of 1e6 N^2, the friction's
+        // falls to 1e-2), which the plain update P - K z' P cannot hold in f32: its rounding
+        // drifted the friction scale by 0.024 over an hour of driving against f64's.
         // Only the friction level walks (temperature, wear): a walk of the load model's
         // coefficients lets them wander along the directions the data hardly tell apart (the
-        // rack position and a_y rise together), and the friction with them.
+        // rack position and a_y rise together), and the friction with them. FRICTION is the
+        // first coefficient, so its walk is D_0's: U e_0 = e_0.
         s.p[(FRICTION, FRICTION)] += self.walk * math::powi(prior(self, FRICTION), 2);
         let theta = s.c.component_mul(&units);
         let predicted = z.dot(&theta);
         let innovation = y - predicted;
-        let pz = s.p * z;
-        let variance = z.dot(&pz) + self.residual * self.residual;
+        let (f, g, variance) = projected(&s.p, &z, self.residual * self.residual);
         if innovation * innovation > GATE * GATE * variance {
             // Far beyond what the fit and its uncertainty allow: a load the model cannot
             // describe (a force sweep's inertial forces), not a measurement of the friction.
             return;
         }
-        let gain = pz / variance;
-        let theta = theta + gain * innovation;
-        s.p -= gain * pz.transpose();
-        s.p = (s.p + s.p.transpose()) * 0.5;
-        // Never beyond the prior: a direction nothing excites keeps what it had.
-        for i in 0..K {
+        let (b, alpha) = bierman(&mut s.p, &f, &g, self.residual * self.residual);
+        let theta = theta + b * (innovation / alpha);
+        // Never beyond the prior: a direction nothing excites keeps what it had (P scaled as
+        // S P S, S = diag(f): U_ij f_i / f_j, D_i f_i^2).
+        let mut shrink = [1.0; K];
+        for (i, f) in shrink.iter_mut().enumerate() {
             let cap = math::powi(prior(self, i), 2);
-            if s.p[(i, i)] > cap {
-                let f = math::sqrt(cap / s.p[(i, i)]);
-                for j in 0..K {
-                    s.p[(i, j)] *= f;
-                    s.p[(j, i)] *= f;
+            let var = s.variance(i);
+            if var > cap {
+                *f = math::sqrt(cap / var);
+            }
+        }
+        if shrink.iter().any(|f| *f != 1.0) {
+            for i in 0..K {
+                s.p[(i, i)] *= shrink[i] * shrink[i];
+                for j in i + 1..K {
+                    s.p[(i, j)] *= shrink[i] / shrink[j];
                 }
             }
         }
@@ -563,5 +617,67 @@ mod tests {
         bad[3] = f64::NAN;
         assert!(Learned::load(&bad).is_err());
         assert!(Learned::load(&words[1..]).is_err());
+    }
+
+    /// U and D of a symmetric positive definite P (P = U D U', U unit upper triangular), packed.
+    fn factor(p: &Cov) -> Cov {
+        let mut ud = Cov::zeros();
+        for j in (0..K).rev() {
+            let mut d = p[(j, j)];
+            for k in j + 1..K {
+                d -= ud[(j, k)] * ud[(j, k)] * ud[(k, k)];
+            }
+            ud[(j, j)] = d;
+            for i in 0..j {
+                let mut u = p[(i, j)];
+                for k in j + 1..K {
+                    u -= ud[(i, k)] * ud[(j, k)] * ud[(k, k)];
+                }
+                ud[(i, j)] = u / d;
+            }
+        }
+        ud
+    }
+
+    fn unfactor(ud: &Cov) -> Cov {
+        let u = Cov::from_fn(|i, j| {
+            if i == j {
+                1.0
+            } else if i < j {
+                ud[(i, j)]
+            } else {
+                0.0
+            }
+        });
+        u * Cov::from_diagonal(&ud.diagonal()) * u.transpose()
+    }
+
+    #[test]
+    fn the_factored_update_is_the_kalman_covariance_update() {
+        // A covariance of the kind the learning holds (variances from 1e-2 to 1e6, correlated),
+        // updated by regressors of every scale: Bierman's factors against P - P z z' P / (z' P z + r2).
+        let mut seed = 7u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let a = Cov::from_fn(|i, _j| next() * 10f64.powi(i as i32 - 1));
+        let mut p = a * a.transpose() + Cov::from_diagonal(&Coefficients::from_fn(|i, _| 1e-2 * (i + 1) as f64));
+        let mut ud = factor(&p);
+        assert!((unfactor(&ud) - p).norm() <= 1e-12 * p.norm());
+        for _ in 0..50 {
+            let z = Coefficients::from_fn(|i, _| next() * 10f64.powi(2 - i as i32 / 2));
+            let r2 = 400.0;
+            let pz = p * z;
+            let expected = p - pz * pz.transpose() / (z.dot(&pz) + r2);
+            let (f, g, variance) = projected(&ud, &z, r2);
+            assert!((variance - (z.dot(&pz) + r2)).abs() <= 1e-10 * variance);
+            let (b, alpha) = bierman(&mut ud, &f, &g, r2);
+            assert!((b - pz).norm() <= 1e-9 * pz.norm(), "{b} vs {pz}");
+            assert!((alpha - variance).abs() <= 1e-12 * variance);
+            let got = unfactor(&ud);
+            assert!((got - expected).norm() <= 1e-9 * expected.norm(), "{got} vs {expected}");
+            p = expected;
+        }
     }
 }

@@ -57,4 +57,14 @@ impl<T: Borrow<two_mass::Tables>> Observer<T> {
         self.round_from(&d);
         Ok(())
     }
+
+    /// The paper's observer (`observer_model` 1, no gain tables) for `params`, designed in f64
+    /// ([`crate::Design::configure_paper`]) and rounded; the tables this observer holds are not
+    /// used.
+    pub fn configure_paper(&mut self, params: &Params) -> Result<(), Error> {
+        let mut d = crate::Design::empty_with(());
+        d.configure_paper(params)?;
+        self.round_from(&d);
+        Ok(())
+    }
 }

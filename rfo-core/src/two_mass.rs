@@ -317,16 +317,19 @@ impl Tables {
     /// Words of [`Tables::words`].
     pub const WORDS: usize = SLOPES * (1 + N * N + N * INPUTS + N * 2 + 4 + N * 3 + 1);
 
+    /// Tables of zeros, a constant (a static that nothing reads costs no RAM).
+    pub const ZEROS: Tables = Tables {
+        log_slopes: [0.0; SLOPES],
+        ad: [SMatrix::from_array_storage(nalgebra::ArrayStorage([[0.0; N]; N])); SLOPES],
+        bd: [SMatrix::from_array_storage(nalgebra::ArrayStorage([[0.0; N]; INPUTS])); SLOPES],
+        gain: [SMatrix::from_array_storage(nalgebra::ArrayStorage([[0.0; N]; 2])); SLOPES],
+        s_inv: [SMatrix::from_array_storage(nalgebra::ArrayStorage([[0.0; 2]; 2])); SLOPES],
+        load_gain: [SMatrix::from_array_storage(nalgebra::ArrayStorage([[0.0; N]; 3])); SLOPES],
+        load_share: [0.0; SLOPES],
+    };
+
     pub fn zeros() -> Tables {
-        Tables {
-            log_slopes: [0.0; SLOPES],
-            ad: [Ad::zeros(); SLOPES],
-            bd: [Bd::zeros(); SLOPES],
-            gain: [Gain::zeros(); SLOPES],
-            s_inv: [SMatrix::<Real, 2, 2>::zeros(); SLOPES],
-            load_gain: [Gain3::zeros(); SLOPES],
-            load_share: [0.0; SLOPES],
-        }
+        Tables::ZEROS
     }
 
     /// Every number in memory order (the fields in order, each matrix by columns): what a C

@@ -1,15 +1,16 @@
 //! The host's side of `validation/ecu.py`: the core through its C API on linux64, on the files
 //! ecu/run.c reads on the target (FOLDER/params.bin, FOLDER/inputs.bin; writes
 //! FOLDER/outputs.bin, one rfo_outputs per sample). With `--f32` the f32 observer around the
-//! f64 design's tables rounded (rfo_init_tables_f32), the inputs rounded to float: writes
+//! f64 design's tables rounded (rfo_init_tables_f32; the paper's observer by rfo_init_f32), the
+//! inputs rounded to float: writes
 //! FOLDER/outputs-f32.bin, one rfo_outputs_f32 per sample.
 
 use std::path::PathBuf;
 
 use rfo_core::{single, Design, Params};
 use rfo_ecu::capi::{
-    rfo_init, rfo_init_tables_f32, rfo_step, rfo_step_tables_f32, RfoInputs, RfoInputsF32, RfoObserver, RfoObserverF32,
-    RfoOutputs, RfoOutputsF32, RfoTablesF32, RFO_OK, TABLES_F32_MAGIC,
+    rfo_init, rfo_init_f32, rfo_init_tables_f32, rfo_step, rfo_step_f32, RfoInputs, RfoInputsF32, RfoObserver,
+    RfoObserverF32, RfoOutputs, RfoOutputsF32, RfoTablesF32, RFO_OK, TABLES_F32_MAGIC,
 };
 
 fn words(bytes: &[u8]) -> Vec<f64> {
@@ -27,19 +28,25 @@ fn split_angle(phi: f64) -> (f32, f32) {
 /// The f32 observer over the record: its outputs' bytes.
 fn replay_f32(params: &Params, u: &[f64]) -> Vec<u8> {
     let design = Design::new(params).expect("the parameters are refused");
-    let two = design.extended().expect("the f32 observer is the extended one (observer_model 2)");
-    let mut tables = Box::new(RfoTablesF32 {
-        magic: TABLES_F32_MAGIC,
-        params_hash: params.fingerprint(),
-        tables: single::two_mass::Tables::zeros(),
-    });
-    tables.tables.round_from(&two.tables);
-    let tables: &'static RfoTablesF32 = Box::leak(tables);
     let mut storage = Box::new(RfoObserverF32::UNINIT);
     let mut message = [0u8; 160];
-    // SAFETY: every pointer is to a live value of its type (the C API's contract).
-    let rc = unsafe { rfo_init_tables_f32(&mut *storage, params, tables, message.as_mut_ptr(), message.len()) };
-    assert_eq!(rc, RFO_OK, "rfo_init_tables_f32: {}", String::from_utf8_lossy(&message));
+    let rc = match design.extended() {
+        Some(two) => {
+            let mut tables = Box::new(RfoTablesF32 {
+                magic: TABLES_F32_MAGIC,
+                params_hash: params.fingerprint(),
+                tables: single::two_mass::Tables::zeros(),
+            });
+            tables.tables.round_from(&two.tables);
+            let tables: &'static RfoTablesF32 = Box::leak(tables);
+            // SAFETY: every pointer is to a live value of its type (the C API's contract).
+            unsafe { rfo_init_tables_f32(&mut *storage, params, tables, message.as_mut_ptr(), message.len()) }
+        }
+        // The paper's observer: designed by the library, as on the target.
+        // SAFETY: as above.
+        None => unsafe { rfo_init_f32(&mut *storage, params, message.as_mut_ptr(), message.len()) },
+    };
+    assert_eq!(rc, RFO_OK, "the f32 init: {}", String::from_utf8_lossy(&message));
     let mut out = Vec::new();
     for s in u.chunks_exact(7) {
         let f = |x: f64| x as f32;
@@ -56,8 +63,8 @@ fn replay_f32(params: &Params, u: &[f64]) -> Vec<u8> {
         };
         let mut y = RfoOutputsF32::default();
         // SAFETY: as above.
-        let rc = unsafe { rfo_step_tables_f32(&mut *storage, &inputs, &mut y) };
-        assert!(rc >= 0, "rfo_step_tables_f32: {rc}");
+        let rc = unsafe { rfo_step_f32(&mut *storage, &inputs, &mut y) };
+        assert!(rc >= 0, "rfo_step_f32: {rc}");
         out.extend_from_slice(&y.le_bytes());
     }
     out

@@ -227,9 +227,11 @@ int32_t rfo_step_tables(rfo_observer_flash *storage, const rfo_inputs *inputs, r
 
 /* The step in f32 (a single-precision FPU), on the f64 design rounded: tables in flash. */
 uint32_t rfo_observer_f32_size(void);
+/* The paper's observer (observer_model 1, no tables) in f32, designed on the target. */
+int32_t rfo_init_f32(rfo_observer_f32 *storage, const rfo_params *params, char *message, size_t message_len);
 int32_t rfo_init_tables_f32(rfo_observer_f32 *storage, const rfo_params *params, const rfo_tables_f32 *tables,
                             char *message, size_t message_len);
-int32_t rfo_step_tables_f32(rfo_observer_f32 *storage, const rfo_inputs_f32 *inputs, rfo_outputs_f32 *outputs);
+int32_t rfo_step_f32(rfo_observer_f32 *storage, const rfo_inputs_f32 *inputs, rfo_outputs_f32 *outputs);
 
 #ifdef __cplusplus
 }

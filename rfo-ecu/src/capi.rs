@@ -464,12 +464,33 @@ pub unsafe extern "C" fn rfo_init_tables_f32(
     )
 }
 
+/// The f32 paper's observer (`observer_model` 1, which has no gain tables) for `params`,
+/// designed on the target in f64 and rounded (0.6 M instructions on a Cortex-M4F, once); the
+/// extended observer is refused: its tables come from the host (rfo_init_tables_f32).
+///
+/// # Safety
+/// As rfo_init, with an `rfo_observer_f32`.
+#[no_mangle]
+pub unsafe extern "C" fn rfo_init_f32(
+    storage: *mut RfoObserverF32,
+    params: *const Params,
+    message: *mut u8,
+    message_len: usize,
+) -> i32 {
+    let (Some(storage), Some(params)) = (storage.as_mut(), params.as_ref()) else {
+        return RFO_NULL_POINTER;
+    };
+    /// Tables no paper's observer reads (zeros, in flash when rfo_init_f32 is linked).
+    static NO_TABLES: single::two_mass::Tables = single::two_mass::Tables::ZEROS;
+    init_in_place(storage, F32Observer::empty_with(&NO_TABLES), |o| o.configure_paper(params), message, message_len)
+}
+
 /// rfo_step of an f32 observer: inputs and outputs in f32.
 ///
 /// # Safety
 /// As rfo_step, with an `rfo_observer_f32`.
 #[no_mangle]
-pub unsafe extern "C" fn rfo_step_tables_f32(
+pub unsafe extern "C" fn rfo_step_f32(
     storage: *mut RfoObserverF32,
     inputs: *const RfoInputsF32,
     outputs: *mut RfoOutputsF32,
@@ -729,9 +750,11 @@ pub mod header {
              int32_t rfo_step_tables(rfo_observer_flash *storage, const rfo_inputs *inputs, rfo_outputs *outputs);\n\n\
              /* The step in f32 (a single-precision FPU), on the f64 design rounded: tables in flash. */\n\
              uint32_t rfo_observer_f32_size(void);\n\
+             /* The paper's observer (observer_model 1, no tables) in f32, designed on the target. */\n\
+             int32_t rfo_init_f32(rfo_observer_f32 *storage, const rfo_params *params, char *message, size_t message_len);\n\
              int32_t rfo_init_tables_f32(rfo_observer_f32 *storage, const rfo_params *params, const rfo_tables_f32 *tables,\n\
              \x20                           char *message, size_t message_len);\n\
-             int32_t rfo_step_tables_f32(rfo_observer_f32 *storage, const rfo_inputs_f32 *inputs, rfo_outputs_f32 *outputs);\n\n\
+             int32_t rfo_step_f32(rfo_observer_f32 *storage, const rfo_inputs_f32 *inputs, rfo_outputs_f32 *outputs);\n\n\
              #ifdef __cplusplus\n}\n#endif\n\n#endif /* RFO_H */\n",
         );
         h
@@ -898,5 +921,67 @@ mod tests {
             assert_eq!(out.f_r_est.to_bits(), y.f_r_est.to_bits(), "sample {k}");
             assert_eq!(out.learned.map(f64::to_bits), y.learned.map(f64::to_bits), "sample {k}");
         }
+    }
+
+    #[test]
+    fn the_f32_api_steps_the_f32_core_bit_for_bit_and_refuses_what_the_f64_one_refuses() {
+        let p = Params::NOMINAL;
+        let design = rfo_core::Design::new(&p).unwrap();
+        let mut tables = Box::new(RfoTablesF32 {
+            magic: TABLES_F32_MAGIC,
+            params_hash: p.fingerprint(),
+            tables: single::two_mass::Tables::zeros(),
+        });
+        tables.tables.round_from(&design.extended().unwrap().tables);
+        let tables: &'static RfoTablesF32 = Box::leak(tables);
+        let mut storage = Box::new(RfoObserverF32::UNINIT);
+        let (mut out, inputs) = (RfoOutputsF32::default(), RfoInputsF32::default());
+        unsafe {
+            assert_eq!(rfo_step_f32(&mut *storage, &inputs, &mut out), RFO_NOT_INITIALISED);
+            assert_eq!(
+                rfo_init_tables_f32(core::ptr::null_mut(), &p, tables, core::ptr::null_mut(), 0),
+                RFO_NULL_POINTER
+            );
+            let mut other = p;
+            other.F_c_r *= 1.1;
+            assert_eq!(rfo_init_tables_f32(&mut *storage, &other, tables, core::ptr::null_mut(), 0), RFO_BAD_TABLES);
+            // The extended observer's tables are the host's: rfo_init_f32 designs the paper's only.
+            let mut message = [0u8; 120];
+            assert_eq!(rfo_init_f32(&mut *storage, &p, message.as_mut_ptr(), message.len()), RFO_BAD_PARAMETERS);
+            let text = std::ffi::CStr::from_bytes_until_nul(&message).unwrap().to_str().unwrap();
+            assert!(text.contains("paper's observer"), "{text}");
+            assert_eq!(rfo_step_f32(&mut *storage, &inputs, &mut out), RFO_NOT_INITIALISED);
+            assert_eq!(rfo_init_tables_f32(&mut *storage, &p, tables, core::ptr::null_mut(), 0), RFO_OK);
+        }
+        assert!(rfo_observer_f32_size() as usize <= OBSERVER_F32_BYTES);
+        let mut core = Box::new(single::Observer::empty_with(&tables.tables));
+        core.configure_around_tables(&p).unwrap();
+        for k in 0..2000 {
+            let t = k as f32 * 1e-3;
+            let u = RfoInputsF32 {
+                t_em: 0.3 * (9.0 * t).sin(),
+                t_sen: 1.5 * (3.0 * t).cos(),
+                phi_ro: -30.0 / 7.0 * (7.0 * t).cos(),
+                omega_ro: 30.0 * (7.0 * t).sin(),
+                v_x: 20.0,
+                a_y: 2.0 * (7.0 * t).sin(),
+                omega_z: 0.1 * (7.0 * t).sin(),
+                phi_ro_base: 12.566371,
+            };
+            assert_eq!(unsafe { rfo_step_f32(&mut *storage, &u, &mut out) }, RFO_OK, "sample {k}");
+            let (y, _) = core.step(&single::Inputs {
+                t_em: u.t_em,
+                t_sen: u.t_sen,
+                phi_ro: u.phi_ro,
+                omega_ro: u.omega_ro,
+                phi_ro_base: u.phi_ro_base,
+                vehicle: single::learn::Vehicle { v_x: u.v_x, a_y: u.a_y, omega_z: u.omega_z },
+            });
+            assert_eq!(out.f_r_est.to_bits(), y.f_r_est.to_bits(), "sample {k}");
+            assert_eq!(out.phi_ro_est.to_bits(), y.phi_ro_est.to_bits(), "sample {k}");
+        }
+        assert!(out.estimate_valid == 1 && out.f_r_est.abs() > 1.0, "{out:?}");
+        // The estimate's angle is the whole angle: base and rest.
+        assert!((out.phi_ro_est - (12.566371 - 30.0 / 7.0 * (7.0f32 * 1.999).cos())).abs() < 0.05, "{out:?}");
     }
 }

@@ -1,6 +1,8 @@
-"""The observer's core on the ECU targets (issue 26): it builds for a Cortex-M without std, and on
-a Cortex-M7 under qemu-system-arm it computes the same bits as on linux64 and as the FMU
-(`make ecu` runs the long form with both records and the Cortex-M4F)."""
+"""The observer's core on the ECU targets (issue 26): it builds for a Cortex-M without std, on a
+Cortex-M7 under qemu-system-arm it computes the same bits as on linux64 and as the FMU, and its
+f32 step on a Cortex-M4F the same bits as the f32 step on linux64, within 0.05 % of the f64 core
+(`make ecu` runs the long form with both records, both boards and both precisions)."""
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -17,7 +19,7 @@ def test_the_core_and_its_c_api_build_for_a_cortex_m_without_std():
     assert out.returncode == 0, out.stderr[-3000:]
 
 
-def test_the_cortex_m7_core_is_bit_identical_with_linux64_and_the_fmu():
+def test_the_cortex_m7_core_is_bit_identical_with_linux64_and_the_fmu_and_the_m4f_f32_core_close_to_it():
     out = subprocess.run([sys.executable, str(ROOT / "validation" / "ecu.py"), "--short"], cwd=ROOT,
                          capture_output=True, text=True)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
@@ -30,9 +32,13 @@ def test_the_cortex_m7_core_is_bit_identical_with_linux64_and_the_fmu():
     assert len(rows) == 2, out.stdout
     for row in rows:
         # The instructions counted (not zero: the calibration worked).
-        assert 500 < float(row[6].split("/")[0]) < 1e6, row
-    designed, flash = (int(row[10]) for row in rows)
+        assert 500 < float(row[7].split("/")[0]) < 1e6, row
+    designed, flash = (int(row[11]) for row in rows)
     assert flash < designed / 3, (designed, flash)
+    # The f32 step: the same bits on the Cortex-M4F as on linux64, and close to the f64 core's.
+    assert "car on m4, f32, tables in flash: 0 samples differ from the host" in out.stdout, out.stdout
+    deviation = float(re.search(r"car: f32 core vs f64 core on linux64: worst \|dF_r_est\| ([0-9.]+) %", out.stdout).group(1))
+    assert deviation <= 0.05, out.stdout
 
 
 def test_the_ecu_tables_of_the_readme_and_docs_are_current():

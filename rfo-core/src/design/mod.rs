@@ -84,6 +84,16 @@ impl<T> Design<T> {
         })
     }
 
+    /// The paper's observer (`observer_model` 1) for `v` in place, with no gain tables: what an
+    /// ECU without tables designs on the target. Refuses the extended observer.
+    pub fn configure_paper(&mut self, v: &Params) -> Result<(), Error> {
+        if v.observer_model != 1.0 {
+            self.extended_on = false;
+            return Err("without gain tables only the paper's observer (observer_model 1) is designed here".into());
+        }
+        self.configure_with::<true>(v, |_, _, _| Ok(()))
+    }
+
     /// The checks and the design, `fill` completing the extended observer's; the paper's
     /// observer's gain (by LQE) with `PAPER` only.
     fn configure_with<const PAPER: bool>(
