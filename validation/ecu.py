@@ -132,17 +132,32 @@ def deviation(f32: np.ndarray, f64: np.ndarray) -> float:
 
 
 def hour(folder: Path) -> list[str]:
-    """One hour of the car (the sine sweep stretched over the hour) on linux64, f32 against f64:
-    the worst deviation in each ten minutes (a divergence would grow)."""
+    """One hour of the car (the sine sweep stretched over the hour) on linux64, f32 against f64,
+    with the learning (the default) and without it: the worst deviation in each ten minutes (a
+    divergence would grow)."""
     rec = record("car", 3600.0, folder)
-    f64, f32 = host_replay(folder), host_replay(folder, f32=True)
-    rms = float(np.sqrt(np.mean(f64["F_r_est"] ** 2)))
-    lines = ["| minutes | worst \\|F_r_est(f32) - F_r_est(f64)\\| (N) | % of the hour's RMS F_r |", "|---|---|---|"]
+    runs = {}
+    names = [f for _, f, _ in struct_fields("rfo_params")]
+    for label, learn in (("learning", 1.0), ("no learning", 0.0)):
+        sub = folder / label.replace(" ", "-")
+        sub.mkdir()
+        shutil.copy(folder / "inputs.bin", sub / "inputs.bin")
+        params = np.fromfile(folder / "params.bin", "<f8")
+        params[names.index("learn_gear")] = learn
+        params.tofile(sub / "params.bin")
+        f64, f32 = host_replay(sub), host_replay(sub, f32=True)
+        runs[label] = (f64["F_r_est"], f32["F_r_est"].astype(np.float64), f64["learned"][:, 0], f32["learned"][:, 0])
+    rms = float(np.sqrt(np.mean(runs["learning"][0] ** 2)))
+    lines = ["| minutes | worst \\|F_r_est(f32) - F_r_est(f64)\\| (N) | % of the hour's RMS F_r | friction scale in use, "
+             "f64 / f32 (end) | without learning: worst (N) | % |", "|---|---|---|---|---|---|"]
     per = rec["samples"] // 6
+    a64, a32, sc64, sc32 = runs["learning"]
+    b64, b32 = runs["no learning"][:2]
     for k in range(6):
-        a, b = f32["F_r_est"][k * per:(k + 1) * per].astype(np.float64), f64["F_r_est"][k * per:(k + 1) * per]
-        worst = float(np.max(np.abs(a - b)))
-        lines.append(f"| {10 * k}-{10 * (k + 1)} | {worst:.3f} | {100 * worst / rms:.4f} |")
+        s = slice(k * per, (k + 1) * per)
+        worst, plain = float(np.max(np.abs(a32[s] - a64[s]))), float(np.max(np.abs(b32[s] - b64[s])))
+        lines.append(f"| {10 * k}-{10 * (k + 1)} | {worst:.3f} | {100 * worst / rms:.4f} | "
+                     f"{sc64[s][-1]:.4f} / {sc32[s][-1]:.4f} | {plain:.3f} | {100 * plain / rms:.4f} |")
     print(f"one hour of the car ({rec['samples']} samples, RMS F_r {rms:.0f} N), f32 against f64:", flush=True)
     print("\n".join(lines), flush=True)
     return lines
