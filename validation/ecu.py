@@ -8,7 +8,7 @@ high-water mark and the instructions per sample; `--write-docs` puts the table i
 and the README.
 
   validation/ecu.py            both records, M7 and M4, f64 and f32 (what make ecu runs)
-  validation/ecu.py --short    1 s of the car record, M7 f64 and M4 f32 (make test)
+  validation/ecu.py --short    the car record, M7 f64 and M4 f32 (make test)
   validation/ecu.py --hour     also one hour of the car on linux64, f32 against f64 (make ecu)
 
 The f32 observer (rfo_init_tables_f32) runs on the f64 design's gain tables rounded to float; it
@@ -210,7 +210,7 @@ def compare(a: np.ndarray, b: np.ndarray) -> int:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--short", action="store_true", help="1 s of the car record, Cortex-M7 only")
+    parser.add_argument("--short", action="store_true", help="the car record only: f64 on the Cortex-M7, f32 on the M4F")
     parser.add_argument("--write-docs", action="store_true", help="write the table into docs/ecu.md and README.md")
     parser.add_argument("--check-docs", action="store_true",
                         help="fail when the tables in docs/ecu.md or README.md differ from this run's")
@@ -228,7 +228,7 @@ def main(argv=None) -> int:
                 "m4": ["run", "run-tables", "run-f32", "run-f32-design"]}
     if args.short:
         cpus, programs["m4"] = ["m7", "m4"], ["run-f32"]
-    kinds = {"car": 1.0} if args.short else {"car": 6.0, "bench": 6.0, "car, paper's observer": 6.0}
+    kinds = {"car": 6.0} if args.short else {"car": 6.0, "bench": 6.0, "car, paper's observer": 6.0}
     for cpu in cpus:
         build(cpu)
     rows, ok = [], True
