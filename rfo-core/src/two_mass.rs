@@ -405,9 +405,15 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         self.tables.borrow()
     }
 
-    /// The sliding (slope 0) gain.
+    /// The sliding (slope 0) gain in the design's coordinates [x_m, v_m, x, v, F_r, F_r'] (the
+    /// FMU's L2_* variables; the tables hold it for the step's, T L).
     pub fn sliding_gain(&self) -> Gain {
-        self.t().gain[0]
+        let mut g = self.t().gain[0];
+        for j in 0..2 {
+            g[(0, j)] += g[(2, j)];
+            g[(1, j)] += g[(3, j)];
+        }
+        g
     }
 
     /// Index and weight of a slope in the table (linear in log(1 + s)).
