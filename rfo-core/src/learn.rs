@@ -385,10 +385,11 @@ impl Learning {
         let units = self.units();
         let z = phi.component_div(&units);
         // Kalman update of the normalised coefficients theta_n = c .* units, on the covariance's
-        // U D U' factors ([`Learned::p`]): the covariance spans twelve orders of magnitude
-        // (directions the data hardly tell apart keep their prior of 1e6 N^2, the friction's
-        // falls to 1e-2), which the plain update P - K z' P cannot hold in f32: its rounding
-        // drifted the friction scale by 0.024 over an hour of driving against f64's.
+        // U D U' factors ([`Learned::p`]): after an hour of the car the variances span six
+        // orders of magnitude (a direction the data hardly tell apart keeps 5e5 N^2 of its
+        // prior of 1e6, the friction's falls to 1.8) and D seven and a half, a condition near
+        // 1 / f32's epsilon, which the plain update P - K z' P cannot hold in f32: its rounding
+        // drifted the friction scale by 0.024 over that hour against f64's.
         // Only the friction level walks (temperature, wear): a walk of the load model's
         // coefficients lets them wander along the directions the data hardly tell apart (the
         // rack position and a_y rise together), and the friction with them. FRICTION is the
@@ -654,7 +655,7 @@ mod tests {
 
     #[test]
     fn the_factored_update_is_the_kalman_covariance_update() {
-        // A covariance of the kind the learning holds (variances from 1e-2 to 1e6, correlated),
+        // A covariance of the kind the learning holds (correlated, variances from about 1e-2 to 6e9),
         // updated by regressors of every scale: Bierman's factors against P - P z z' P / (z' P z + r2).
         let mut seed = 7u64;
         let mut next = || {
