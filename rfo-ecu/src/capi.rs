@@ -205,6 +205,36 @@ macro_rules! le_bytes {
 le_bytes!(RfoOutputs, 8);
 le_bytes!(RfoOutputsF32, 4);
 
+/// An outputs struct of the C API from the core's outputs of its precision (field by field).
+macro_rules! from_core {
+    ($t:ty, $core:ty) => {
+        impl From<&$core> for $t {
+            fn from(y: &$core) -> $t {
+                Self {
+                    f_r_est: y.f_r_est,
+                    phi_ro_est: y.phi_ro_est,
+                    omega_ro_est: y.omega_ro_est,
+                    t_f_est: y.t_f_est,
+                    x_r_est: y.x_r_est,
+                    v_r_est: y.v_r_est,
+                    f_f_est: y.f_f_est,
+                    learned: y.learned,
+                    f_r_load: y.f_r_load,
+                    learn_updates: y.learn_updates,
+                    load_share: y.load_share,
+                    learn_confidence: y.learn_confidence,
+                    nis: y.nis,
+                    estimate_valid: y.estimate_valid as u32,
+                    fault_code: y.fault_code,
+                }
+            }
+        }
+    };
+}
+
+from_core!(RfoOutputs, rfo_core::Outputs);
+from_core!(RfoOutputsF32, single::Outputs);
+
 /// Return codes.
 pub const RFO_OK: i32 = 0;
 /// rfo_step: the monitor began or ended a fault episode at this sample (outputs are written).
@@ -510,23 +540,7 @@ pub unsafe extern "C" fn rfo_step_f32(
         vehicle: single::learn::Vehicle { v_x: u.v_x, a_y: u.a_y, omega_z: u.omega_z },
     };
     let (y, event) = o.step(&inputs);
-    *out = RfoOutputsF32 {
-        f_r_est: y.f_r_est,
-        phi_ro_est: y.phi_ro_est,
-        omega_ro_est: y.omega_ro_est,
-        t_f_est: y.t_f_est,
-        x_r_est: y.x_r_est,
-        v_r_est: y.v_r_est,
-        f_f_est: y.f_f_est,
-        learned: y.learned,
-        f_r_load: y.f_r_load,
-        learn_updates: y.learn_updates,
-        load_share: y.load_share,
-        learn_confidence: y.learn_confidence,
-        nis: y.nis,
-        estimate_valid: y.estimate_valid as u32,
-        fault_code: y.fault_code,
-    };
+    *out = RfoOutputsF32::from(&y);
     status(o.design.finite(&o.est), event.is_some())
 }
 
@@ -572,23 +586,7 @@ fn step<T: Borrow<Tables>>(o: &mut Observer<T>, u: &RfoInputs, out: &mut RfoOutp
         vehicle: Vehicle { v_x: u.v_x, a_y: u.a_y, omega_z: u.omega_z },
     };
     let (y, event) = o.step(&inputs);
-    *out = RfoOutputs {
-        f_r_est: y.f_r_est,
-        phi_ro_est: y.phi_ro_est,
-        omega_ro_est: y.omega_ro_est,
-        t_f_est: y.t_f_est,
-        x_r_est: y.x_r_est,
-        v_r_est: y.v_r_est,
-        f_f_est: y.f_f_est,
-        learned: y.learned,
-        f_r_load: y.f_r_load,
-        learn_updates: y.learn_updates,
-        load_share: y.load_share,
-        learn_confidence: y.learn_confidence,
-        nis: y.nis,
-        estimate_valid: y.estimate_valid as u32,
-        fault_code: y.fault_code,
-    };
+    *out = RfoOutputs::from(&y);
     status(o.design.finite(&o.est), event.is_some())
 }
 
