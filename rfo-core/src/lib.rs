@@ -9,6 +9,7 @@
 //! * [`ldo`]: the paper's linear disturbance observer on the 1-mass model (eq. 10-15);
 //! * [`two_mass`]: the extended observer on a 2-mass model with friction, gain tables;
 //! * [`learn`]: learning the gear (friction level and the load model);
+//! * [`grip`]: the front axle's friction utilisation and the road's mu from the rack force;
 //! * [`monitor`]: the plausibility checks of the inputs and innovations;
 //! * [`observer`]: the design from [`Params`] and the per-sample step of both observers;
 //! * [`motor`]: the torque path (dead time and lag of the motor);
@@ -25,6 +26,7 @@ pub mod design;
 pub mod error;
 pub mod expm;
 pub mod friction;
+pub mod grip;
 pub mod ldo;
 pub mod learn;
 pub mod math;
@@ -51,5 +53,5 @@ pub const RAMP_ROUNDING: Real = 1e-9;
 
 pub use error::Error;
 pub use observer::{Design, Estimate, Inputs, Observer, Outputs};
-pub use params::{Params, P};
+pub use params::{GripParams, Params, G, P};
 pub use precision::{Elementary, ToPrecision};

@@ -57,6 +57,11 @@ pub fn atan2(y: Real, x: Real) -> Real {
     <Real as Elementary>::atan2(y, x)
 }
 
+#[inline]
+pub fn cbrt(x: Real) -> Real {
+    <Real as Elementary>::cbrt(x)
+}
+
 /// x^2 (what std's `powi(2)` computes: one product).
 #[inline]
 pub fn sq(x: Real) -> Real {

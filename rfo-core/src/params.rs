@@ -3,13 +3,14 @@
 //! one. The names are the RackForceObserver's variable names, and a test of the FMU holds every
 //! nominal value to its variable's start value.
 
-/// Declares [`P`] (one variant per parameter), [`Params`] and [`Params::NOMINAL`] from one list.
+/// Declares a parameter enum (one variant per parameter: [`P`], [`G`]), its struct ([`Params`],
+/// [`GripParams`]) and the struct's `NOMINAL` from one list.
 macro_rules! params {
-    ($( $(#[$doc:meta])* $name:ident = $nominal:expr, $unit:expr; )*) => {
+    ($enum:ident, $struct:ident; $( $(#[$doc:meta])* $name:ident = $nominal:expr, $unit:expr; )*) => {
         /// A parameter's name (its `Debug` is the variable's name).
         #[allow(non_camel_case_types)]
         #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-        pub enum P {
+        pub enum $enum {
             $($name,)*
         }
 
@@ -17,40 +18,40 @@ macro_rules! params {
         #[allow(non_snake_case)]
         #[repr(C)]
         #[derive(Clone, Copy, Debug, PartialEq)]
-        pub struct Params {
+        pub struct $struct {
             $($(#[$doc])* pub $name: f64,)*
         }
 
-        impl P {
-            pub const ALL: &'static [P] = &[$(P::$name,)*];
+        impl $enum {
+            pub const ALL: &'static [$enum] = &[$($enum::$name,)*];
 
             pub fn name(self) -> &'static str {
                 match self {
-                    $(P::$name => stringify!($name),)*
+                    $($enum::$name => stringify!($name),)*
                 }
             }
 
             /// The unit, as in the modelDescription.
             pub fn unit(self) -> &'static str {
                 match self {
-                    $(P::$name => $unit,)*
+                    $($enum::$name => $unit,)*
                 }
             }
         }
 
-        impl Params {
-            /// The nominal gear and the tuned weights (the FMU's start values).
-            pub const NOMINAL: Params = Params { $($name: $nominal,)* };
+        impl $struct {
+            /// The nominal values (the FMU's start values).
+            pub const NOMINAL: $struct = $struct { $($name: $nominal,)* };
 
-            pub fn get(&self, p: P) -> f64 {
+            pub fn get(&self, p: $enum) -> f64 {
                 match p {
-                    $(P::$name => self.$name,)*
+                    $($enum::$name => self.$name,)*
                 }
             }
 
-            pub fn set(&mut self, p: P, value: f64) {
+            pub fn set(&mut self, p: $enum, value: f64) {
                 match p {
-                    $(P::$name => self.$name = value,)*
+                    $($enum::$name => self.$name = value,)*
                 }
             }
         }
@@ -58,6 +59,7 @@ macro_rules! params {
 }
 
 params! {
+    P, Params;
     // Physical parameters, same names and defaults as EpsPlant
     m_r = 5.0, "kg";
     J_wh = 2.0, "kg.m2";
@@ -151,6 +153,25 @@ params! {
     load_k_r_start = 0.0, "N.s/rad";
     learn_balance_time = 5.0, "s";
     learn_speed = 0.0015, "m/s";
+}
+
+params! {
+    G, GripParams;
+    // Grip from the rack force (grip.rs, issue 28)
+    grip_estimation = 1.0, "";
+    m_veh = 1550.0, "kg";
+    I_z_veh = 2500.0, "kg.m2";
+    l_f = 1.40, "m";
+    l_r = 1.41, "m";
+    n_c = 0.025, "m";
+    n_p0 = 0.030, "m";
+    k_w = 120.0, "N.m/rad";
+    i_li2 = 229.0, "rad/m3";
+    grip_filter = 0.03, "s";
+    grip_delay = 0.025, "s";
+    trail_memory = 20.0, "s";
+    mu_start = 1.0, "1";
+    trail_scale_start = 1.0, "1";
 }
 
 impl Params {

@@ -21,10 +21,11 @@ pub trait Elementary: Copy {
     fn trunc(x: Self) -> Self;
     fn hypot(x: Self, y: Self) -> Self;
     fn atan2(y: Self, x: Self) -> Self;
+    fn cbrt(x: Self) -> Self;
 }
 
 macro_rules! elementary {
-    ($t:ty: $exp:ident $exp_m1:ident $ln:ident $ln_1p:ident $sqrt:ident $pow:ident $round:ident $trunc:ident $hypot:ident $atan2:ident) => {
+    ($t:ty: $exp:ident $exp_m1:ident $ln:ident $ln_1p:ident $sqrt:ident $pow:ident $round:ident $trunc:ident $hypot:ident $atan2:ident $cbrt:ident) => {
         impl Elementary for $t {
             #[inline]
             fn exp(x: $t) -> $t {
@@ -66,12 +67,16 @@ macro_rules! elementary {
             fn atan2(y: $t, x: $t) -> $t {
                 libm::$atan2(y, x)
             }
+            #[inline]
+            fn cbrt(x: $t) -> $t {
+                libm::$cbrt(x)
+            }
         }
     };
 }
 
-elementary!(f64: exp expm1 log log1p sqrt pow round trunc hypot atan2);
-elementary!(f32: expf expm1f logf log1pf sqrtf powf roundf truncf hypotf atan2f);
+elementary!(f64: exp expm1 log log1p sqrt pow round trunc hypot atan2 cbrt);
+elementary!(f32: expf expm1f logf log1pf sqrtf powf roundf truncf hypotf atan2f cbrtf);
 
 /// A designed value in the step's precision: the identity for f64, rounding to nearest for f32.
 /// Implemented for the numbers, arrays, matrices and options the designs hold, and for each

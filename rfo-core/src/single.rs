@@ -12,6 +12,8 @@ pub const RAMP_ROUNDING: Real = 1e-6;
 
 #[path = "friction.rs"]
 pub mod friction;
+#[path = "grip.rs"]
+pub mod grip;
 #[path = "ldo.rs"]
 pub mod ldo;
 #[path = "learn.rs"]

@@ -3,8 +3,9 @@
 //! Debug builds check integer overflow, so an overflow would fail here too.
 
 use proptest::prelude::*;
+use rfo_core::grip::{self, GripInputs, GripState};
 use rfo_core::learn::Vehicle;
-use rfo_core::{Inputs, Observer, Params, P};
+use rfo_core::{GripParams, Inputs, Observer, Params, G, P};
 
 /// A parameter value: mostly near nominal, sometimes far off or not a number at all.
 fn value(nominal: f64) -> impl Strategy<Value = f64> {
@@ -28,6 +29,19 @@ fn params() -> impl Strategy<Value = Params> {
         }
         // Both structures are reached.
         p.observer_model = if pick & (1 << 63) != 0 { 1.0 } else { 2.0 };
+        p
+    })
+}
+
+fn grip_params() -> impl Strategy<Value = GripParams> {
+    let strategies: Vec<_> = G::ALL.iter().map(|&p| value(GripParams::NOMINAL.get(p)).boxed()).collect();
+    (strategies, any::<u16>()).prop_map(|(values, pick)| {
+        let mut p = GripParams::NOMINAL;
+        for (i, (&q, x)) in G::ALL.iter().zip(values).enumerate() {
+            if pick % 4 == 0 || (pick >> (i % 14)) & 0x3 == 0 {
+                p.set(q, x);
+            }
+        }
         p
     })
 }
@@ -75,6 +89,35 @@ proptest! {
                 };
                 let _ = o.step(&inputs);
             }
+        }
+    }
+
+    #[test]
+    fn any_grip_parameters_are_designed_or_refused_and_any_signals_stepped(
+        p in grip_params(),
+        ts in prop_oneof![Just(1e-3), 1e-6f64..1.0, Just(f64::NAN)],
+        u in proptest::collection::vec(proptest::array::uniform8(signal()), 200),
+    ) {
+        if let Ok(g) = rfo_core::design::grip(&p, ts, 8.6) {
+            let mut s = GripState::new(&g);
+            let mut s32 = rfo_core::single::grip::GripState::new(&rfo_core::ToPrecision::to_precision(&g));
+            let g32: rfo_core::single::grip::Grip = rfo_core::ToPrecision::to_precision(&g);
+            for x in &u {
+                let inputs = GripInputs { f_r: x[0] * 100.0, x_r: x[1] * 1e-3, valid: x[2] > 0.0, v_x: x[3], a_y: x[4], omega_z: x[5] };
+                grip::step(&g, &mut s, &inputs);
+                let f = |v: f64| v as f32;
+                let inputs32 = rfo_core::single::grip::GripInputs {
+                    f_r: f(inputs.f_r), x_r: f(inputs.x_r), valid: inputs.valid, v_x: f(x[3]), a_y: f(x[4]), omega_z: f(x[5]),
+                };
+                rfo_core::single::grip::step(&g32, &mut s32, &inputs32);
+            }
+            // Whatever came in, mu_est and the trail level stay in their ranges.
+            prop_assert!(s.mu >= grip::MU_RANGE[0] && s.mu <= grip::MU_RANGE[1], "mu {}", s.mu);
+            prop_assert!(s.trail_scale >= grip::TRAIL_SCALE_RANGE[0] && s.trail_scale <= grip::TRAIL_SCALE_RANGE[1]);
+            prop_assert!(s.utilisation >= 0.0 && s.utilisation <= 1.0);
+            // Nothing implausible reaches the filters: they stay finite.
+            prop_assert!([s.a_y.x, s.a_y.rate, s.yaw.x, s.yaw.rate, s.moment.x, s.moment.rate, s.f_yf].iter().all(|x| x.is_finite()),
+                         "{:?}", s);
         }
     }
 }

@@ -6,6 +6,8 @@
 //! [`crate::single`] the same step runs in f32 on this design rounded.
 
 pub mod extended;
+pub mod grip;
+pub use grip::grip;
 pub mod paper;
 
 use nalgebra::Vector3;

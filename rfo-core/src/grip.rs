@@ -1,0 +1,512 @@
+//! Grip from the rack force (issue 28): how much of the front axle's friction is used, and the
+//! road's friction coefficient, from the estimated rack force and the vehicle bus's signals.
+//! Its design (the checks of [`crate::GripParams`]) is [`crate::design::grip()`]; docs/grip.md
+//! says the same with the validation's figures.
+//!
+//! Per sample:
+//! * the front axle's lateral force from the single-track balance of forces and moments,
+//!   F_yf = (m l_r a_y + I_z r') / l, over its load F_zf = m g l_r / l: y = F_yf / F_zf
+//!   ([`front_axle`]; a_y and the yaw rate through a critically damped filter whose rate is r');
+//! * the aligning moment about the kingpins from the rack force, M = F_r / i_li(x_r) - k_w delta
+//!   with delta = i_li(x_r) x_r ([`aligning_moment`]), delayed by the bus's latency and filtered
+//!   like the bus signals;
+//! * the total trail n = M / F_yf; its pneumatic part relative to the tyre's at zero slip,
+//!   rho = (n / s - n_c) / n_p0, with s the trail level ([`learn_trail_level`]: the intercept of
+//!   M / F_zf = a y + b y |y| at small |y|, whatever mu is);
+//! * the brush model's trail over utilisation (Fiala's tyre): with theta = C tan(alpha) / (3 mu F_z)
+//!   and u = 1 - theta, F_y / (mu F_z) = 1 - u^3 and n_p / n_p0 = 3 u^3 / (1 + u + u^2)
+//!   ([`trail_ratio`]); so the utilisation is eta = 1 - u^3 from the trail alone
+//!   ([`utilisation_from_trail`]), and mu = |y| / eta where eta and |y| are large enough to tell.
+//!
+//! Straight ahead or slowly (|y| < 0.05, v_x < 5 m/s), or while the force changes fast, the trail
+//! is not read: the utilisation is |y| / mu_est, and mu_est holds (it starts from `mu_start`).
+
+use super::{math, Real};
+
+/// m/s^2
+pub const GRAVITY: Real = 9.81;
+/// Slots of the delay line (the bus's latency at the sample period; at a short period it holds
+/// every `stride`-th sample).
+pub const DELAY_MAX: usize = 64;
+/// m/s: below, no vehicle (bench, parking, bus not connected).
+pub const SPEED_MIN: Real = 5.0;
+/// The bus signals' plausible ranges, |v_x| (m/s), |a_y| (m/s^2), |omega_z| (rad/s): a sample
+/// outside (or not finite) is not used, and the filters hold.
+pub const BUS_RANGE: [Real; 3] = [150.0, 50.0, 10.0];
+/// |F_yf| / F_zf below which the trail is not read (about 0.5 m/s^2 at the front axle); it is
+/// read fully from twice that.
+pub const Y_MIN: Real = 0.05;
+/// 1/s: the relative rate |y'| / |y| from which the trail is not read (the aligning moment and
+/// the bus's force do not meet exactly in time; while the force changes fast their ratio is not
+/// the trail); it is read fully below half of it.
+pub const RATE_MAX: Real = 10.0;
+/// The trail's utilisation from which mu is observable: the confidence ramps over this range.
+pub const ETA_OBSERVABLE: [Real; 2] = [0.4, 0.6];
+/// s: time constant of mu_est while observable.
+pub const MU_TIME: Real = 0.03;
+/// The range of mu_est.
+pub const MU_RANGE: [Real; 2] = [0.1, 1.5];
+/// |F_yf| / F_zf from which the trail's level is learned (fully from twice that) and up to
+/// which: the range where the aligning moment is m = a y + b y |y| for any tyre on any road above
+/// mu 0.3 (the brush model: a = n_c + n_p0, b = -(2/3) n_p0 / mu; a Magic Formula tyre: b near 0).
+/// The intercept a is the trail's level whatever mu is.
+pub const TRAIL_LEARN_Y: [Real; 2] = [0.03, 0.15];
+/// |F_yf| / F_zf from which mu is read, fully from the second value on: below, a trail that
+/// looks low is more likely the rack force estimate's error (tens of newtons while the
+/// observer learns its gear) or a trail level not yet learned than a road below mu 0.25.
+pub const MU_READ_Y: [Real; 2] = [0.12, 0.2];
+/// The prior of the trail level's fit, in samples (2 s of them).
+pub const TRAIL_PRIOR_SAMPLES: Real = 2000.0;
+/// The range of the trail scale.
+pub const TRAIL_SCALE_RANGE: [Real; 2] = [0.5, 2.0];
+
+/// The design: the car's nominal geometry and the filters, from [`crate::GripParams`].
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Grip {
+    pub on: bool,
+    /// kg, kg m^2, m, m
+    pub mass: Real,
+    pub yaw_inertia: Real,
+    pub l_f: Real,
+    pub l_r: Real,
+    /// m: caster (mechanical) trail and the tyre's pneumatic trail at zero slip
+    pub n_c: Real,
+    pub n_p0: Real,
+    /// N m/rad: the kingpin's jacking moment per wheel angle
+    pub k_w: Real,
+    /// rad/m, rad/m^3: linkage ratio i_li(x) = i_li0 + i_li2 x^2
+    pub i_li0: Real,
+    pub i_li2: Real,
+    /// rad/s: the critically damped filter's corner, and omega T_s
+    pub omega: Real,
+    pub ts: Real,
+    /// the delay of the rack force against the bus signals: `slots` of `stride` samples each
+    pub slots: usize,
+    pub stride: usize,
+    /// per sample: the trail scale's learning rate (T_s / trail_memory)
+    pub trail_rate: Real,
+    pub mu_start: Real,
+    pub trail_scale_start: Real,
+}
+
+precision!(crate::grip::Grip => Grip { on, mass, yaw_inertia, l_f, l_r, n_c, n_p0, k_w, i_li0, i_li2, omega, ts, slots, stride, trail_rate, mu_start, trail_scale_start });
+
+/// A critically damped second-order low-pass (corner omega) with its rate: what the filter of
+/// a bus signal delivers, the signal and its derivative.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LowPass {
+    pub x: Real,
+    pub rate: Real,
+}
+
+impl LowPass {
+    /// x'' = omega^2 (u - x) - 2 omega x', semi-implicit Euler (stable for omega T_s < 1).
+    pub fn step(&mut self, u: Real, omega: Real, ts: Real) {
+        self.rate += ts * (omega * omega * (u - self.x) - 2.0 * omega * self.rate);
+        self.x += ts * self.rate;
+    }
+}
+
+/// What the step reads besides the design: the observer's estimate and the bus.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct GripInputs {
+    /// N, m: the estimated rack force and rack position
+    pub f_r: Real,
+    pub x_r: Real,
+    /// whether the estimate is valid (the observer's checks)
+    pub valid: bool,
+    /// m/s, m/s^2, rad/s
+    pub v_x: Real,
+    pub a_y: Real,
+    pub omega_z: Real,
+}
+
+/// The state and what it says.
+#[derive(Clone, Copy, Debug)]
+pub struct GripState {
+    pub ring: [Real; DELAY_MAX],
+    pub head: usize,
+    /// the sample within the stride (0: the next sample is written into the ring)
+    pub phase: usize,
+    pub a_y: LowPass,
+    pub yaw: LowPass,
+    pub moment: LowPass,
+    pub mu: Real,
+    pub trail_scale: Real,
+    /// The trail level's least squares, m = a y + b y |y| (m = M / F_zf): the sums
+    /// [y^2, y^2 |y|, y^4, m y, m y |y|] with forgetting, the prior's included.
+    pub fit: [Real; 5],
+    /// outputs of the last sample
+    pub utilisation: Real,
+    pub confidence: Real,
+    pub f_yf: Real,
+    pub trail: Real,
+}
+
+impl Default for GripState {
+    fn default() -> GripState {
+        GripState {
+            ring: [0.0; DELAY_MAX],
+            head: 0,
+            phase: 0,
+            a_y: LowPass::default(),
+            yaw: LowPass::default(),
+            moment: LowPass::default(),
+            mu: 1.0,
+            trail_scale: 1.0,
+            fit: [0.0; 5],
+            utilisation: 0.0,
+            confidence: 0.0,
+            f_yf: 0.0,
+            trail: 0.0,
+        }
+    }
+}
+
+/// Words of [`GripState::save`].
+pub const WORDS: usize = DELAY_MAX + 19;
+
+impl GripState {
+    /// The state of a run that starts from the design's carried-over values.
+    pub fn new(g: &Grip) -> GripState {
+        // The prior: the trail level of trail_scale_start and the brush model's slope on mu 1,
+        // as half its samples at |y| = 0.05 and half at 0.15 (so that it holds a and b both).
+        let a = g.trail_scale_start * (g.n_c + g.n_p0);
+        let b = -g.trail_scale_start * (2.0 / 3.0) * g.n_p0;
+        let mut fit = [0.0; 5];
+        for y in [0.05, 0.15] {
+            let w = TRAIL_PRIOR_SAMPLES / 2.0;
+            let (y2, y3, y4) = (y * y, y * y * y, y * y * y * y);
+            let m = a * y + b * y * y;
+            for (sum, x) in fit.iter_mut().zip([y2, y3, y4, m * y, m * y2]) {
+                *sum += w * x;
+            }
+        }
+        GripState { mu: g.mu_start, trail_scale: g.trail_scale_start, fit, ..GripState::default() }
+    }
+
+    pub fn save(&self, out: &mut impl Extend<Real>) {
+        out.extend(self.ring.iter().copied());
+        out.extend([
+            self.head as Real,
+            self.a_y.x,
+            self.a_y.rate,
+            self.yaw.x,
+            self.yaw.rate,
+            self.moment.x,
+            self.moment.rate,
+            self.mu,
+            self.trail_scale,
+            self.utilisation,
+            self.confidence,
+            self.f_yf,
+            self.trail,
+        ]);
+        out.extend(self.fit);
+        out.extend([self.phase as Real]);
+    }
+
+    /// The state of [`GripState::save`]'s words, or None for the wrong number of words or
+    /// values that no run reaches.
+    pub fn load(words: &[Real]) -> Option<GripState> {
+        if words.len() != WORDS || !words.iter().all(|w| w.is_finite()) {
+            return None;
+        }
+        let (ring, w) = words.split_at(DELAY_MAX);
+        let head = w[0];
+        if !(head >= 0.0 && head < DELAY_MAX as Real && head == (head as usize) as Real) {
+            return None;
+        }
+        let mut s = GripState { head: head as usize, ..GripState::default() };
+        s.ring.copy_from_slice(ring);
+        s.a_y = LowPass { x: w[1], rate: w[2] };
+        s.yaw = LowPass { x: w[3], rate: w[4] };
+        s.moment = LowPass { x: w[5], rate: w[6] };
+        [s.mu, s.trail_scale, s.utilisation, s.confidence, s.f_yf, s.trail] = [w[7], w[8], w[9], w[10], w[11], w[12]];
+        s.fit.copy_from_slice(&w[13..18]);
+        let phase = w[18];
+        if !((0.0..1e9).contains(&phase) && phase == (phase as usize) as Real) {
+            return None;
+        }
+        s.phase = phase as usize;
+        Some(s)
+    }
+}
+
+/// N, N: the front axle's lateral force from the lateral acceleration and the yaw
+/// acceleration (m a_y = F_yf + F_yr, I_z r' = l_f F_yf - l_r F_yr), and its load.
+pub fn front_axle(g: &Grip, a_y: Real, yaw_acceleration: Real) -> (Real, Real) {
+    let l = g.l_f + g.l_r;
+    ((g.mass * g.l_r * a_y + g.yaw_inertia * yaw_acceleration) / l, g.mass * GRAVITY * g.l_r / l)
+}
+
+/// N m: the aligning moment about the kingpins that the rack force carries,
+/// F_r = i_li (M_KP) with M_KP = (n_c + n_p) F_yf + k_w delta, delta = i_li(x_r) x_r.
+pub fn aligning_moment(g: &Grip, f_r: Real, x_r: Real) -> Real {
+    let i_li = g.i_li0 + g.i_li2 * x_r * x_r;
+    f_r / i_li - g.k_w * i_li * x_r
+}
+
+/// The brush model's pneumatic trail relative to its value at zero slip, 3 u^3 / (1 + u + u^2)
+/// with u = 1 - theta in [0, 1]; the utilisation there is 1 - u^3.
+pub fn trail_ratio(u: Real) -> Real {
+    3.0 * u * u * u / (1.0 + u + u * u)
+}
+
+/// The brush model's utilisation 1 - u^3 at the trail ratio rho (clamped to [0, 1]): u solves
+/// 3 u^3 = rho (1 + u + u^2), by Newton's method from u = rho^(1/3), an upper bound (as
+/// 1 + u + u^2 <= 3) where the residual is convex and not negative, so that the iterates fall
+/// monotonically to the root (a fixed count: the same work, and bits, on every call).
+pub fn utilisation_from_trail(rho: Real) -> Real {
+    let rho = if rho > 1.0 {
+        1.0
+    } else if rho > 0.0 {
+        rho
+    } else {
+        // NaN too: no trail left.
+        0.0
+    };
+    let mut u: Real = math::cbrt(rho);
+    for _ in 0..5 {
+        let f = 3.0 * u * u * u - rho * (1.0 + u + u * u);
+        let df = 9.0 * u * u - rho * (1.0 + 2.0 * u);
+        if !(df > 0.0) {
+            break;
+        }
+        u -= f / df;
+    }
+    let u = if u > 0.0 { u } else { 0.0 };
+    1.0 - u * u * u
+}
+
+fn clamp01(x: Real) -> Real {
+    if x > 1.0 {
+        1.0
+    } else if x > 0.0 {
+        x
+    } else {
+        0.0
+    }
+}
+
+fn clamp(x: Real, range: [Real; 2]) -> Real {
+    if x > range[1] {
+        range[1]
+    } else if x > range[0] {
+        x
+    } else {
+        range[0]
+    }
+}
+
+/// The trail's level (the tyre's and the caster's trail, and the estimate's gain) as the
+/// intercept a of m = a y + b y |y| by least squares with forgetting (weight `w`, memory
+/// trail_memory of such samples): trail_scale = a / (n_c + n_p0).
+pub fn learn_trail_level(g: &Grip, s: &mut GripState, y: Real, m: Real, w: Real) {
+    let q = y * if y < 0.0 { -y } else { y };
+    let keep = 1.0 - w * g.trail_rate;
+    let new = [y * y, y * q, q * q, m * y, m * q];
+    for (sum, x) in s.fit.iter_mut().zip(new) {
+        *sum = keep * *sum + w * x;
+    }
+    let [syy, syq, sqq, smy, smq] = s.fit;
+    let det = syy * sqq - syq * syq;
+    if det > 0.0 {
+        let a = (sqq * smy - syq * smq) / det;
+        s.trail_scale = clamp(a / (g.n_c + g.n_p0), TRAIL_SCALE_RANGE);
+    }
+}
+
+/// One sample: the filters, the trail, the utilisation and mu.
+pub fn step(g: &Grip, s: &mut GripState, u: &GripInputs) {
+    if !g.on {
+        return;
+    }
+    // The rack force and angle when the bus's signals were measured: slots x stride samples ago.
+    let fresh = aligning_moment(g, u.f_r, u.x_r);
+    // N m: beyond any steering's aligning moment (the estimate's checks let no such force out).
+    const MOMENT_MAX: Real = 1e5;
+    let valid = u.valid && fresh.abs() <= MOMENT_MAX;
+    let moment = if valid { fresh } else { s.ring[(s.head + DELAY_MAX - 1) % DELAY_MAX] };
+    if s.phase == 0 {
+        s.ring[s.head] = moment;
+        s.head = (s.head + 1) % DELAY_MAX;
+    }
+    s.phase = if s.phase + 1 >= g.stride { 0 } else { s.phase + 1 };
+    let delayed = s.ring[(s.head + 2 * DELAY_MAX - 1 - g.slots) % DELAY_MAX];
+    let bus = u.v_x.abs() <= BUS_RANGE[0] && u.a_y.abs() <= BUS_RANGE[1] && u.omega_z.abs() <= BUS_RANGE[2];
+    if bus {
+        s.a_y.step(u.a_y, g.omega, g.ts);
+        s.yaw.step(u.omega_z, g.omega, g.ts);
+    }
+    s.moment.step(delayed, g.omega, g.ts);
+
+    let (f_yf, f_zf) = front_axle(g, s.a_y.x, s.yaw.rate);
+    s.f_yf = f_yf;
+    let moving = bus && u.v_x >= SPEED_MIN && valid;
+    let y = if moving { (f_yf / f_zf).abs() } else { 0.0 };
+    // How far the trail can be read: nothing below Y_MIN, fully from twice that, and not while
+    // the force changes fast (its rate from a_y's: the yaw jerk is left out).
+    let l = g.l_f + g.l_r;
+    let y_rate = (g.mass * g.l_r * s.a_y.rate / l / f_zf).abs();
+    let steady = clamp01(2.0 - 2.0 * y_rate / (RATE_MAX * y));
+    let seen = if moving { clamp01((y - Y_MIN) / Y_MIN) * steady } else { 0.0 };
+    let learnable =
+        if moving && y < TRAIL_LEARN_Y[1] { clamp01((y - TRAIL_LEARN_Y[0]) / TRAIL_LEARN_Y[0]) * steady } else { 0.0 };
+    let trail = if learnable > 0.0 || seen > 0.0 { s.moment.x / f_yf } else { g.n_c + g.n_p0 };
+    s.trail = trail;
+    let rho = (trail / s.trail_scale - g.n_c) / g.n_p0;
+    let eta_trail = utilisation_from_trail(rho);
+    let observable = seen
+        * clamp01((y - MU_READ_Y[0]) / (MU_READ_Y[1] - MU_READ_Y[0]))
+        * clamp01((eta_trail - ETA_OBSERVABLE[0]) / (ETA_OBSERVABLE[1] - ETA_OBSERVABLE[0]));
+    s.confidence = observable;
+    if observable > 0.0 {
+        let mu_seen = y / eta_trail;
+        s.mu += observable * (g.ts / MU_TIME) * (mu_seen - s.mu);
+    }
+    // The friction used is friction available.
+    s.mu = clamp(if y > s.mu { y } else { s.mu }, MU_RANGE);
+    if learnable > 0.0 && g.trail_rate > 0.0 {
+        learn_trail_level(g, s, f_yf / f_zf, s.moment.x / f_zf, learnable);
+    }
+    let eta_mu = y / s.mu;
+    s.utilisation = clamp01(seen * eta_trail + (1.0 - seen) * eta_mu);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn design() -> Grip {
+        crate::design::grip(&crate::GripParams::NOMINAL, 1e-3, 8.6).unwrap()
+    }
+
+    #[test]
+    fn the_trail_inverts_to_the_brush_models_utilisation() {
+        // Over the whole slip range: theta in [0, 1] gives eta = 1 - (1 - theta)^3 and the trail
+        // ratio; its inversion returns eta within 1e-9.
+        for k in 0..=1000 {
+            let theta = k as f64 / 1000.0;
+            let u = 1.0 - theta;
+            let eta = 1.0 - u * u * u;
+            // The ratio as Fiala writes it.
+            let rho = u * u * u / (1.0 - theta + theta * theta / 3.0);
+            assert!((rho - trail_ratio(u)).abs() < 1e-12, "{theta}");
+            assert!((utilisation_from_trail(rho) - eta).abs() < 1e-9, "{theta}: {}", utilisation_from_trail(rho));
+        }
+        assert_eq!(utilisation_from_trail(f64::NAN), 1.0);
+        assert_eq!(utilisation_from_trail(2.0), 0.0);
+        assert_eq!(utilisation_from_trail(-1.0), 1.0);
+    }
+
+    #[test]
+    fn the_front_axle_force_balances_force_and_yaw_moment() {
+        let g = design();
+        // A steady corner: no yaw acceleration, the axles share m a_y in proportion l_r : l_f.
+        let (f, fz) = front_axle(&g, 4.0, 0.0);
+        assert!((f - 1550.0 * 4.0 * 1.41 / 2.81).abs() < 1e-9);
+        assert!((fz - 1550.0 * 9.81 * 1.41 / 2.81).abs() < 1e-9);
+        // A yaw acceleration that the front axle drives: F_yf l_f - F_yr l_r = I_z r'.
+        let (f, _) = front_axle(&g, 0.0, 2.0);
+        let rear = -f;
+        assert!((f * 1.40 - rear * 1.41 - 2500.0 * 2.0).abs() < 1e-9);
+        assert!(f > 0.0);
+    }
+
+    #[test]
+    fn a_steady_corner_on_the_brush_tyre_gives_its_utilisation_and_mu() {
+        // The rack force that a brush tyre on mu 0.6 makes at 70 % utilisation, steady: the
+        // estimate converges to both.
+        let g = design();
+        let mu = 0.6;
+        let eta: f64 = 0.7;
+        let u = (1.0 - eta).cbrt();
+        let (_, fz) = front_axle(&g, 0.0, 0.0);
+        let f_yf = eta * mu * fz;
+        let a_y = f_yf * (g.l_f + g.l_r) / (g.mass * g.l_r);
+        let x_r = 0.01;
+        let moment = (g.n_c + g.n_p0 * trail_ratio(u)) * f_yf + g.k_w * (g.i_li0 + g.i_li2 * x_r * x_r) * x_r;
+        let f_r = moment * (g.i_li0 + g.i_li2 * x_r * x_r);
+        let mut s = GripState::new(&g);
+        let inputs = GripInputs { f_r, x_r, valid: true, v_x: 20.0, a_y, omega_z: 0.3 };
+        for _ in 0..3000 {
+            step(&g, &mut s, &inputs);
+        }
+        assert!((s.utilisation - eta).abs() < 1e-6, "{}", s.utilisation);
+        assert!((s.mu - mu).abs() < 1e-6, "{}", s.mu);
+        assert_eq!(s.confidence, 1.0);
+        // Standing still nothing is observable and mu is kept.
+        let still = GripInputs { v_x: 0.0, ..inputs };
+        step(&g, &mut s, &still);
+        assert_eq!((s.confidence, s.utilisation), (0.0, 0.0));
+        assert!((s.mu - mu).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_trail_level_is_learned_on_any_road_at_low_lateral_force() {
+        // A trail 20 % above nominal, the brush tyre on mu 1.0 and on mu 0.4, the lateral force
+        // swept slowly over |y| < 0.15: the learned level is the true one within 2 %, though
+        // the trail falls three times as fast with y on mu 0.4 (the fit's slope, not its level).
+        let g = design();
+        let (_, fz) = front_axle(&g, 0.0, 0.0);
+        for mu in [1.0, 0.4] {
+            let mut s = GripState::new(&g);
+            for k in 0..40_000 {
+                let t = k as f64 * 1e-3;
+                let y = 0.14 * (0.5 * t).sin();
+                let u = (1.0 - y.abs() / mu).cbrt();
+                let f_yf = y * fz;
+                let moment = 1.2 * (g.n_c + g.n_p0 * trail_ratio(u)) * f_yf;
+                let a_y = f_yf * (g.l_f + g.l_r) / (g.mass * g.l_r);
+                let inputs = GripInputs { f_r: moment * g.i_li0, x_r: 0.0, valid: true, v_x: 20.0, a_y, omega_z: 0.0 };
+                step(&g, &mut s, &inputs);
+            }
+            assert!((s.trail_scale - 1.2).abs() < 0.024, "mu {mu}: {}", s.trail_scale);
+        }
+    }
+
+    #[test]
+    fn the_delay_line_holds_the_bus_latency_at_any_sample_period() {
+        // 25 ms at 1 ms: 25 slots of one sample; at 0.25 ms and 0.1 ms the ring holds every
+        // second and fourth sample. A moment step reaches the filter's input that many samples
+        // later, within one stride.
+        for (ts, stride) in [(1e-3, 1), (2.5e-4, 2), (1e-4, 4)] {
+            let g = crate::design::grip(&crate::GripParams::NOMINAL, ts, 8.6).unwrap();
+            assert_eq!(g.stride, stride, "{ts}");
+            let delay = (0.025 / ts).round() as usize;
+            assert!((g.slots * g.stride).abs_diff(delay) < g.stride, "{ts}: {} x {}", g.slots, g.stride);
+            let mut s = GripState::new(&g);
+            let mut first = None;
+            for k in 0..2 * delay {
+                let inputs = GripInputs { f_r: if k >= 3 { 860.0 } else { 0.0 }, valid: true, ..Default::default() };
+                step(&g, &mut s, &inputs);
+                if first.is_none() && s.moment.rate != 0.0 {
+                    first = Some(k);
+                }
+            }
+            let seen = first.unwrap() - 3;
+            assert!(seen.abs_diff(delay) <= g.stride, "{ts}: seen after {seen} samples, delay {delay}");
+        }
+    }
+
+    #[test]
+    fn the_state_saves_and_loads_word_for_word() {
+        let g = design();
+        let mut s = GripState::new(&g);
+        let inputs = GripInputs { f_r: 900.0, x_r: 0.004, valid: true, v_x: 20.0, a_y: 3.0, omega_z: 0.2 };
+        for _ in 0..100 {
+            step(&g, &mut s, &inputs);
+        }
+        let mut words = std::vec::Vec::new();
+        s.save(&mut words);
+        assert_eq!(words.len(), WORDS);
+        let back = GripState::load(&words).unwrap();
+        let mut again = std::vec::Vec::new();
+        back.save(&mut again);
+        assert_eq!(words, again);
+        assert!(GripState::load(&words[1..]).is_none());
+        words[DELAY_MAX] = 64.0;
+        assert!(GripState::load(&words).is_none());
+    }
+}
