@@ -154,6 +154,7 @@ struct ObserverCase {
     vehicle: bool,
     adapt: bool,
     checks: bool,
+    grip: bool,
     name: &'static str,
 }
 
@@ -167,6 +168,7 @@ fn observer_step_ns(c: ObserverCase, steps: usize) -> f64 {
     set(&mut i, VarType::Boolean, V::learn_gear, flag(c.learn));
     set(&mut i, VarType::Boolean, V::adapt_friction, flag(c.adapt));
     set(&mut i, VarType::Boolean, V::fault_detection, flag(c.checks));
+    set(&mut i, VarType::Boolean, V::grip_estimation, flag(c.grip));
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
     let h = 1e-3;
     let clock = Instant::now();
@@ -222,7 +224,15 @@ fn write_docs(report: &Report) {
 fn observer_lines(out: &mut Report) {
     // The rotor swings at about 1 Hz with 20 mm/s at the rack: the adaptation sees a reversal
     // every half second.
-    let case = |model, learn, vehicle, adapt, checks, name| ObserverCase { model, learn, vehicle, adapt, checks, name };
+    let case = |model, learn, vehicle, adapt, checks, name| ObserverCase {
+        model,
+        learn,
+        vehicle,
+        adapt,
+        checks,
+        grip: true,
+        name,
+    };
     let mut paper = None;
     for c in [
         case(1.0, false, false, false, true, "paper's, sec. 3"),
@@ -231,6 +241,10 @@ fn observer_lines(out: &mut Report) {
         case(2.0, false, false, false, true, "extended, learning off"),
         case(2.0, false, false, true, true, "extended, learning off, adapt_friction on"),
         case(2.0, true, true, false, false, "extended, learning with vehicle signals, fault_detection off"),
+        ObserverCase {
+            grip: false,
+            ..case(2.0, true, true, false, true, "extended, learning with vehicle signals, grip_estimation off")
+        },
     ] {
         // The fastest of three: this VM's neighbours slow single runs by up to 1.8x (measured:
         // the paper's observer at 148 and at 267 ns in two runs of the same build).
@@ -246,6 +260,44 @@ fn observer_lines(out: &mut Report) {
         ));
         out.line("");
     }
+    grip_line(out);
+}
+
+/// The grip estimate's own step (rfo-core's grip.rs, issue 28: at most 100 ns on top of the
+/// estimator), called directly on a corner that makes it read the trail and update mu.
+fn grip_line(out: &mut Report) {
+    use rfo_core::grip::{self, GripInputs, GripState};
+    let g = rfo_core::design::grip(&rfo_core::GripParams::NOMINAL, 1e-3, 8.6).expect("nominal grip design");
+    // A second of inputs, computed beforehand and cycled.
+    let inputs: Vec<GripInputs> = (0..1000)
+        .map(|k| {
+            let t = k as f64 * 1e-3;
+            let a_y = 6.0 * (2.0 * std::f64::consts::PI * t).sin();
+            GripInputs {
+                f_r: 300.0 * a_y + 20.0 * (7.0 * t).sin(),
+                x_r: 0.002 * a_y,
+                valid: true,
+                v_x: 22.0,
+                a_y,
+                omega_z: a_y / 22.0,
+            }
+        })
+        .collect();
+    let time = |n: usize| {
+        let mut s = GripState::new(&g);
+        let clock = Instant::now();
+        for k in 0..n {
+            grip::step(&g, &mut s, std::hint::black_box(&inputs[k % 1000]));
+        }
+        std::hint::black_box(&s);
+        clock.elapsed().as_secs_f64() * 1e9 / n as f64
+    };
+    time(10_000);
+    let ns = (0..3).map(|_| time(1_000_000)).fold(f64::INFINITY, f64::min);
+    out.line(format!(
+        "Grip estimate (grip_utilisation, mu_est; rfo-core grip::step called directly, a corner at 22 m/s): {ns:.0} ns per sample on top of the estimator (target 100 ns)."
+    ));
+    out.line("");
 }
 
 fn main() {

@@ -8,9 +8,10 @@
 
 pub mod variables;
 
+use rfo_core::grip::{self, Grip, GripInputs, GripState};
 use rfo_core::observer::{self as core_observer, Design, Inputs};
 pub use rfo_core::{ldo, learn, monitor, motor, two_mass};
-use rfo_core::{Params, P};
+use rfo_core::{GripParams, Params, G, P};
 
 use crate::fmi::{Model, ModelInfo, Values};
 use monitor::{Event, MonitorState};
@@ -62,6 +63,8 @@ struct Estimate {
     t0: f64,
     next: u64,
     started: bool,
+    /// The grip estimate's state (rfo-core's grip.rs).
+    grip: GripState,
     /// What the log has not been told yet (empty between steps: not part of the FMU state).
     pending: Pending,
 }
@@ -69,20 +72,31 @@ struct Estimate {
 #[derive(Default)]
 pub struct RackForceObserver {
     design: Option<Design>,
+    grip: Grip,
     est: Estimate,
 }
 
 /// The variable of each of the core's parameters (the same name); None for a name the table
 /// lacks (a test proves there is none).
-fn variable_of(p: P) -> Option<usize> {
-    VARIABLES.iter().position(|var| var.name == p.name())
+fn variable_of(name: &str) -> Option<usize> {
+    VARIABLES.iter().position(|var| var.name == name)
 }
 
 /// The parameter values in the core's struct.
 pub fn params(v: &Values) -> Result<Params, String> {
     let mut params = Params::NOMINAL;
     for &p in P::ALL {
-        let vr = variable_of(p).ok_or_else(|| format!("internal: no variable for the parameter {p:?}"))?;
+        let vr = variable_of(p.name()).ok_or_else(|| format!("internal: no variable for the parameter {p:?}"))?;
+        params.set(p, v.get(vr));
+    }
+    Ok(params)
+}
+
+/// The grip estimate's parameter values in the core's struct.
+pub fn grip_params(v: &Values) -> Result<GripParams, String> {
+    let mut params = GripParams::NOMINAL;
+    for &p in G::ALL {
+        let vr = variable_of(p.name()).ok_or_else(|| format!("internal: no variable for the parameter {p:?}"))?;
         params.set(p, v.get(vr));
     }
     Ok(params)
@@ -110,6 +124,13 @@ impl RackForceObserver {
         } else {
             v.set(V::friction_scale, 1.0);
         }
+        let g = &self.est.grip;
+        v.set(V::grip_utilisation, g.utilisation);
+        v.set(V::mu_est, g.mu);
+        v.set(V::grip_confidence, g.confidence);
+        v.set(V::F_yf_est, g.f_yf);
+        v.set(V::trail_est, g.trail);
+        v.set(V::trail_scale, g.trail_scale);
         v.set(V::estimate_valid, o.estimate_valid as u8 as f64);
         v.set(V::fault_code, o.fault_code as f64);
         v.set(V::nis, o.nis);
@@ -118,13 +139,20 @@ impl RackForceObserver {
 
 impl Model for RackForceObserver {
     fn configure(&mut self, values: &Values) -> Result<(), String> {
-        self.design = Some(Design::new(&params(values)?).map_err(|e| e.to_string())?);
+        let p = params(values)?;
+        let design = Design::new(&p).map_err(|e| e.to_string())?;
+        self.grip = rfo_core::design::grip(&grip_params(values)?, p.T_s, p.i_li0).map_err(|e| e.to_string())?;
+        self.design = Some(design);
         Ok(())
     }
 
     fn initialize(&mut self, v: &mut Values) {
         let Some(d) = &self.design else { return };
-        self.est = Estimate { core: d.initial(v.get(V::phi_ro), v.get(V::omega_ro)), ..Default::default() };
+        self.est = Estimate {
+            core: d.initial(v.get(V::phi_ro), v.get(V::omega_ro)),
+            grip: GripState::new(&self.grip),
+            ..Default::default()
+        };
         v.set(V::J_1m, d.one_mass.inertia);
         v.set(V::i_APA, d.one_mass.i_apa);
         let g = d.ldo.gain;
@@ -189,6 +217,7 @@ impl Model for RackForceObserver {
             est.t0 = t;
             est.next = 0;
             est.core = d.initial(inputs.phi_ro, inputs.omega_ro);
+            est.grip = GripState::new(&self.grip);
         }
         let end = t + h;
         if h / d.ts > MAX_SAMPLES_PER_STEP {
@@ -206,6 +235,12 @@ impl Model for RackForceObserver {
             let code = *input_code.get_or_insert_with(|| d.check_inputs(&mut est.core, &inputs, est.next));
             if let Some(event) = d.sample(&mut est.core, &inputs, code) {
                 est.pending.push(event, est.t0 + est.next as f64 * d.ts, inputs.steering());
+            }
+            if self.grip.on {
+                let (f_r, x_r, valid) = d.rack(&est.core);
+                let bus = &inputs.vehicle;
+                let seen = GripInputs { f_r, x_r, valid, v_x: bus.v_x, a_y: bus.a_y, omega_z: bus.omega_z };
+                grip::step(&self.grip, &mut est.grip, &seen);
             }
             est.next += 1;
         }
@@ -262,9 +297,12 @@ impl Model for RackForceObserver {
         c.mon.save(out);
         c.motor.save(out);
         c.two.save(out);
+        e.grip.save(out);
     }
 
     fn load_state(&mut self, data: &[f64]) -> Result<(), String> {
+        let (data, grip_words) = data.split_at(data.len().saturating_sub(grip::WORDS));
+        let grip = GripState::load(grip_words).ok_or("observer state: the grip estimate's words are invalid")?;
         let (head, rest) = data.split_at(data.len().min(8));
         let [x0, x1, x2, t_f, t0, next, started, nis] = head else {
             return Err(format!("observer state: {} words, expected at least 8", data.len()));
@@ -292,6 +330,7 @@ impl Model for RackForceObserver {
             t0: *t0,
             next: *next as u64,
             started: *started != 0.0,
+            grip,
             pending: Pending::default(),
         };
         Ok(())
@@ -375,13 +414,19 @@ mod tests {
         // One source of truth: the core's nominal Params (what an ECU starts from) are the FMU's
         // start values, parameter for parameter, and every parameter of the FMU is the core's.
         for &p in P::ALL {
-            let var = &VARIABLES[variable_of(p).unwrap_or_else(|| panic!("no variable {p:?}"))];
+            let var = &VARIABLES[variable_of(p.name()).unwrap_or_else(|| panic!("no variable {p:?}"))];
             assert_eq!(var.causality, crate::fmi::Causality::Parameter, "{p:?}");
             assert_eq!(var.start, Params::NOMINAL.get(p), "{p:?}");
             assert_eq!(var.unit, p.unit(), "{p:?}");
         }
+        for &p in G::ALL {
+            let var = &VARIABLES[variable_of(p.name()).unwrap_or_else(|| panic!("no variable {p:?}"))];
+            assert_eq!(var.causality, crate::fmi::Causality::Parameter, "{p:?}");
+            assert_eq!(var.start, GripParams::NOMINAL.get(p), "{p:?}");
+            assert_eq!(var.unit, p.unit(), "{p:?}");
+        }
         let fmu_parameters = VARIABLES.iter().filter(|var| var.causality == crate::fmi::Causality::Parameter);
-        assert_eq!(fmu_parameters.count(), P::ALL.len());
+        assert_eq!(fmu_parameters.count(), P::ALL.len() + G::ALL.len());
         for (start, output) in LEARNED_START.iter().zip(LEARNED_OUTPUTS) {
             assert_eq!(format!("{start:?}"), format!("{output:?}_start"));
         }

@@ -157,4 +157,25 @@ model_variables! {
     learn_balance_time: Real Parameter Fixed = 5.0, "s", "Model 2 learning: a sample is learned from only if the rack slid in each direction at least 5 % of this recent time (one way only, friction and load cannot be told apart)", min = 0.0;
     learn_speed: Real Parameter Fixed = 0.0015, "m/s", "Model 2 learning: the rack speed beyond which it slides for the identification (slower, the friction is in its Stribeck range and the estimate's error is not the friction law's)", min = 0.0;
     load_share: Real Output Continuous = 0.0, "1", "Model 2 learning: how far the estimate rests on the load model (vehicle path) rather than the steering signals, the DC gain from the load model's force to F_r_est at the present friction slope (0: not used)";
+    // Grip from the rack force (rfo-core grip.rs, issue 28): appended, so earlier value references stay
+    grip_utilisation: Real Output Continuous = 0.0, "1", "Front axle's friction utilisation |F_yf| / (mu F_zf), 0..1: from the trail (the aligning moment in F_r_est over F_yf_est, brush tyre model) where |F_yf| > 0.1 F_zf, else |F_yf| / (mu_est F_zf); 0 below v_x 5 m/s";
+    mu_est: Real Output Continuous = 0.0, "1", "Road friction coefficient estimate: |F_yf| / (grip_utilisation F_zf) while observable (grip_confidence > 0), else held (starts at mu_start); never below the friction in use";
+    grip_confidence: Real Output Continuous = 0.0, "1", "How far mu is observable now, 0..1: 0 straight ahead, slowly or below 40 % utilisation, 1 from 60 % on with |F_yf| > 0.2 F_zf";
+    F_yf_est: Real Output Continuous = 0.0, "N", "Front axle's lateral force from a_y and the yaw acceleration (m l_r a_y + I_z_veh omega_z') / (l_f + l_r), filtered (grip_filter)";
+    trail_est: Real Output Continuous = 0.0, "m", "Total trail: the aligning moment F_r_est / i_li - k_w delta (delayed by grip_delay, filtered) over F_yf_est; n_c + n_p0 while not read";
+    trail_scale: Real Output Continuous = 0.0, "1", "Trail level learned at low utilisation relative to n_c + n_p0 (tyre, caster and the estimate's gain; carry it over as trail_scale_start)";
+    grip_estimation: Boolean Parameter Fixed = 1.0, "", "Estimate the front axle's grip utilisation and the road's mu from F_r_est and the vehicle bus (v_x, a_y, omega_z)";
+    m_veh: Real Parameter Fixed = 1550.0, "kg", "Vehicle mass (nominal)", min = 0.0;
+    I_z_veh: Real Parameter Fixed = 2500.0, "kg.m2", "Vehicle yaw inertia (nominal)", min = 0.0;
+    l_f: Real Parameter Fixed = 1.40, "m", "Centre of gravity to front axle", min = 0.0;
+    l_r: Real Parameter Fixed = 1.41, "m", "Centre of gravity to rear axle", min = 0.0;
+    n_c: Real Parameter Fixed = 0.025, "m", "Caster (mechanical) trail", min = 0.0;
+    n_p0: Real Parameter Fixed = 0.030, "m", "Tyre's pneumatic trail at zero slip", min = 0.0;
+    k_w: Real Parameter Fixed = 120.0, "N.m/rad", "Kingpin moment per wheel angle (jacking), subtracted from the aligning moment", min = 0.0;
+    i_li2: Real Parameter Fixed = 229.0, "rad/m3", "Linkage progression: i_li(x_r) = i_li0 + i_li2 x_r^2 (as the plant)", min = 0.0;
+    grip_filter: Real Parameter Fixed = 0.03, "s", "Time constant of the critically damped second-order low-pass on a_y, omega_z (its rate is the yaw acceleration) and the aligning moment", min = 0.0;
+    grip_delay: Real Parameter Fixed = 0.025, "s", "Delay of the aligning moment to meet the bus signals (their latency and half their period), rounded to samples, at most 63", min = 0.0;
+    trail_memory: Real Parameter Fixed = 20.0, "s", "Time constant of the trail scale's learning (while learning); 0: not learned", min = 0.0;
+    mu_start: Real Parameter Fixed = 1.0, "1", "mu_est to start from (mu_est of an earlier run to carry it over)", min = 0.1, max = 1.5;
+    trail_scale_start: Real Parameter Fixed = 1.0, "1", "Trail scale to start from (trail_scale of an earlier run)", min = 0.5, max = 2.0;
 }
