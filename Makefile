@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all examples docs planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo docs-check ecu test test-rust test-python bench error-budget tune model-descriptions panic-probe memcheck memcheck-short mutants clean
+.PHONY: all examples docs grip planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo docs-check ecu test test-rust test-python bench error-budget tune model-descriptions panic-probe memcheck memcheck-short mutants clean
 
 all: demo
 
@@ -27,9 +27,17 @@ fmus: setup
 platform-hosts: fmus
 	$(CARGO) run --release --quiet -p packaging -- --platform-hosts
 
-# The coupled validation: every scenario, its table and plots under results/.
+# The coupled validation: every scenario, its table and plots under results/, then the grip runs.
 demo: fmus
 	$(PY) validation/run.py all --write-docs
+	$(PY) validation/grip.py --population $(GRIP_SAMPLES) --write-docs
+
+# Grip from the rack force (validation/grip.py, issue 28): the grip scenarios on the car with a
+# Magic Formula tyre, cold and warm, and GRIP_SAMPLES samples of the tolerances (two processes,
+# about 12 s per sample); tables into docs/grip.md and the README, plots in results/grip/.
+GRIP_SAMPLES ?= 40
+grip: fmus
+	$(PY) validation/grip.py --population $(GRIP_SAMPLES) --write-docs
 
 test: fmus test-rust memcheck-short test-python
 

@@ -246,7 +246,14 @@ class EcuAssist:
 class SingleTrackVehicle:
     """Single-track vehicle with tyre lag, aligning moment about the kingpins and a Dahl-type
     parking torque (shared/spec/manoeuvres.md). State: sideslip, yaw rate, tyre forces and
-    parking torque; integrated with explicit substeps (its dynamics are slow)."""
+    parking torque; integrated with explicit substeps (its dynamics are slow).
+
+    Tyres: `tyre = "spec"` the spec's linear force saturated at mu F_z with a pneumatic trail
+    falling linearly to 0 at alpha_sl; `tyre = "magic_formula"` Pacejka's Magic Formula for the
+    lateral force, F_y = D sin(C atan(B alpha - E (B alpha - atan(B alpha)))), D = mu F_z,
+    B C D = the cornering stiffness, and for the pneumatic trail,
+    n_p = n_p0 cos(C_t atan(B_t alpha)), B_t = mf_bt B (the trail passes 0 near the force's peak
+    and turns negative beyond): not the brush model that the observer's grip estimate assumes."""
     speed: float                   # m/s
     m: float = 1550.0
     i_z: float = 2500.0
@@ -266,6 +273,11 @@ class SingleTrackVehicle:
     sigma_p: float = 0.3
     i_li0: float = 8.6
     i_li2: float = 229.0
+    tyre: str = "spec"
+    mf_c: float = 1.3
+    mf_e: float = -0.5
+    mf_ct: float = 1.15
+    mf_bt: float = 2.26
     # beta, r, F_yf, F_yr, M_p, heading psi, lateral position y (for the path of a lane change)
     state: np.ndarray = field(default_factory=lambda: np.zeros(7))
 
@@ -290,9 +302,8 @@ class SingleTrackVehicle:
             if v > 0.5:
                 alpha_f = delta - beta - self.l_f * r / v
                 alpha_r = -beta + self.l_r * r / v
-                lim_f, lim_r = self.mu * f_zf, self.mu * f_zr
-                target_f = max(-lim_f, min(lim_f, self.c_f * alpha_f))
-                target_r = max(-lim_r, min(lim_r, self.c_r * alpha_r))
+                target_f = self.lateral_force(alpha_f, self.c_f, f_zf)
+                target_r = self.lateral_force(alpha_r, self.c_r, f_zr)
                 f_yf += dt * (v / self.sigma) * (target_f - f_yf)
                 f_yr += dt * (v / self.sigma) * (target_r - f_yr)
                 y += dt * v * math.sin(psi + beta)
@@ -307,10 +318,35 @@ class SingleTrackVehicle:
             m_p += dt * self.k_p * delta_rate * (1.0 - sgn * m_p / m_p_max)
             m_p *= math.exp(-dt * v / self.sigma_p)
         self.state[:] = (beta, r, f_yf, f_yr, m_p, psi, y)
-        alpha_sl = 3 * self.mu * f_zf / self.c_f
-        n_p = self.n_p0 * max(0.0, 1.0 - abs(alpha_f) / alpha_sl)
+        n_p = self.pneumatic_trail(alpha_f, f_zf)
+        self.alpha_f = alpha_f
         m_kp = (self.n_c + n_p) * f_yf + self.k_w * delta
         return i_li * (m_kp + m_p)
+
+    def _mf_b(self, c_alpha: float, f_z: float) -> float:
+        return c_alpha / (self.mf_c * self.mu * f_z)
+
+    def lateral_force(self, alpha: float, c_alpha: float, f_z: float) -> float:
+        """The tyre's steady-state lateral force of one axle (N) at slip angle alpha (rad)."""
+        if self.tyre == "magic_formula":
+            bx = self._mf_b(c_alpha, f_z) * alpha
+            return self.mu * f_z * math.sin(self.mf_c * math.atan(bx - self.mf_e * (bx - math.atan(bx))))
+        lim = self.mu * f_z
+        return max(-lim, min(lim, c_alpha * alpha))
+
+    def pneumatic_trail(self, alpha: float, f_zf: float) -> float:
+        """The front tyres' pneumatic trail (m) at slip angle alpha."""
+        if self.tyre == "magic_formula":
+            return self.n_p0 * math.cos(self.mf_ct * math.atan(self.mf_bt * self._mf_b(self.c_f, f_zf) * abs(alpha)))
+        alpha_sl = 3 * self.mu * f_zf / self.c_f
+        return self.n_p0 * max(0.0, 1.0 - abs(alpha) / alpha_sl)
+
+    def front_load(self) -> float:
+        return self.m * 9.81 * self.l_r / (self.l_f + self.l_r)
+
+    def front_utilisation(self) -> float:
+        """|F_yf| / (mu F_zf): how much of the front axle's friction its lateral force uses."""
+        return abs(self.state[2]) / (self.mu * self.front_load())
 
     def lateral_acceleration(self) -> float:
         return (self.state[2] + self.state[3]) / self.m

@@ -73,6 +73,15 @@ def observer_starts() -> dict:
     return starts
 
 
+def grip_parameters() -> set:
+    """The grip estimate's parameters (rfo-core's GripParams, from its declaration in params.rs):
+    the FMU's, not yet the C API's rfo_params (the grip step is the core's, its C binding to come)."""
+    import re
+    text = (ROOT / "rfo-core" / "src" / "params.rs").read_text()
+    block = text.split("G, GripParams;", 1)[1].split("}", 1)[0]
+    return set(re.findall(r"^\s*(\w+) = ", block, re.M))
+
+
 def record(kind: str, duration: float, folder: Path) -> dict:
     """The FMU coupled with the plant: its inputs per sample and its estimate, into folder."""
     name, extra = RECORDS[kind]
@@ -80,7 +89,7 @@ def record(kind: str, duration: float, folder: Path) -> dict:
     realism = S.Realism()
     params = dict(observer_starts(), **realism.observer_start(), **extra)
     names = [f for _, f, _ in struct_fields("rfo_params")]
-    missing = set(names) ^ set(params)
+    missing = set(names) ^ (set(params) - grip_parameters())
     if missing:
         raise SystemExit(f"error: rfo.h's rfo_params and the FMU's parameters differ: {sorted(missing)}")
     inputs, estimate = [], []

@@ -91,6 +91,9 @@ class CarRig:
     angle: Callable[[float], float] | None = None
     driver: PreviewDriver | None = None
     mu: float = 1.0
+    # the road's friction over time (a mu jump), else `mu` throughout
+    mu_at: Callable[[float], float] | None = None
+    tyre: str = "spec"
     pulse: RackPulse | None = None
     robot: SteeringRobot = field(default_factory=SteeringRobot)
     ecu: EcuAssist = field(default_factory=EcuAssist)
@@ -102,7 +105,7 @@ class CarRig:
     _last_target: float | None = None
 
     def __post_init__(self):
-        self.vehicle = SingleTrackVehicle(speed=self.speed_kmh / 3.6, mu=self.mu)
+        self.vehicle = SingleTrackVehicle(speed=self.speed_kmh / 3.6, mu=self.mu, tyre=self.tyre)
 
     def target(self, t, h):
         if self.driver is not None:
@@ -118,6 +121,8 @@ class CarRig:
         t_ha = self.robot.torque(target, rate, y["phi_sw"], y["omega_sw"])
         self.command = self.ecu(t, y["T_sen"], y["omega_ro"], self.speed_kmh)
         t_em_ref = self.command + (self.injection(t) if self.injection else 0.0)
+        if self.mu_at is not None:
+            self.vehicle.mu = self.mu_at(t)
         f_r = self.vehicle.rack_force(y["x_r"], y["v_r"], h)
         if self.pulse is not None:
             f_r += self.pulse(t)
@@ -125,6 +130,9 @@ class CarRig:
         self.recorded["omega_z"] = self.vehicle.state[1]
         self.recorded["vehicle_signals"] = self.bus(t, self.vehicle.speed, self.recorded["a_y"], self.vehicle.state[1])
         self.recorded["phi_sw_target"] = target
+        self.recorded["F_yf"] = self.vehicle.state[2]
+        self.recorded["mu"] = self.vehicle.mu
+        self.recorded["utilisation"] = self.vehicle.front_utilisation()
         return t_ha, t_em_ref, f_r
 
 
@@ -283,7 +291,10 @@ WARMUP = {
 # What the observer learned (outputs) and the parameters that start a run from it.
 LEARNED = {"friction_scale": "friction_scale_start", "load_k_x": "load_k_x_start",
            "load_k_x3": "load_k_x3_start", "load_k_ay": "load_k_ay_start", "load_k_yaw": "load_k_yaw_start",
-           "load_b": "load_b_start", "load_k_r": "load_k_r_start"}
+           "load_b": "load_b_start", "load_k_r": "load_k_r_start",
+           # the grip estimate's trail level (issue 28): the car's, kept; mu is the road's and
+           # each run starts from mu_start's default (a dry road)
+           "trail_scale": "trail_scale_start"}
 
 
 def warm_start(scenario: Scenario, duration=None, **kw) -> dict:
@@ -306,7 +317,8 @@ def warm_starts(scenario: Scenario, duration=None, **kw) -> dict:
 
 def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = None,
           plant_start=None, observer_start=None, rig=None, also: dict | None = None, fault=None,
-          vehicle_signals: bool = True, final: dict | None = None, steering_only=(), vehicle: dict | None = None):
+          vehicle_signals: bool = True, final: dict | None = None, steering_only=(), vehicle: dict | None = None,
+          record=()):
     """Runs the plant and the observer coupled at step h; yields (t, inputs, plant outputs,
     F_r_est, T_f_est, rig, plant) once per step, before the plant steps. `also` = {label: start
     values}: further observers fed the same signals (one plant run serves several observer
@@ -317,11 +329,13 @@ def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = N
     rig.recorded["observer_inputs"] holds all seven inputs. `final` (a dict) receives each
     observer's learned values (LEARNED's outputs) after the last step, under "" for the first
     observer and under its label for the others. `vehicle`: the car's parameters other than
-    its defaults (SingleTrackVehicle's names), for a population of cars."""
+    its defaults (SingleTrackVehicle's names), for a population of cars. `record`: further outputs
+    of the first observer, into rig.recorded["observed"] (a dict) each step."""
     duration = duration or scenario.duration
     rig = rig or scenario.rig(duration)
     if vehicle and hasattr(rig, "vehicle"):
-        rig.vehicle = SingleTrackVehicle(speed=rig.vehicle.speed, mu=rig.vehicle.mu, **vehicle)
+        rig.vehicle = SingleTrackVehicle(speed=rig.vehicle.speed, mu=rig.vehicle.mu,
+                                         **dict({"tyre": rig.vehicle.tyre}, **vehicle))
     plant = cosim.plant(dict(scenario.plant_start, **(plant_start or {})))
     obs_start = dict(realism.observer_start() if realism else {}, **(observer_start or {}))
     observer = cosim.observer(obs_start)
@@ -359,6 +373,8 @@ def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = N
             observer.step(h)
             f_est, t_f, rig.recorded["nis"] = observer.get("F_r_est", "T_f_est", "nis")
             rig.recorded["fault_code"] = observer.get_integer("fault_code")
+            if record:
+                rig.recorded["observed"] = dict(zip(record, observer.get(*record)))
             for label, other in others.items():
                 other.set_reals(OBSERVER_INPUTS + VEHICLE_INPUTS, seen[:4] + [0.0] * 3 if label in steering_only else seen)
                 other.step(h)

@@ -80,7 +80,10 @@ PINNED = {"ball_screw_stiffness": 0.9917381483614433, "belt_stiffness": 1.012164
           "rotor_inertia": 0.9441033637969071, "torsion_bar_stiffness": 0.9847374068130594,
           "vehicle_front_cornering_stiffness": 1.0684173791127982, "vehicle_mass": 0.9787992037472449,
           "vehicle_rear_cornering_stiffness": 0.9903581661429702, "vehicle_trail": 1.0257025461500886,
-          "viscous_damping": 1.2068419709964777, "wheel_inertia": 0.9553756143102902}
+          "viscous_damping": 1.2068419709964777, "wheel_inertia": 0.9553756143102902,
+          # the grip runs' tyre (appended 2026-12-17: the factors above are drawn as before)
+          "wheel_tyre_curvature": 0.7021279748784284, "wheel_tyre_shape": 0.9788538059220393,
+          "wheel_tyre_trail_shape": 1.0974654448946934}
 
 
 def test_a_pinned_sample_draws_the_stored_factors_in_this_process_and_in_a_dask_worker():
