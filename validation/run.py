@@ -265,6 +265,27 @@ def fault_table(results) -> str:
     return "\n".join(lines)
 
 
+def fault_table_compact(results) -> str:
+    """The README's form of the fault table: one row per fault, the scenarios side by side (time
+    to flag, worst deviation while flagged in % of RMS F_r, time to recover); docs/validation.md
+    has the full one."""
+    ms = lambda x: "-" if not math.isfinite(x) else f"{1e3 * x:.0f}"  # noqa: E731
+    names = list(dict.fromkeys(name for name, *_ in results))
+    by = {(name, label): (index, f) for name, index, label, f in results}
+    labels = list(dict.fromkeys(label for _, index, label, _f in results if index >= 0))
+    head = "| fault | " + " | ".join(f"{n}: flagged after / worst while flagged / recovered after" for n in names) + " |"
+    lines = [head, "|" + "---|" * (len(names) + 1)]
+    for label in labels:
+        cells = []
+        for n in names:
+            index, f = by[(n, label)]
+            worst = "-" if not math.isfinite(f["worst_flagged"]) else f"{100 * f['worst_flagged'] / f['rms_F_r']:.0f} %"
+            with_unit = lambda x: "-" if ms(x) == "-" else f"{ms(x)} ms"  # noqa: E731
+            cells.append(f"{with_unit(f['t_flag'])} / {worst} / {with_unit(f['t_recover'])}")
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 FAULT_NOTE = ("Each fault starts halfway through the run, with the sensor effects of 'sensors + mismatch' but the "
               "observer on the right parameters. Time to flag: from the fault's start to the first sample with "
               "estimate_valid false; time to recover: from its end until estimate_valid is true for good. The gain "
@@ -714,8 +735,8 @@ def main(argv=None):
         ok &= block_check(ROOT / "README.md", HEADLINE_BEGIN, HEADLINE_END, headline_table(rows), args.write_docs)
         ok &= block_check(ROOT / "docs" / "observer.md", TARGETS_BEGIN, TARGETS_END, targets_table(rows),
                           args.write_docs)
-        ok &= block_check(ROOT / "README.md", FAULTS_BEGIN, FAULTS_END, fault_table(fault_rows) + "\n\n" + false_flags(rows),
-                          args.write_docs)
+        ok &= block_check(ROOT / "README.md", FAULTS_BEGIN, FAULTS_END,
+                          fault_table_compact(fault_rows) + "\n\n" + false_flags(rows), args.write_docs)
         if not ok:
             return 1
         if args.write_docs:
