@@ -109,3 +109,20 @@ def test_the_validation_tyre_is_not_the_observers(theta):
     u = (1.0 - eta) ** (1.0 / 3.0)
     brush = 3 * u ** 3 / (1 + u + u * u)
     assert abs(rho - brush) > 0.01 or math.isclose(eta, 1.0), (theta, rho, brush)
+
+
+@pytest.mark.parametrize("start,named", [({"grip_filter": 1e-4}, "grip_filter"), ({"m_veh": -1.0}, "m_veh"),
+                                         ({"mu_start": 0.0}, "mu_start"), ({"grip_delay": 2.0}, "grip_delay")])
+def test_a_bad_grip_parameter_is_refused_by_name_and_another_instance_carries_on(start, named):
+    import cosim
+    log = cosim.MessageLog()
+    with pytest.raises(Exception):
+        cosim.Slave(cosim.fmu_path("RackForceObserver"), "bad", start, callbacks=log.callbacks).free()
+    assert named in log.text(), log.text()
+    good = cosim.observer({})
+    try:
+        good.set_reals(["v_x", "a_y", "omega_z"], [20.0, 3.0, 0.1])
+        good.step(1e-3)
+        assert good.get("mu_est")[0] == 1.0
+    finally:
+        good.free()
