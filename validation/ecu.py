@@ -75,7 +75,7 @@ def observer_starts() -> dict:
 
 def grip_parameters() -> set:
     """The grip estimate's parameters (rfo-core's GripParams, from its declaration in params.rs):
-    the FMU's, not yet the C API's rfo_params (the grip step is the core's, its C binding to come)."""
+    the FMU's, in the C API's rfo_grip_params, not its rfo_params."""
     import re
     text = (ROOT / "rfo-core" / "src" / "params.rs").read_text()
     block = text.split("G, GripParams;", 1)[1].split("}", 1)[0]

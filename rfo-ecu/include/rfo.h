@@ -26,6 +26,8 @@ extern "C" {
 /* Bytes of an f32 observer (its gain tables in flash, floats); its tables' magic. */
 #define RFO_OBSERVER_F32_BYTES 3072
 #define RFO_TABLES_F32_MAGIC 0x52464f5f54425331ull
+/* Bytes of the grip estimate's storage (rfo_grip_size() tells what this target uses). */
+#define RFO_GRIP_BYTES 1280
 
 #define RFO_OK (0) /* done */
 #define RFO_EVENT (1) /* rfo_step: a fault episode began or ended at this sample */
@@ -125,6 +127,24 @@ typedef struct rfo_params {
     double learn_speed; /* m/s */
 } rfo_params;
 
+/* The grip estimate's parameters: the FMU's, same names, units and nominal values. */
+typedef struct rfo_grip_params {
+    double grip_estimation; /* 0 or 1 */
+    double m_veh; /* kg */
+    double I_z_veh; /* kg.m2 */
+    double l_f; /* m */
+    double l_r; /* m */
+    double n_c; /* m */
+    double n_p0; /* m */
+    double k_w; /* N.m/rad */
+    double i_li2; /* rad/m3 */
+    double grip_filter; /* s */
+    double grip_delay; /* s */
+    double trail_memory; /* s */
+    double mu_start; /* 1 */
+    double trail_scale_start; /* 1 */
+} rfo_grip_params;
+
 typedef struct rfo_inputs {
     double T_em; /* N.m: motor torque the ECU commands */
     double T_sen; /* N.m: torque sensor */
@@ -183,6 +203,15 @@ typedef struct rfo_outputs_f32 {
     uint32_t fault_code; /* the checks that fired in the current episode (bits) */
 } rfo_outputs_f32;
 
+typedef struct rfo_grip_outputs {
+    double grip_utilisation; /* 1: the front axle's friction utilisation */
+    double mu_est; /* 1: the road's friction coefficient estimate */
+    double grip_confidence; /* 1: how far mu is observable now */
+    double f_yf_est; /* N: the front axle's lateral force */
+    double trail_est; /* m: the total trail read */
+    double trail_scale; /* 1: the trail level learned */
+} rfo_grip_outputs;
+
 /* An observer's storage, owned by the caller (static RAM on an ECU). */
 typedef struct rfo_observer {
     uint64_t words[RFO_OBSERVER_BYTES / 8];
@@ -232,6 +261,18 @@ int32_t rfo_init_f32(rfo_observer_f32 *storage, const rfo_params *params, char *
 int32_t rfo_init_tables_f32(rfo_observer_f32 *storage, const rfo_params *params, const rfo_tables_f32 *tables,
                             char *message, size_t message_len);
 int32_t rfo_step_f32(rfo_observer_f32 *storage, const rfo_inputs_f32 *inputs, rfo_outputs_f32 *outputs);
+
+/* The grip estimate (docs/grip.md): after each rfo_step, on its outputs and inputs. */
+typedef struct rfo_grip {
+    uint64_t words[RFO_GRIP_BYTES / 8];
+} rfo_grip;
+
+int32_t rfo_grip_params_nominal(rfo_grip_params *out);
+uint32_t rfo_grip_size(void);
+int32_t rfo_grip_init(rfo_grip *storage, const rfo_grip_params *params, double t_s, double i_li0, char *message,
+                      size_t message_len);
+int32_t rfo_grip_step(rfo_grip *storage, const rfo_outputs *estimate, const rfo_inputs *inputs,
+                      rfo_grip_outputs *outputs);
 
 #ifdef __cplusplus
 }

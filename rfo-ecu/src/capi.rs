@@ -4,9 +4,10 @@ use core::borrow::Borrow;
 use core::fmt::Write;
 use core::mem::{align_of, size_of, MaybeUninit};
 
+use rfo_core::grip::{self, Grip, GripInputs, GripState};
 use rfo_core::learn::{Vehicle, K};
 use rfo_core::two_mass::Tables;
-use rfo_core::{single, Inputs, Observer, Params};
+use rfo_core::{single, GripParams, Inputs, Observer, Params};
 
 /// Bytes of an `rfo_observer` (the header's RFO_OBSERVER_BYTES); the build fails on a target
 /// where the observer does not fit.
@@ -69,6 +70,34 @@ const _: () = assert!(
         && align_of::<Slot<Observer<&'static Tables>>>() <= 8
         && align_of::<Slot<F32Observer>>() <= 8
 );
+
+/// Bytes of an `rfo_grip`: the grip estimate's design and state (rfo-core's grip.rs).
+pub const GRIP_BYTES: usize = 1280;
+
+/// An `rfo_grip`.
+pub type RfoGrip = Storage<GRIP_BYTES>;
+
+/// What an `rfo_grip` holds.
+struct GripEstimate {
+    design: Grip,
+    state: GripState,
+}
+
+const _: () = assert!(size_of::<Slot<GripEstimate>>() <= GRIP_BYTES, "RFO_GRIP_BYTES is too small for this target");
+const _: () = assert!(align_of::<Slot<GripEstimate>>() <= 8);
+
+/// What the grip estimate tells after a sample (rfo_grip_outputs), the FMU's outputs of the same
+/// names.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RfoGripOutputs {
+    pub grip_utilisation: f64,
+    pub mu_est: f64,
+    pub grip_confidence: f64,
+    pub f_yf_est: f64,
+    pub trail_est: f64,
+    pub trail_scale: f64,
+}
 
 /// Marks an `rfo_tables` (and its layout's version).
 pub const TABLES_MAGIC: u64 = 0x5246_4f5f_5442_4c31; // "RFO_TBL1"
@@ -544,6 +573,112 @@ pub unsafe extern "C" fn rfo_step_f32(
     status(o.design.finite(&o.est), event.is_some())
 }
 
+/// The grip estimate's nominal parameters.
+///
+/// # Safety
+/// `out` is null or points to an `rfo_grip_params`.
+#[no_mangle]
+pub unsafe extern "C" fn rfo_grip_params_nominal(out: *mut GripParams) -> i32 {
+    match out.as_mut() {
+        Some(p) => {
+            *p = GripParams::NOMINAL;
+            RFO_OK
+        }
+        None => RFO_NULL_POINTER,
+    }
+}
+
+/// Bytes the grip estimate needs on this target (at most RFO_GRIP_BYTES).
+#[no_mangle]
+pub extern "C" fn rfo_grip_size() -> u32 {
+    size_of::<Slot<GripEstimate>>() as u32
+}
+
+/// Designs the grip estimate into `storage` for the observer's sample period `t_s` (s) and
+/// linkage ratio `i_li0` (rad/m, rfo_params' values); on refusal writes why into `message`.
+///
+/// # Safety
+/// `storage` is null or points to an `rfo_grip`; `params` is null or points to an
+/// `rfo_grip_params`; `message` is null or points to `message_len` writable bytes.
+#[no_mangle]
+pub unsafe extern "C" fn rfo_grip_init(
+    storage: *mut RfoGrip,
+    params: *const GripParams,
+    t_s: f64,
+    i_li0: f64,
+    message: *mut u8,
+    message_len: usize,
+) -> i32 {
+    let (Some(storage), Some(params)) = (storage.as_mut(), params.as_ref()) else {
+        return RFO_NULL_POINTER;
+    };
+    forget::<GripEstimate, GRIP_BYTES>(storage);
+    if !(i_li0 > 0.0 && i_li0.is_finite()) {
+        // A fixed text: core's float formatting would cost an ECU about 20 kB of flash.
+        tell(
+            message,
+            message_len,
+            format_args!("i_li0 (rad/m, rfo_params' linkage ratio) must be positive and finite"),
+        );
+        return RFO_BAD_PARAMETERS;
+    }
+    let empty = GripEstimate { design: Grip::default(), state: GripState::default() };
+    init_in_place(
+        storage,
+        empty,
+        |g| {
+            g.design = rfo_core::design::grip(params, t_s, i_li0)?;
+            g.state = GripState::new(&g.design);
+            Ok(())
+        },
+        message,
+        message_len,
+    )
+}
+
+/// One sample of the grip estimate, after rfo_step: it reads that sample's estimate (`f_r_est`,
+/// `x_r_est`, `estimate_valid` of `estimate`) and bus signals (`v_x`, `a_y`, `omega_z` of
+/// `inputs`).
+///
+/// # Safety
+/// `storage` is null or points to an `rfo_grip` (initialised by rfo_grip_init or not); the
+/// others are null or point to their structs.
+#[no_mangle]
+pub unsafe extern "C" fn rfo_grip_step(
+    storage: *mut RfoGrip,
+    estimate: *const RfoOutputs,
+    inputs: *const RfoInputs,
+    outputs: *mut RfoGripOutputs,
+) -> i32 {
+    let (Some(storage), Some(e), Some(u), Some(out)) =
+        (storage.as_mut(), estimate.as_ref(), inputs.as_ref(), outputs.as_mut())
+    else {
+        return RFO_NULL_POINTER;
+    };
+    let Some(g) = initialised::<GripEstimate, GRIP_BYTES>(storage) else {
+        return RFO_NOT_INITIALISED;
+    };
+    let seen = GripInputs {
+        f_r: e.f_r_est,
+        x_r: e.x_r_est,
+        valid: e.estimate_valid != 0,
+        v_x: u.v_x,
+        a_y: u.a_y,
+        omega_z: u.omega_z,
+    };
+    grip::step(&g.design, &mut g.state, &seen);
+    let s = &g.state;
+    *out = RfoGripOutputs {
+        grip_utilisation: s.utilisation,
+        mu_est: s.mu,
+        grip_confidence: s.confidence,
+        f_yf_est: s.f_yf,
+        trail_est: s.trail,
+        trail_scale: s.trail_scale,
+    };
+    RFO_OK
+}
+
 /// rfo_step's return code: not finite, an event, or done.
 fn status(finite: bool, event: bool) -> i32 {
     if !finite {
@@ -681,7 +816,10 @@ pub mod header {
         let _ = writeln!(h, "#define RFO_TABLES_MAGIC 0x{TABLES_MAGIC:016x}ull");
         let _ = writeln!(h, "/* Bytes of an f32 observer (its gain tables in flash, floats); its tables' magic. */");
         let _ = writeln!(h, "#define RFO_OBSERVER_F32_BYTES {OBSERVER_F32_BYTES}");
-        let _ = writeln!(h, "#define RFO_TABLES_F32_MAGIC 0x{TABLES_F32_MAGIC:016x}ull\n");
+        let _ = writeln!(h, "#define RFO_TABLES_F32_MAGIC 0x{TABLES_F32_MAGIC:016x}ull");
+        let _ =
+            writeln!(h, "/* Bytes of the grip estimate's storage (rfo_grip_size() tells what this target uses). */");
+        let _ = writeln!(h, "#define RFO_GRIP_BYTES {GRIP_BYTES}\n");
         for (name, value, doc) in [
             ("RFO_OK", RFO_OK, "done"),
             ("RFO_EVENT", RFO_EVENT, "rfo_step: a fault episode began or ended at this sample"),
@@ -702,6 +840,15 @@ pub mod header {
             let _ = writeln!(h, "    double {}; /* {} */", p.name(), unit);
         }
         let _ = writeln!(h, "}} rfo_params;\n");
+        let _ = writeln!(h, "/* The grip estimate's parameters: the FMU's, same names, units and nominal values. */");
+        let _ = writeln!(h, "typedef struct rfo_grip_params {{");
+        // GripParams is repr(C) of f64 in G::ALL's order.
+        for &p in rfo_core::G::ALL {
+            let unit = if p.unit().is_empty() { "0 or 1" } else { p.unit() };
+            let _ = writeln!(h, "    double {}; /* {} */", p.name(), unit);
+        }
+        let _ = writeln!(h, "}} rfo_grip_params;\n");
+        assert_eq!(size_of::<GripParams>(), 8 * rfo_core::G::ALL.len());
         fields(&mut h, "rfo_inputs", "double", &inputs!(RfoInputs), &[]);
         fields(&mut h, "rfo_outputs", "double", &outputs!(RfoOutputs), &FLAGS);
         assert_eq!(offset_of!(RfoOutputs, estimate_valid), 8 * (outputs!(RfoOutputs).len() + 6));
@@ -716,6 +863,24 @@ pub mod header {
         assert_eq!(offset_of!(RfoInputsF32, phi_ro_base), 4 * 7);
         fields(&mut h, "rfo_outputs_f32", "float", &outputs!(RfoOutputsF32), &FLAGS);
         assert_eq!(offset_of!(RfoOutputsF32, estimate_valid), 4 * (outputs!(RfoOutputsF32).len() + 6));
+        fields(
+            &mut h,
+            "rfo_grip_outputs",
+            "double",
+            &[
+                (
+                    "grip_utilisation",
+                    offset_of!(RfoGripOutputs, grip_utilisation),
+                    "1: the front axle's friction utilisation",
+                ),
+                ("mu_est", offset_of!(RfoGripOutputs, mu_est), "1: the road's friction coefficient estimate"),
+                ("grip_confidence", offset_of!(RfoGripOutputs, grip_confidence), "1: how far mu is observable now"),
+                ("f_yf_est", offset_of!(RfoGripOutputs, f_yf_est), "N: the front axle's lateral force"),
+                ("trail_est", offset_of!(RfoGripOutputs, trail_est), "m: the total trail read"),
+                ("trail_scale", offset_of!(RfoGripOutputs, trail_scale), "1: the trail level learned"),
+            ],
+            &[],
+        );
         h.push_str("/* An observer's storage, owned by the caller (static RAM on an ECU). */\n");
         h.push_str("typedef struct rfo_observer {\n    uint64_t words[RFO_OBSERVER_BYTES / 8];\n} rfo_observer;\n\n");
         h.push_str("/* An observer whose gain tables are a constant (rfo_init_tables), owned by the caller. */\n");
@@ -753,6 +918,14 @@ pub mod header {
              int32_t rfo_init_tables_f32(rfo_observer_f32 *storage, const rfo_params *params, const rfo_tables_f32 *tables,\n\
              \x20                           char *message, size_t message_len);\n\
              int32_t rfo_step_f32(rfo_observer_f32 *storage, const rfo_inputs_f32 *inputs, rfo_outputs_f32 *outputs);\n\n\
+             /* The grip estimate (docs/grip.md): after each rfo_step, on its outputs and inputs. */\n\
+             typedef struct rfo_grip {\n    uint64_t words[RFO_GRIP_BYTES / 8];\n} rfo_grip;\n\n\
+             int32_t rfo_grip_params_nominal(rfo_grip_params *out);\n\
+             uint32_t rfo_grip_size(void);\n\
+             int32_t rfo_grip_init(rfo_grip *storage, const rfo_grip_params *params, double t_s, double i_li0, char *message,\n\
+             \x20                     size_t message_len);\n\
+             int32_t rfo_grip_step(rfo_grip *storage, const rfo_outputs *estimate, const rfo_inputs *inputs,\n\
+             \x20                     rfo_grip_outputs *outputs);\n\n\
              #ifdef __cplusplus\n}\n#endif\n\n#endif /* RFO_H */\n",
         );
         h
@@ -781,6 +954,57 @@ mod tests {
         assert_eq!(unsafe { rfo_params_nominal(&mut p) }, RFO_OK);
         assert_eq!(unsafe { rfo_init(&mut *storage, &p, core::ptr::null_mut(), 0) }, RFO_OK);
         storage
+    }
+
+    #[test]
+    fn the_grip_estimate_through_the_api_is_the_cores_and_refuses_what_it_must() {
+        // A corner at 20 m/s on the observer's outputs: rfo_grip_step gives the core's grip
+        // step bit for bit; null pointers, a storage never initialised and a bad parameter are
+        // refused (the last with its name).
+        let mut storage = Box::new(RfoGrip::UNINIT);
+        let mut p = GripParams::NOMINAL;
+        let mut out = RfoGripOutputs::default();
+        let (estimate, inputs) = (RfoOutputs::default(), RfoInputs::default());
+        unsafe {
+            assert_eq!(rfo_grip_step(&mut *storage, &estimate, &inputs, &mut out), RFO_NOT_INITIALISED);
+            assert_eq!(rfo_grip_params_nominal(core::ptr::null_mut()), RFO_NULL_POINTER);
+            assert_eq!(rfo_grip_params_nominal(&mut p), RFO_OK);
+            assert_eq!(rfo_grip_init(core::ptr::null_mut(), &p, 1e-3, 8.6, core::ptr::null_mut(), 0), RFO_NULL_POINTER);
+            let mut message = [0u8; 120];
+            let mut bad = p;
+            bad.grip_filter = 1e-4;
+            let code = rfo_grip_init(&mut *storage, &bad, 1e-3, 8.6, message.as_mut_ptr(), message.len());
+            assert_eq!(code, RFO_BAD_PARAMETERS);
+            let text = std::str::from_utf8(&message[..message.iter().position(|&b| b == 0).unwrap()]).unwrap();
+            assert!(text.contains("grip_filter"), "{text}");
+            assert_eq!(rfo_grip_step(&mut *storage, &estimate, &inputs, &mut out), RFO_NOT_INITIALISED);
+            assert_eq!(rfo_grip_init(&mut *storage, &p, 1e-3, 8.6, core::ptr::null_mut(), 0), RFO_OK);
+            assert_eq!(rfo_grip_step(&mut *storage, core::ptr::null(), &inputs, &mut out), RFO_NULL_POINTER);
+        }
+        assert!(rfo_grip_size() as usize <= GRIP_BYTES);
+        let g = rfo_core::design::grip(&p, 1e-3, 8.6).unwrap();
+        let mut core_state = GripState::new(&g);
+        for k in 0..3000 {
+            let t = k as f64 * 1e-3;
+            let a_y = 5.0 * (t / 3.0).min(1.0);
+            let estimate =
+                RfoOutputs { f_r_est: 240.0 * a_y, x_r_est: 0.002 * a_y, estimate_valid: 1, ..Default::default() };
+            let inputs = RfoInputs { v_x: 20.0, a_y, omega_z: a_y / 20.0, ..Default::default() };
+            assert_eq!(unsafe { rfo_grip_step(&mut *storage, &estimate, &inputs, &mut out) }, RFO_OK);
+            let seen = GripInputs {
+                f_r: estimate.f_r_est,
+                x_r: estimate.x_r_est,
+                valid: true,
+                v_x: 20.0,
+                a_y,
+                omega_z: a_y / 20.0,
+            };
+            grip::step(&g, &mut core_state, &seen);
+            assert_eq!(out.grip_utilisation.to_bits(), core_state.utilisation.to_bits(), "sample {k}");
+            assert_eq!(out.mu_est.to_bits(), core_state.mu.to_bits(), "sample {k}");
+            assert_eq!(out.trail_scale.to_bits(), core_state.trail_scale.to_bits(), "sample {k}");
+        }
+        assert!(out.grip_utilisation > 0.1 && out.f_yf_est > 1000.0, "{out:?}");
     }
 
     #[test]
