@@ -380,30 +380,12 @@ GRIP_PATTERNS = ("src/**/*.rs", "rfo-core/src/**/*.rs", "rfo-core/Cargo.toml", "
 
 
 def fingerprint(root: Path = ROOT) -> str:
-    saved = SOURCES.PATTERNS
-    try:
-        SOURCES.PATTERNS = GRIP_PATTERNS
-        return SOURCES.fingerprint(root)
-    finally:
-        SOURCES.PATTERNS = saved
+    return SOURCES.fingerprint(root, GRIP_PATTERNS)
 
 
 def block(path: Path, begin: str, end: str, content: str, write: bool) -> bool:
-    text = path.read_text()
-    if begin not in text or end not in text:
-        print(f"error: {path} has no markers {begin}", file=sys.stderr)
-        return False
-    head, rest = text.split(begin, 1)
-    _, tail = rest.split(end, 1)
-    new = f"{head}{begin}\n{content}\n{end}{tail}"
-    if write:
-        path.write_text(new)
-        return True
-    if new != text:
-        print(f"error: the grip table in {path} is stale; run `make grip` (validation/grip.py --write-docs)",
-              file=sys.stderr)
-        return False
-    return True
+    """sources.block for this script's tables."""
+    return SOURCES.block(path, begin, end, content, write, "`make grip` (validation/grip.py --write-docs)")
 
 
 def main(argv=None) -> int:

@@ -484,22 +484,8 @@ def summary(rows, margins, h, estimates=None, fault_rows=None):
 
 
 def block_check(path: Path, begin: str, end: str, content: str, write: bool) -> bool:
-    """Writes `content` between the markers of `path` (`write`), or tells whether it is there."""
-    text = path.read_text()
-    if begin not in text or end not in text:
-        print(f"error: {path} has no markers {begin}", file=sys.stderr)
-        return False
-    head, rest = text.split(begin, 1)
-    _, tail = rest.split(end, 1)
-    new = f"{head}{begin}\n{content}\n{end}{tail}"
-    if write:
-        path.write_text(new)
-        return True
-    if new != text:
-        print(f"error: the generated table in {path} is stale; run `make demo` (validation/run.py all --write-docs)",
-              file=sys.stderr)
-        return False
-    return True
+    """sources.block for this script's tables."""
+    return SOURCES.block(path, begin, end, content, write, "`make demo` (validation/run.py all --write-docs)")
 
 
 def spread_percentiles(path: Path = SPREAD_PERCENTILES) -> tuple[dict, str]:

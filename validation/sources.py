@@ -22,15 +22,16 @@ PATTERNS = ("src/**/*.rs", "rfo-core/src/**/*.rs", "rfo-core/Cargo.toml", "build
 # scripts of validation/ (spread, tuning, ecu, ...) write no table of make demo.
 
 
-def files(root: Path = ROOT) -> list[Path]:
-    found = {p for pattern in PATTERNS for p in root.glob(pattern) if p.is_file()}
+def files(root: Path = ROOT, patterns=None) -> list[Path]:
+    """The files of `patterns` (PATTERNS unless given) under root, in path order."""
+    found = {p for pattern in (patterns or PATTERNS) for p in root.glob(pattern) if p.is_file()}
     return sorted(found, key=lambda p: p.relative_to(root).as_posix())
 
 
-def fingerprint(root: Path = ROOT) -> str:
+def fingerprint(root: Path = ROOT, patterns=None) -> str:
     """SHA-256 over each file's path and contents (line endings as checked out, LF here)."""
     h = hashlib.sha256()
-    for p in files(root):
+    for p in files(root, patterns):
         h.update(p.relative_to(root).as_posix().encode() + b"\0")
         h.update(hashlib.sha256(p.read_bytes()).hexdigest().encode() + b"\n")
     return h.hexdigest()
@@ -38,6 +39,26 @@ def fingerprint(root: Path = ROOT) -> str:
 
 def write(root: Path = ROOT) -> None:
     RECORD.write_text(f"{fingerprint(root)}\n")
+
+
+def block(path: Path, begin: str, end: str, content: str, write: bool, rerun: str) -> bool:
+    """Writes `content` between the markers of `path` (`write`), or tells whether it is there
+    (else the error says to run `rerun`)."""
+    import sys
+    text = path.read_text()
+    if begin not in text or end not in text:
+        print(f"error: {path} has no markers {begin}", file=sys.stderr)
+        return False
+    head, rest = text.split(begin, 1)
+    _, tail = rest.split(end, 1)
+    new = f"{head}{begin}\n{content}\n{end}{tail}"
+    if write:
+        path.write_text(new)
+        return True
+    if new != text:
+        print(f"error: the generated table in {path} is stale; run {rerun}", file=sys.stderr)
+        return False
+    return True
 
 
 def recorded() -> str | None:

@@ -86,12 +86,7 @@ def test_the_grip_fingerprint_covers_every_module_grip_py_imports():
                           "list(sys.modules.values()) if getattr(m, '__file__', None)))"],
                          cwd=G.ROOT / "validation", capture_output=True, text=True, check=True)
     import sources
-    saved = sources.PATTERNS
-    try:
-        sources.PATTERNS = G.GRIP_PATTERNS
-        covered = {p.resolve() for p in sources.files()}
-    finally:
-        sources.PATTERNS = saved
+    covered = {p.resolve() for p in sources.files(patterns=G.GRIP_PATTERNS)}
     local = {Path(f).resolve() for f in out.stdout.split() if Path(f).resolve().parent == G.ROOT / "validation"}
     assert local and local - {G.ROOT / "validation" / "sources.py"} <= covered, sorted(local - covered)
 

@@ -82,23 +82,31 @@ fn variable_of(name: &str) -> Option<usize> {
     VARIABLES.iter().position(|var| var.name == name)
 }
 
+/// Copies each parameter of `all` (named by `name`) from its variable of the same name.
+fn copy_parameters<E: Copy + std::fmt::Debug>(
+    v: &Values,
+    all: &[E],
+    name: fn(E) -> &'static str,
+    mut set: impl FnMut(E, f64),
+) -> Result<(), String> {
+    for &p in all {
+        let vr = variable_of(name(p)).ok_or_else(|| format!("internal: no variable for the parameter {p:?}"))?;
+        set(p, v.get(vr));
+    }
+    Ok(())
+}
+
 /// The parameter values in the core's struct.
 pub fn params(v: &Values) -> Result<Params, String> {
     let mut params = Params::NOMINAL;
-    for &p in P::ALL {
-        let vr = variable_of(p.name()).ok_or_else(|| format!("internal: no variable for the parameter {p:?}"))?;
-        params.set(p, v.get(vr));
-    }
+    copy_parameters(v, P::ALL, P::name, |p, x| params.set(p, x))?;
     Ok(params)
 }
 
 /// The grip estimate's parameter values in the core's struct.
 pub fn grip_params(v: &Values) -> Result<GripParams, String> {
     let mut params = GripParams::NOMINAL;
-    for &p in G::ALL {
-        let vr = variable_of(p.name()).ok_or_else(|| format!("internal: no variable for the parameter {p:?}"))?;
-        params.set(p, v.get(vr));
-    }
+    copy_parameters(v, G::ALL, G::name, |p, x| params.set(p, x))?;
     Ok(params)
 }
 
