@@ -204,6 +204,8 @@ class Scenario:
     # make_rig(duration) -> a rig (or a function inputs(t, y, h) -> (T_ha, T_em_ref, F_r))
     make_rig: Callable[[float], object]
     plant_start: dict = field(default_factory=dict)
+    # the observer's start values of this kind of run (every observer of `steps` gets them first)
+    observer_start: dict = field(default_factory=dict)
     # car scenarios: where the assist loop's margins are measured (s), and special figures
     operating_points: tuple = ()
     special: str | None = None
@@ -225,11 +227,15 @@ def bench_force_sweep(duration):
     return BenchForceRig(Sweep(750.0, 0.0, 15.0, duration))
 
 
+# On a test bench the observer learns the gear's inertia too (`learn_inertia`): its rack load has
+# no dynamics of its own; in a car the tyres' relaxation is in the rack's acceleration as well.
+ON_THE_BENCH = {"learn_inertia": True}
+
 SCENARIOS = {s.name: s for s in [
     Scenario("bench_torque_sweep", "Bench, motor torque sweep 0-3 Hz, 0.4 N m (seed Fig. 4, 8)",
-             30.0, 6.0, bench_torque_sweep),
+             30.0, 6.0, bench_torque_sweep, observer_start=ON_THE_BENCH),
     Scenario("bench_force_sweep", "Bench, rack force sweep 0-15 Hz, 750 N (seed Fig. 5)",
-             150.0, 15.0, bench_force_sweep),
+             150.0, 15.0, bench_force_sweep, observer_start=ON_THE_BENCH),
     Scenario("car_sine_sweep_70", "Car at 70 km/h, sine-sweep steering wheel angle (seed Fig. 9)",
              30.0, 6.0, lambda d: CarRig(70.0, sine_sweep_angle(d)), operating_points=(2.0, 4.5)),
     Scenario("iso7401_step_80", "ISO 7401 step steer at 80 km/h", 5.0, 2.5,
@@ -286,10 +292,11 @@ WARMUP = {
                     lambda d: CarRig(80.0, multisine_angle)),
     "bench": Scenario("warmup_bench", "Learning run on the bench: multi-sine motor torque, 60 s", 60.0, 6.0,
                       lambda d: FunctionRig(lambda t, y, h: (0.0, bench_multisine(t),
-                                                              BenchSpring().force(y["x_r"], y["v_r"])))),
+                                                              BenchSpring().force(y["x_r"], y["v_r"]))),
+                      observer_start=ON_THE_BENCH),
 }
 # What the observer learned (outputs) and the parameters that start a run from it.
-LEARNED = {"friction_scale": "friction_scale_start", "load_k_x": "load_k_x_start",
+LEARNED = {"friction_scale": "friction_scale_start", "inertia_scale": "inertia_scale_start", "load_k_x": "load_k_x_start",
            "load_k_x3": "load_k_x3_start", "load_k_ay": "load_k_ay_start", "load_k_yaw": "load_k_yaw_start",
            "load_b": "load_b_start", "load_k_r": "load_k_r_start",
            # the grip estimate's trail level (issue 28): the car's, kept; mu is the road's and
@@ -337,12 +344,12 @@ def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = N
         rig.vehicle = SingleTrackVehicle(speed=rig.vehicle.speed, mu=rig.vehicle.mu,
                                          **dict({"tyre": rig.vehicle.tyre}, **vehicle))
     plant = cosim.plant(dict(scenario.plant_start, **(plant_start or {})))
-    obs_start = dict(realism.observer_start() if realism else {}, **(observer_start or {}))
-    observer = cosim.observer(obs_start)
+    first = dict(scenario.observer_start, **(realism.observer_start() if realism else {}))
+    observer = cosim.observer(dict(first, **(observer_start or {})))
     others = {}
     try:
         for label, start in (also or {}).items():
-            others[label] = cosim.observer(dict(realism.observer_start() if realism else {}, **start), name=label)
+            others[label] = cosim.observer(dict(first, **start), name=label)
     except BaseException:
         plant.free()
         observer.free()

@@ -41,6 +41,15 @@
 //! the scale the filter uses is, to [`SCALE_MIN`, `SCALE_MAX`], and only once `min_updates`
 //! samples were learned and its standard deviation is below [`MAX_SCALE_SD`].
 //!
+//! The rotor side's inertia (rotor, belt, ball nut: M_m at the rack, most of the gear's moving
+//! mass) is the eighth coefficient: with the model's mass inertia M_m where the gear's is
+//! kappa M_m, the estimate carries (kappa - inertia) M_m x'', so y adds inertia M_m x'' (x'' the
+//! derivative of the filtered rack speed, as the yaw acceleration) and the fit has kappa; the
+//! filter holds 1 - 1/kappa of the rotor side's net force back ([`super::two_mass`]). It is
+//! always fitted (it takes what of the load is in phase with the acceleration, which biased
+//! the friction before) but used only where `learn_inertia` says the load has no dynamics of its
+//! own (a test bench): a car's tyres put their relaxation into the rack's acceleration too.
+//!
 //! With vehicle signals the load model's force is a third measurement of F_r where the rack
 //! sticks once the fit is good (its confidence, 1 - residual / power, at least
 //! `min_confidence`; [`super::two_mass`] tabulates the gains): there the steering signals cannot
@@ -53,12 +62,13 @@ use nalgebra::{SMatrix, SVector};
 
 use crate::error::{Error, Kind};
 
-/// Coefficients: the friction scale and the load model's six.
-pub const K: usize = 7;
-/// Filtered signals: the regressors but the yaw acceleration (the yaw rate filter's
-/// derivative), and y.
-const FILTERS: usize = K;
-/// The yaw rate's place among the filtered signals.
+/// Coefficients: the friction scale, the load model's six and the rotor side's inertia scale.
+pub const K: usize = 8;
+/// Filtered signals: the regressors but the yaw acceleration and the inertial force (the yaw
+/// rate's and the rack speed's filter derivatives), and y.
+const FILTERS: usize = 7;
+/// The rack speed's and the yaw rate's places among the filtered signals.
+const FILTERED_SPEED: usize = 4;
 const FILTERED_YAW_RATE: usize = 5;
 pub type Coefficients = SVector<Real, K>;
 type Cov = SMatrix<Real, K, K>;
@@ -72,10 +82,18 @@ pub const LATERAL: usize = 3;
 pub const YAW: usize = 4;
 pub const DAMPING: usize = 5;
 pub const YAW_RATE: usize = 6;
+pub const INERTIA: usize = 7;
+/// The load model's coefficients.
+const LOAD: core::ops::Range<usize> = STIFFNESS..INERTIA;
 
 /// Bounds of the friction scale.
 pub const SCALE_MIN: Real = 0.3;
 pub const SCALE_MAX: Real = 3.0;
+/// Bounds of the rotor side's inertia scale in use.
+pub const INERTIA_MIN: Real = 0.7;
+pub const INERTIA_MAX: Real = 1.5;
+/// The inertia scale's standard deviation below which the learned scale is used.
+pub const MAX_INERTIA_SD: Real = 0.02;
 /// The least share of the recent time the rack must have slid in each direction.
 pub const MIN_BALANCE: Real = 0.05;
 /// Time over which the fit's confidence is smoothed (s, of learned samples).
@@ -95,12 +113,17 @@ pub const FORCE_RATIO: Real = 10.0;
 pub const MIN_SPEED_X: Real = 1.0;
 /// The regressors' units: x in 10 mm, x^3 in (30 mm)^3, a_y in m/s^2, the yaw acceleration in
 /// rad/s^2, v in 10 mm/s, the yaw rate in 0.1 rad/s; the friction's in its sliding level
-/// `Learning::friction_level`.
-const UNITS: [Real; K] = [1.0, 0.01, 2.7e-5, 1.0, 1.0, 0.01, 0.1];
+/// `Learning::friction_level`, the inertial force's in M_m times `ACCELERATION_UNIT` (both set
+/// by `Learning::units`).
+const UNITS: [Real; K] = [1.0, 0.01, 2.7e-5, 1.0, 1.0, 0.01, 0.1, 1.0];
 /// Prior standard deviation of the load coefficients in N per regressor unit.
 const LOAD_PRIOR: Real = 1000.0;
 /// Prior standard deviation of the friction scale.
 const SCALE_PRIOR: Real = 0.5;
+/// Prior standard deviation of the inertia scale, and the acceleration (m/s^2) of its
+/// regressor's unit (the rotor side's inertial force at it, M_m times 1 m/s^2).
+const INERTIA_PRIOR: Real = 0.2;
+const ACCELERATION_UNIT: Real = 1.0;
 
 /// The design: the parameters after checking.
 #[derive(Clone, Copy, Debug)]
@@ -126,6 +149,11 @@ pub struct Learning {
     pub sliding_speed: Real,
     /// Smoothing per sample of the share of time sliding each way (T_s / balance time).
     pub balance: Real,
+    /// The rotor side's mass M_m at the rack (kg): the inertia regressor is M_m times the rack's
+    /// acceleration.
+    pub rotor_mass: Real,
+    /// Whether the learned inertia scale is used (1) or its start (0).
+    pub learn_inertia: Real,
 }
 
 /// The vehicle signals of one sample (m/s, m/s^2, rad/s).
@@ -140,7 +168,7 @@ pub struct Vehicle {
 #[derive(Clone, Copy, Debug)]
 pub struct Learned {
     /// Coefficients in physical units: scale (1), k_x (N/m), k_x3 (N/m^3), k_ay (N s^2/m),
-    /// k_yaw (N s^2/rad), b (N s/m), k_r (N s/rad).
+    /// k_yaw (N s^2/rad), b (N s/m), k_r (N s/rad), the inertia scale (1).
     pub c: Coefficients,
     /// Covariance of the normalised coefficients as its factors P = U D U' (U unit upper
     /// triangular): D on the diagonal, U above it, zeros below ([`Learned::variance`]).
@@ -258,6 +286,26 @@ impl Learned {
             self.c[FRICTION].clamp(SCALE_MIN, SCALE_MAX)
         }
     }
+
+    /// The rotor side's inertia scale in use: where the design learns it (`learn_inertia`), like
+    /// [`Learned::scale`] the learned one once it is known to `MAX_INERTIA_SD` and the fit
+    /// explains the load; else the start. Always within its bounds. In a car the rack's
+    /// acceleration is also the tyres' (their relaxation): the fit's coefficient takes that part
+    /// too (measured: the nominal gear's inertia at 0.87 over the car's learning drive with the
+    /// bus's signals, 1.29 steering-only), so it is learned where the load has no dynamics of
+    /// its own, on a test bench (the end of the line), and carried over.
+    pub fn inertia(&self, d: &Learning, start: Real) -> Real {
+        let kappa = if d.learn_inertia == 0.0
+            || self.updates < d.min_updates
+            || math::sqrt(self.variance(INERTIA)) > MAX_INERTIA_SD * d.inertia_unit()
+            || self.confidence(d) < FRICTION_CONFIDENCE
+        {
+            start
+        } else {
+            self.c[INERTIA]
+        };
+        kappa.clamp(INERTIA_MIN, INERTIA_MAX)
+    }
 }
 
 /// For the factors U D U' of a covariance P packed in `p` ([`Learned::p`]) and a regressor z:
@@ -295,18 +343,19 @@ fn bierman(p: &mut Cov, f: &Coefficients, g: &Coefficients, r2: Real) -> (Coeffi
 
 /// Prior standard deviation of normalised coefficient i (N).
 fn prior(d: &Learning, i: usize) -> Real {
-    if i == FRICTION {
-        SCALE_PRIOR * d.friction_level
-    } else {
-        LOAD_PRIOR
+    match i {
+        FRICTION => SCALE_PRIOR * d.friction_level,
+        INERTIA => INERTIA_PRIOR * d.inertia_unit(),
+        _ => LOAD_PRIOR,
     }
 }
 
-/// The regressors in physical units: F_nom (N), x, x^3, a_y, omega_z', v, omega_z; without
-/// vehicle signals the vehicle's are 0.
+/// The regressors in physical units: F_nom (N), x, x^3, a_y, omega_z', v, omega_z and the
+/// inertial force (0 here: [`Learning::sample`] takes it from its filter); without vehicle
+/// signals the vehicle's are 0.
 pub fn regressors(f_nom: Real, x: Real, v: Real, vehicle: &Vehicle, yaw_acc: Real) -> Coefficients {
     let (a_y, yaw_acc, yaw) = if present(vehicle) { (vehicle.a_y, yaw_acc, vehicle.omega_z) } else { (0.0, 0.0, 0.0) };
-    Coefficients::from([f_nom, x, x * x * x, a_y, yaw_acc, v, yaw])
+    Coefficients::from([f_nom, x, x * x * x, a_y, yaw_acc, v, yaw, 0.0])
 }
 
 /// Whether the sample carries vehicle signals.
@@ -319,13 +368,24 @@ impl Learning {
     fn units(&self) -> Coefficients {
         let mut u = Coefficients::from(UNITS);
         u[FRICTION] = self.friction_level;
+        u[INERTIA] = self.inertia_unit();
         u
+    }
+
+    /// The inertia regressor's unit (N): M_m times `ACCELERATION_UNIT`.
+    fn inertia_unit(&self) -> Real {
+        self.rotor_mass * ACCELERATION_UNIT
+    }
+
+    /// The derivative of filtered signal i's output (its unit per second).
+    fn rate(&self, s: &Learned, i: usize) -> Real {
+        let [a, b] = s.filt[i];
+        (a - b) * self.filter / (1.0 - self.filter) / self.ts
     }
 
     /// The yaw acceleration of the regression filter (rad/s^2): the derivative of its yaw rate.
     pub fn yaw_acceleration(&self, s: &Learned) -> Real {
-        let [a, b] = s.filt[FILTERED_YAW_RATE];
-        (a - b) * self.filter / (1.0 - self.filter) / self.ts
+        self.rate(s, FILTERED_YAW_RATE)
     }
 
     /// One step of the regression filter over the signals `u`; returns the filtered ones.
@@ -348,25 +408,41 @@ impl Learning {
 
     /// The load model's force at the regressors (N): the estimate of F_r of the vehicle path.
     pub fn load(&self, s: &Learned, phi: &Coefficients) -> Real {
-        (1..K).map(|i| s.c[i] * phi[i]).sum()
+        LOAD.map(|i| s.c[i] * phi[i]).sum()
     }
 
     /// One sample of the rack at the filtered state: filters y = F_r_est + theta F_nom and the
     /// regressors `phi` (the yaw acceleration is the filter's own), counts the sliding run and,
     /// where the rack has slid `settle` samples in one direction and `learn` allows, updates
-    /// the fit. `scale` is the friction scale the filter used.
-    pub fn sample(&self, s: &mut Learned, phi: &Coefficients, f_est: Real, v: Real, scale: Real, learn: bool) {
+    /// the fit. `scale` and `inertia` are the friction and inertia scales the filter used: with
+    /// the rotor side's mass taken as inertia M_m where it is kappa M_m, the estimate carries
+    /// (kappa - inertia) M_m a as well, so y adds inertia M_m a (a the filtered rack speed's
+    /// derivative) and the fit has kappa.
+    #[allow(clippy::too_many_arguments)] // the sample's signals, each its own argument
+    pub fn sample(
+        &self,
+        s: &mut Learned,
+        phi: &Coefficients,
+        f_est: Real,
+        v: Real,
+        scale: Real,
+        inertia: Real,
+        learn: bool,
+    ) {
         let y = f_est + scale * phi[FRICTION];
         let signals = [phi[FRICTION], phi[STIFFNESS], phi[PROGRESSION], phi[LATERAL], phi[DAMPING], phi[YAW_RATE], y];
         let f = self.filter(s, &signals);
         // The unfiltered sample as the fit sees it: its misfit is the confidence's measure (the
-        // filtered one misses whatever the filter takes out, such as a fast force sweep).
+        // filtered one misses whatever the filter takes out, such as a fast force sweep). The
+        // derivatives are the filter's in both.
+        let inertial = self.rotor_mass * self.rate(s, FILTERED_SPEED);
         let mut raw = *phi;
         raw[YAW] = self.yaw_acceleration(s);
-        let raw_y = y;
-        let mut phi = Coefficients::from([f[0], f[1], f[2], f[3], 0.0, f[4], f[5]]);
+        raw[INERTIA] = inertial;
+        let raw_y = y + inertia * inertial;
+        let mut phi = Coefficients::from([f[0], f[1], f[2], f[3], 0.0, f[4], f[5], inertial]);
         phi[YAW] = raw[YAW];
-        let y = f[6];
+        let y = f[6] + inertia * inertial;
         let sliding = v.abs() > self.sliding_speed;
         if sliding && v.signum() * s.run >= 0.0 {
             s.run += v.signum();
@@ -378,7 +454,8 @@ impl Learning {
             *share += self.balance * (way - *share);
         }
         let balanced = s.sliding.iter().all(|share| *share >= MIN_BALANCE);
-        let bounded = (y - s.c[FRICTION] * phi[FRICTION]).abs() < FORCE_RATIO * self.friction_level;
+        let bounded =
+            (y - s.c[FRICTION] * phi[FRICTION] - s.c[INERTIA] * phi[INERTIA]).abs() < FORCE_RATIO * self.friction_level;
         if !learn || s.run.abs() <= self.settle || !balanced || !bounded {
             return;
         }
@@ -431,14 +508,14 @@ impl Learning {
             s.c = c;
         }
         let misfit = raw_y - s.c.dot(&raw);
-        let load = raw_y - s.c[FRICTION] * raw[FRICTION];
+        let load = raw_y - s.c[FRICTION] * raw[FRICTION] - s.c[INERTIA] * raw[INERTIA];
         s.residual += self.smoothing * (misfit * misfit - s.residual);
         s.power += self.smoothing * (load * load - s.power);
         s.updates += 1.0;
     }
 }
 
-precision!(crate::learn::Learning => Learning { friction_level, settle, walk, residual, smoothing, filter, ts, min_updates, min_confidence, sliding_speed, balance });
+precision!(crate::learn::Learning => Learning { friction_level, settle, walk, residual, smoothing, filter, ts, min_updates, min_confidence, sliding_speed, balance, rotor_mass, learn_inertia });
 
 #[cfg(test)]
 mod tests {
@@ -459,6 +536,8 @@ mod tests {
             min_confidence: 0.9,
             sliding_speed: 1.5e-3,
             balance: TS / 5.0,
+            rotor_mass: 900.0,
+            learn_inertia: 1.0,
         }
     }
 
@@ -479,14 +558,57 @@ mod tests {
             let load = k * x + b * v;
             let f_est = load + (theta_true - scale) * f_nom(v);
             let phi = regressors(f_nom(v), x, v, &Vehicle::default(), 0.0);
-            d.sample(s, &phi, f_est, v, scale, true);
+            d.sample(s, &phi, f_est, v, scale, 1.0, true);
         }
+    }
+
+    /// The rack on two sines (0.4 and 2.3 Hz: the acceleration is no multiple of x) under the
+    /// same load, the rotor side's mass `kappa_true` M_m and the filter's `inertia` M_m: the
+    /// estimate also carries (kappa_true - inertia) M_m x''.
+    fn drive_two_sines(d: &Learning, s: &mut Learned, n: usize, theta_true: f64, kappa_true: f64, inertia: f64) {
+        let (k, b) = (9.0e4, 2.9e3);
+        let tau = 2.0 * std::f64::consts::PI;
+        let parts = [(0.008, tau * 0.4), (0.002, tau * 2.3)];
+        for i in 0..n {
+            let t = i as f64 * TS;
+            let (mut x, mut v, mut a) = (0.0, 0.0, 0.0);
+            for (amp, w) in parts {
+                x += amp * (w * t).sin();
+                v += amp * w * (w * t).cos();
+                a -= amp * w * w * (w * t).sin();
+            }
+            let f_est = k * x + b * v + (theta_true - 1.0) * f_nom(v) + (kappa_true - inertia) * d.rotor_mass * a;
+            let phi = regressors(f_nom(v), x, v, &Vehicle::default(), 0.0);
+            d.sample(s, &phi, f_est, v, 1.0, inertia, true);
+        }
+    }
+
+    #[test]
+    fn the_rotor_sides_inertia_is_learned_where_the_acceleration_is_no_multiple_of_the_position() {
+        let d = design();
+        for (kappa_true, inertia) in [(1.1, 1.0), (0.9, 1.0), (1.1, 1.2)] {
+            let mut s = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), &d);
+            drive_two_sines(&d, &mut s, 30_000, 1.3, kappa_true, inertia);
+            assert!((s.c[INERTIA] - kappa_true).abs() < 0.01, "{kappa_true} with {inertia}: {}", s.c[INERTIA]);
+            assert!((s.c[FRICTION] - 1.3).abs() < 0.013, "friction {}", s.c[FRICTION]);
+            assert!((s.inertia(&d, 1.0) - kappa_true).abs() < 0.01);
+        }
+        // Not yet known: the start, and always within the bounds.
+        let s = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), &d);
+        assert_eq!(s.inertia(&d, 1.05), 1.05);
+        assert_eq!(s.inertia(&d, 9.0), INERTIA_MAX);
+        // Learned but not to be used (`learn_inertia` 0, a car): the start.
+        let mut s = s;
+        drive_two_sines(&d, &mut s, 30_000, 1.3, 1.1, 1.0);
+        let car = Learning { learn_inertia: 0.0, ..d };
+        assert_eq!(s.inertia(&car, 1.05), 1.05);
+        assert!((s.inertia(&d, 1.05) - 1.1).abs() < 0.01);
     }
 
     #[test]
     fn the_friction_level_and_the_load_are_learned_where_the_rack_slides_both_ways() {
         let d = design();
-        let mut s = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), &d);
+        let mut s = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), &d);
         drive(&d, &mut s, 20_000, 0.01, 1.6, 1.0);
         assert!((s.c[FRICTION] - 1.6).abs() < 0.01 * 1.6, "scale {}", s.c[FRICTION]);
         assert!((s.c[STIFFNESS] - 9.0e4).abs() < 0.02 * 9.0e4, "k_x {}", s.c[STIFFNESS]);
@@ -494,7 +616,7 @@ mod tests {
         assert!(s.confidence(&d) > 0.99, "confidence {}", s.confidence(&d));
         assert!((s.scale(&d, 1.0) - 1.6).abs() < 0.016);
         // A scale the filter already uses is part of y: the same truth is learned.
-        let mut t = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), &d);
+        let mut t = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), &d);
         drive(&d, &mut t, 20_000, 0.01, 1.6, 1.3);
         assert!((t.c[FRICTION] - 1.6).abs() < 0.016, "scale {}", t.c[FRICTION]);
     }
@@ -502,7 +624,7 @@ mod tests {
     #[test]
     fn a_learned_scale_is_used_only_when_it_is_known_and_then_within_its_bounds() {
         let d = design();
-        let s = Learned::new(Coefficients::from([1.2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), &d);
+        let s = Learned::new(Coefficients::from([1.2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), &d);
         assert_eq!(s.scale(&d, 1.2), 1.2, "nothing learned yet: the start");
         let mut s = s;
         drive(&d, &mut s, 20_000, 0.01, 5.0, 1.0);
@@ -515,22 +637,22 @@ mod tests {
         let d = design();
         // Stuck right after sliding both ways (the recent past is balanced): below the sliding
         // speed, with an estimate that says anything.
-        let mut slid = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), &d);
+        let mut slid = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), &d);
         drive(&d, &mut slid, 10_000, 0.01, 1.3, 1.0);
         let mut s = slid;
         for i in 0..3_000 {
             let v = 1e-3 * ((i as f64) * 0.01).sin();
             let phi = regressors(f_nom(v), 0.002, v, &Vehicle::default(), 0.0);
-            d.sample(&mut s, &phi, 500.0 * ((i as f64) * 0.37).sin(), v, 1.0, true);
+            d.sample(&mut s, &phi, 500.0 * ((i as f64) * 0.37).sin(), v, 1.0, 1.0, true);
         }
         assert!(s.sliding.iter().all(|share| *share > MIN_BALANCE), "still balanced: {:?}", s.sliding);
         assert_eq!((s.updates, s.c, s.p), (slid.updates, slid.c, slid.p));
-        let start = Learned::new(Coefficients::from([1.0, 1.0e4, 0.0, 0.0, 0.0, 0.0, 0.0]), &d);
+        let start = Learned::new(Coefficients::from([1.0, 1.0e4, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), &d);
         let mut s = start;
         for i in 0..20_000 {
             let v = 1e-3 * ((i as f64) * 0.01).sin();
             let phi = regressors(f_nom(v), 0.002, v, &Vehicle::default(), 0.0);
-            d.sample(&mut s, &phi, 500.0 * ((i as f64) * 0.37).sin(), v, 1.0, true);
+            d.sample(&mut s, &phi, 500.0 * ((i as f64) * 0.37).sin(), v, 1.0, 1.0, true);
         }
         assert_eq!(s.updates, 0.0);
         assert_eq!(s.c, start.c);
@@ -541,7 +663,7 @@ mod tests {
             let v = 0.01;
             let x = v * i as f64 * TS;
             let phi = regressors(f_nom(v), x, v, &Vehicle::default(), 0.0);
-            d.sample(&mut s, &phi, 9.0e4 * x + 300.0, v, 1.0, true);
+            d.sample(&mut s, &phi, 9.0e4 * x + 300.0, v, 1.0, 1.0, true);
         }
         assert_eq!(s.updates, 0.0, "sliding one way only");
         assert_eq!(s.c, start.c);
@@ -550,7 +672,7 @@ mod tests {
         for i in 0..20_000 {
             let v = 0.01 * (i as f64 * 0.005).sin();
             let phi = regressors(f_nom(v), 0.0, v, &Vehicle::default(), 0.0);
-            d.sample(&mut s, &phi, 100.0, v, 1.0, false);
+            d.sample(&mut s, &phi, 100.0, v, 1.0, 1.0, false);
         }
         assert_eq!((s.updates, s.c, s.p), (0.0, start.c, start.p));
     }
@@ -558,7 +680,7 @@ mod tests {
     #[test]
     fn a_frozen_learner_keeps_what_it_learned_and_its_covariance_to_the_bit() {
         let d = design();
-        let mut s = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), &d);
+        let mut s = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), &d);
         drive(&d, &mut s, 10_000, 0.01, 1.3, 1.0);
         let (c, p) = (s.c, s.p);
         // Ten minutes at rest: the rack creeps with sensor noise, never sliding.
@@ -569,7 +691,7 @@ mod tests {
             let v = 4e-4 * noise;
             let phi = regressors(f_nom(v), 1e-4 * noise, v, &Vehicle::default(), 0.0);
             let scale = s.scale(&d, 1.0);
-            d.sample(&mut s, &phi, 50.0 * noise, v, scale, true);
+            d.sample(&mut s, &phi, 50.0 * noise, v, scale, 1.0, true);
         }
         assert_eq!(s.c, c);
         assert_eq!(s.p, p);
@@ -594,7 +716,7 @@ mod tests {
         for i in 0..3000 {
             let omega = 0.5 * i as f64 * TS; // 0.5 rad/s^2
             let phi = regressors(0.0, 0.0, 0.0, &Vehicle { omega_z: omega, ..driving }, 0.0);
-            d.sample(&mut s, &phi, 0.0, 0.0, 1.0, true);
+            d.sample(&mut s, &phi, 0.0, 0.0, 1.0, 1.0, true);
         }
         assert!((d.yaw_acceleration(&s) - 0.5).abs() < 1e-3, "{}", d.yaw_acceleration(&s));
     }
@@ -602,7 +724,7 @@ mod tests {
     #[test]
     fn the_state_round_trips_and_a_damaged_one_is_refused() {
         let d = design();
-        let mut s = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), &d);
+        let mut s = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), &d);
         drive(&d, &mut s, 3000, 0.01, 1.3, 1.0);
         let mut words = Vec::new();
         s.save(&mut words);

@@ -42,6 +42,7 @@ pub const LEARNED_START: [P; learn::K] = [
     P::load_k_yaw_start,
     P::load_b_start,
     P::load_k_r_start,
+    P::inertia_scale_start,
 ];
 
 /// Parameters after checking, and what is derived from them.
@@ -281,8 +282,9 @@ impl<T: Borrow<Tables>> Design<T> {
             o.f_f_est = e.rack_friction;
             let l = &e.learned;
             o.learned = core::array::from_fn(|i| l.c[i]);
-            // The friction scale in use, not the fit's own.
+            // The friction and inertia scales in use, not the fit's own.
             o.learned[learn::FRICTION] = e.scale;
+            o.learned[learn::INERTIA] = t.inertia(e);
             o.f_r_load = e.load;
             o.learn_updates = l.updates;
             o.load_share = e.load_share;
@@ -296,6 +298,7 @@ impl<T: Borrow<Tables>> Design<T> {
             o.v_r_est = est.x[1] / i_apa;
             o.f_f_est = est.t_f * i_apa;
             o.learned[learn::FRICTION] = 1.0;
+            o.learned[learn::INERTIA] = 1.0;
         }
         let m = &est.mon;
         if !m.valid() {

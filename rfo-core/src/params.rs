@@ -153,6 +153,8 @@ params! {
     load_k_r_start = 0.0, "N.s/rad";
     learn_balance_time = 5.0, "s";
     learn_speed = 0.0015, "m/s";
+    inertia_scale_start = 1.0, "1";
+    learn_inertia = 0.0, "";
 }
 
 params! {

@@ -431,6 +431,11 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         Friction { coulomb: f.coulomb * scale, stiction: f.stiction * scale, ..*f }
     }
 
+    /// The rotor side's inertia scale in use (1 without learning).
+    pub fn inertia(&self, e: &Estimate) -> Real {
+        self.learning.as_ref().map_or(1.0, |l| e.learned.inertia(&l.design, l.start[learn::INERTIA]))
+    }
+
     /// The rack friction's slope beyond its viscous part at speed v (N s/m).
     fn rack_slope(&self, rack: &Friction, v: Real) -> Real {
         rack.eval(v).1 - rack.viscous
@@ -505,14 +510,21 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         // F_f,r(v) = (force - s v0) + s v: the slope is in A_d, the rest an input held over the sample.
         let held_rack = force - s * v0;
         let rotor = self.rotor_side_friction(e.scale, (xf[1] + xf[3]) * self.phys.i_apa);
-        let u = SVector::<Real, INPUTS>::new(t_m, t_sen, held_rack, rotor);
+        // The rotor side's mass is kappa M_m (the learned inertia scale): its acceleration is the
+        // net force over kappa M_m, the model's over M_m, so 1 - 1/kappa of the net force is held
+        // back as a torque beside the friction (eq. 2c).
+        let kappa = self.inertia(e);
+        let spring = self.phys.stiffness * xf[0] + self.phys.damping * xf[1];
+        let net = self.phys.i_apa * (t_m - rotor) - spring;
+        let held_rotor = rotor + (1.0 - 1.0 / kappa) * net / self.phys.i_apa;
+        let u = SVector::<Real, INPUTS>::new(t_m, t_sen, held_rack, held_rotor);
         e.x = ad * xf + bd * u;
         e.rack_friction = force;
         e.rotor_friction = rotor;
         match (&self.learning, &self.adapt) {
             (Some(l), _) => {
                 let phi = learn::regressors(self.nominal_friction(xf[3]), xf[2] + origin, xf[3], vehicle, 0.0);
-                l.design.sample(&mut e.learned, &phi, xf[4], xf[3], e.scale, learn);
+                l.design.sample(&mut e.learned, &phi, xf[4], xf[3], e.scale, kappa, learn);
                 e.scale = e.learned.scale(&l.design, l.start[learn::FRICTION]);
             }
             (None, Some(a)) if learn => self.adapt_at_reversal(e, a, &xf),

@@ -8,7 +8,11 @@ use rfo_core::learn::Vehicle;
 use rfo_core::{single, Inputs, Observer, Params};
 
 /// Sample k of the drive: T_em, T_sen, phi_ro (rad, about 40 rad off the centre), omega_ro,
-/// v_x, a_y, omega_z.
+/// v_x, a_y, omega_z. The motor also overcomes the gear's nominal friction (0.119 N m at the
+/// rotor, switching with the speed): without it the learned friction scale went to its bound
+/// (0.3) and in and out of use at the confidence gate, and a last-bit difference moves the
+/// sample at which a gate switches (measured with the inertia coefficient added, 2026-12-17:
+/// 19.8 % at such a switch; with the friction 0.008 % and 0.013 %).
 fn drive(k: usize) -> [f64; 7] {
     let t = k as f64 * 1e-3;
     // A sweep of the rotor angle from 0.5 Hz up, amplitude 30 rad, around 40 rad.
@@ -17,7 +21,7 @@ fn drive(k: usize) -> [f64; 7] {
     let phi = 40.0 + 30.0 * phase.sin();
     let omega = 30.0 * w * phase.cos();
     let t_sen = 2.0 * phase.sin() + 0.3 * (13.0 * t).sin();
-    let t_em = 0.4 * phase.sin() + 0.05 * (29.0 * t).cos();
+    let t_em = 0.4 * phase.sin() + 0.05 * (29.0 * t).cos() + 0.119 * (omega / 2.0).tanh();
     [t_em, t_sen, phi, omega, 20.0, 3.0 * phase.sin(), 0.15 * phase.sin()]
 }
 

@@ -125,6 +125,8 @@ typedef struct rfo_params {
     double load_k_r_start; /* N.s/rad */
     double learn_balance_time; /* s */
     double learn_speed; /* m/s */
+    double inertia_scale_start; /* 1 */
+    double learn_inertia; /* 0 or 1, or a count */
 } rfo_params;
 
 /* The grip estimate's parameters: the FMU's, same names, units and nominal values. */
@@ -163,7 +165,7 @@ typedef struct rfo_outputs {
     double x_r_est; /* m */
     double v_r_est; /* m/s */
     double F_f_est; /* N: rack friction */
-    double learned[7]; /* friction_scale, load_k_x, load_k_x3, load_k_ay, load_k_yaw, load_b, load_k_r */
+    double learned[8]; /* friction_scale, load_k_x, load_k_x3, load_k_ay, load_k_yaw, load_b, load_k_r, inertia_scale */
     double F_r_load; /* N: the load model's prediction */
     double learn_updates; /* samples learned from */
     double load_share; /* 1: the vehicle path's share */
@@ -193,7 +195,7 @@ typedef struct rfo_outputs_f32 {
     float x_r_est; /* m */
     float v_r_est; /* m/s */
     float F_f_est; /* N: rack friction */
-    float learned[7]; /* friction_scale, load_k_x, load_k_x3, load_k_ay, load_k_yaw, load_b, load_k_r */
+    float learned[8]; /* friction_scale, load_k_x, load_k_x3, load_k_ay, load_k_yaw, load_b, load_k_r, inertia_scale */
     float F_r_load; /* N: the load model's prediction */
     float learn_updates; /* samples learned from */
     float load_share; /* 1: the vehicle path's share */

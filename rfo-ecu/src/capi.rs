@@ -23,8 +23,11 @@ pub struct Storage<const N: usize> {
 }
 
 impl<const N: usize> Storage<N> {
-    /// A storage not initialised yet (what `rfo_init` and `rfo_init_tables` take), for a Rust host.
-    pub const UNINIT: Storage<N> = Storage { bytes: [MaybeUninit::uninit(); N] };
+    /// A storage not initialised yet (what `rfo_init` and `rfo_init_tables` take), for a Rust host:
+    /// zeroed, as C's static storage, so that reading its marker word is defined (with
+    /// `MaybeUninit::uninit()` it was not, and `cargo test --release` died of SIGILL where a
+    /// step asked a never-initialised grip storage for its marker).
+    pub const UNINIT: Storage<N> = Storage { bytes: [MaybeUninit::new(0); N] };
 
     fn slot<O>(&mut self) -> *mut Slot<O> {
         self.bytes.as_mut_ptr().cast::<Slot<O>>()
@@ -188,7 +191,7 @@ pub struct RfoOutputs {
     pub x_r_est: f64,
     pub v_r_est: f64,
     pub f_f_est: f64,
-    /// friction_scale, load_k_x, load_k_x3, load_k_ay, load_k_yaw, load_b, load_k_r
+    /// friction_scale, load_k_x, load_k_x3, load_k_ay, load_k_yaw, load_b, load_k_r, inertia_scale
     pub learned: [f64; K],
     pub f_r_load: f64,
     pub learn_updates: f64,
@@ -760,9 +763,9 @@ pub mod header {
                 ("v_r_est", offset_of!($t, v_r_est), "m/s"),
                 ("F_f_est", offset_of!($t, f_f_est), "N: rack friction"),
                 (
-                    "learned[7]",
+                    "learned[8]",
                     offset_of!($t, learned),
-                    "friction_scale, load_k_x, load_k_x3, load_k_ay, load_k_yaw, load_b, load_k_r",
+                    "friction_scale, load_k_x, load_k_x3, load_k_ay, load_k_yaw, load_b, load_k_r, inertia_scale",
                 ),
                 ("F_r_load", offset_of!($t, f_r_load), "N: the load model's prediction"),
                 ("learn_updates", offset_of!($t, learn_updates), "samples learned from"),
@@ -785,7 +788,9 @@ pub mod header {
         for (field, at, doc) in list {
             assert_eq!(*at, offset, "{name}.{field}: the C order is not the Rust order");
             let _ = writeln!(out, "    {ty} {field}; /* {doc} */");
-            offset += if field.ends_with("[7]") { 7 * size } else { size };
+            // An array "name[n]": n elements.
+            let elements = field.split_once('[').map_or(1, |(_, n)| n.trim_end_matches(']').parse().unwrap());
+            offset += elements * size;
         }
         for (t, field, doc) in tail {
             let _ = writeln!(out, "    {t} {field}; /* {doc} */");
@@ -851,7 +856,7 @@ pub mod header {
         assert_eq!(size_of::<GripParams>(), 8 * rfo_core::G::ALL.len());
         fields(&mut h, "rfo_inputs", "double", &inputs!(RfoInputs), &[]);
         fields(&mut h, "rfo_outputs", "double", &outputs!(RfoOutputs), &FLAGS);
-        assert_eq!(offset_of!(RfoOutputs, estimate_valid), 8 * (outputs!(RfoOutputs).len() + 6));
+        assert_eq!(offset_of!(RfoOutputs, estimate_valid), 8 * (outputs!(RfoOutputs).len() + K - 1));
         h.push_str("/* The f32 observer's signals (rfo_init_tables_f32): the same fields in float. */\n");
         fields(
             &mut h,
@@ -862,7 +867,7 @@ pub mod header {
         );
         assert_eq!(offset_of!(RfoInputsF32, phi_ro_base), 4 * 7);
         fields(&mut h, "rfo_outputs_f32", "float", &outputs!(RfoOutputsF32), &FLAGS);
-        assert_eq!(offset_of!(RfoOutputsF32, estimate_valid), 4 * (outputs!(RfoOutputsF32).len() + 6));
+        assert_eq!(offset_of!(RfoOutputsF32, estimate_valid), 4 * (outputs!(RfoOutputsF32).len() + K - 1));
         fields(
             &mut h,
             "rfo_grip_outputs",

@@ -69,3 +69,26 @@ def test_straight_ahead_with_sensor_noise_moves_nothing_learned():
         before, after = warm[start], learned[name]
         assert abs(after - before) <= 0.01 * max(abs(before), 1e-9), (name, before, after)
     assert np.isfinite(rec["F_r_est"]).all()
+
+
+@pytest.mark.parametrize("j_ro", [1.35e-4, 1.65e-4])
+def test_on_the_bench_the_rotor_sides_inertia_is_learned_and_the_estimate_follows(j_ro):
+    # Rotor inertia 10 % off (the production tolerance): the rotor side's mass at the rack is
+    # 6.2 % off (the nut's share stays). Learned from nominal over the 30 s torque sweep, measured
+    # 2026-12-17: 0.938 / 1.061 and 1.6 / 1.45 % against 5.6 / 4.9 % with the inertia not learned.
+    sc = S.SCENARIOS["bench_torque_sweep"]
+    assert sc.observer_start["learn_inertia"]
+    truth = 1.0 + (j_ro - 1.5e-4) / (1.5e-4 + 7e-4 / 2.75 ** 2)
+    rec, learned = learned_after(sc, 30.0, plant_start={"J_ro": j_ro})
+    assert abs(learned["inertia_scale"] - truth) < 0.01, (truth, learned)
+    fixed = S.cosimulate(sc, duration=30.0, plant_start={"J_ro": j_ro}, observer_start={"learn_inertia": False})
+    assert F.error_figures(rec)["rms_rel"] < 0.5 * F.error_figures(fixed)["rms_rel"]
+
+
+def test_in_a_car_the_inertia_is_its_start_value():
+    # learn_inertia off (the default): a car's fit takes the tyres' relaxation into the
+    # acceleration too, so the bench's value (inertia_scale_start) is used as it is.
+    sc = S.SCENARIOS["car_sine_sweep_70"]
+    assert not sc.observer_start
+    _, learned = learned_after(sc, 6.0, plant_start={"J_ro": 1.65e-4}, observer_start={"inertia_scale_start": 1.06})
+    assert learned["inertia_scale"] == 1.06

@@ -271,7 +271,15 @@ fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Erro
     check(v, &non_negative, Rule::NonNegative)?;
     check(
         v,
-        &[P::learn_memory, P::learn_residual, P::sigma_v_load, P::learn_filter, P::learn_balance_time, P::learn_speed],
+        &[
+            P::learn_memory,
+            P::learn_residual,
+            P::sigma_v_load,
+            P::learn_filter,
+            P::learn_balance_time,
+            P::learn_speed,
+            P::inertia_scale_start,
+        ],
         Rule::Positive,
     )?;
     static_not_below_coulomb(v, &[(P::F_s_r, P::F_c_r), (P::T_s_ba, P::T_c_ba), (P::T_s_ro, P::T_c_ro)])?;
@@ -331,6 +339,8 @@ fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Erro
             min_confidence: v.learn_confidence_min,
             sliding_speed: v.learn_speed,
             balance: (ts / v.learn_balance_time).min(1.0),
+            rotor_mass: phys.rotor_mass,
+            learn_inertia: v.learn_inertia,
         };
         let start = learn::Coefficients::from(LEARNED_START.map(|p| v.get(p)));
         (design, start, v.sigma_v_load)

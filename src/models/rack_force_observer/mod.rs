@@ -32,8 +32,16 @@ pub static INFO: ModelInfo = ModelInfo {
 
 /// The outputs that report the learned coefficients, in learn.rs's order (the start parameters
 /// are the core's [`LEARNED_START`]; carry the one over into the other).
-const LEARNED_OUTPUTS: [V; learn::K] =
-    [V::friction_scale, V::load_k_x, V::load_k_x3, V::load_k_ay, V::load_k_yaw, V::load_b, V::load_k_r];
+const LEARNED_OUTPUTS: [V; learn::K] = [
+    V::friction_scale,
+    V::load_k_x,
+    V::load_k_x3,
+    V::load_k_ay,
+    V::load_k_yaw,
+    V::load_b,
+    V::load_k_r,
+    V::inertia_scale,
+];
 
 /// Most samples one fmi2DoStep processes (a communication step of 1e8 T_s is an error).
 const MAX_SAMPLES_PER_STEP: f64 = 1e8;
@@ -399,6 +407,7 @@ mod tests {
             (V::load_k_yaw_start, V::load_k_yaw, 180.0),
             (V::load_b_start, V::load_b, 4.0e3),
             (V::load_k_r_start, V::load_k_r, 900.0),
+            (V::inertia_scale_start, V::inertia_scale, 1.15),
         ];
         let mut v = Values::from_table(VARIABLES);
         for (start, _, x) in starts {

@@ -178,4 +178,8 @@ model_variables! {
     trail_memory: Real Parameter Fixed = 20.0, "s", "Time constant of the trail scale's learning (while learning); 0: not learned", min = 0.0;
     mu_start: Real Parameter Fixed = 1.0, "1", "mu_est to start from (mu_est of an earlier run to carry it over)", min = 0.1, max = 1.5;
     trail_scale_start: Real Parameter Fixed = 1.0, "1", "Trail scale to start from (trail_scale of an earlier run)", min = 0.5, max = 2.0;
+    // The rotor side's inertia learned (issue 23): appended, so earlier value references stay
+    inertia_scale: Real Output Continuous = 1.0, "1", "Model 2 learning: the rotor side's inertia (rotor, belt, ball nut) in use relative to J_ro and J_ba, learned from the acceleration where the rack slides both ways with learn_inertia (0.7-1.5; else and until known to 2 % inertia_scale_start)";
+    inertia_scale_start: Real Parameter Fixed = 1.0, "1", "Model 2 learning: inertia scale to start from (the inertia_scale output of an earlier run to carry it over)", min = 0.7, max = 1.5;
+    learn_inertia: Boolean Parameter Fixed = 0.0, "", "Model 2 learning: use the learned inertia scale (on a test bench: in a car the tyres' relaxation is in the rack's acceleration too and biases it; there inertia_scale_start from the bench is used)";
 }
