@@ -87,7 +87,8 @@ def record(kind: str, duration: float, folder: Path) -> dict:
     name, extra = RECORDS[kind]
     sc = S.SCENARIOS[name]
     realism = S.Realism()
-    params = dict(observer_starts(), **realism.observer_start(), **extra)
+    # What the FMU gets in `steps`: the scenario's start values, the sensor effects', the record's.
+    params = {**observer_starts(), **sc.observer_start, **realism.observer_start(), **extra}
     names = [f for _, f, _ in struct_fields("rfo_params")]
     missing = set(names) ^ (set(params) - grip_parameters())
     if missing:
