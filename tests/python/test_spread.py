@@ -96,3 +96,17 @@ def test_a_pinned_sample_draws_the_stored_factors_in_this_process_and_in_a_dask_
     with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=":0",
                       silence_logs=40) as cluster, Client(cluster) as client:
         assert client.submit(spread.draw, 3, 1, factors, pure=False).result() == PINNED
+
+
+def test_a_samples_warm_car_starts_from_the_inertia_its_gears_bench_drive_learned():
+    # The end-of-line story of learn_inertia: the bench drive learns the rotor side's inertia, the
+    # car's learning drive and its warm runs start from it (the car does not learn it). A rotor
+    # 10 % heavier than nominal (6.2 % of the rotor side's mass): learned 1.06 on the bench.
+    import scenarios as S
+    task = {"start": {"J_ro": 1.65e-4}, "vehicle": {}, "short": False}
+    spread._WARM.clear()
+    bench = spread.warm_starts(task, S.SCENARIOS["bench_torque_sweep"])[""]
+    car = spread.warm_starts(task, S.SCENARIOS["car_sine_sweep_70"])
+    assert abs(bench["inertia_scale_start"] - 1.062) < 0.01, bench
+    for label in ("", "steering"):
+        assert car[label]["inertia_scale_start"] == bench["inertia_scale_start"], (label, car[label])
