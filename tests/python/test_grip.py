@@ -39,6 +39,16 @@ def test_the_front_axle_force_follows_the_truth_in_a_transient():
     assert fig["f_yf_rms_error"] <= 0.03, fig
 
 
+def test_through_the_forces_reversal_mu_est_does_not_fall_below_the_road():
+    # The sine with dwell on mu 0.5: from the first saturation on (1 s) mu_est stays within 0.1
+    # of the road while the force reverses. Reading the trail while the force falls put it at
+    # 0.30 there (measured 2026-12-17, before the unloading gate; 0.46 with it).
+    g = G.GRIP_SCENARIOS["grip_dwell_mu05"]
+    rec = G.run(g, duration=2.5)
+    after = rec["time"] >= 1.0
+    assert np.min(rec["mu_est"][after]) > 0.4, np.min(rec["mu_est"][after])
+
+
 def test_no_warning_in_moderate_manoeuvres_at_mu_1():
     # A ramp to about 3.3 m/s^2 and the ISO 7401 step steer: the estimate stays far below 0.8
     # (measured 0.34 and 0.28), and mu_est does not move off 1.0 by more than 0.1.
