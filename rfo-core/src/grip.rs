@@ -40,7 +40,7 @@ pub const Y_MIN: Real = 0.05;
 /// the bus's force do not meet exactly in time; while the force changes fast their ratio is not
 /// the trail); it is read fully below half of it.
 pub const RATE_MAX: Real = 10.0;
-/// The share of RATE_MAX at which the trail is read while the force falls.
+/// The share of RATE_MAX at which mu is read from the trail while the force falls.
 pub const UNLOADING_RATE: Real = 0.2;
 /// The trail's utilisation from which mu is observable: the confidence ramps over this range.
 pub const ETA_OBSERVABLE: [Real; 2] = [0.4, 0.6];
@@ -351,12 +351,12 @@ pub fn step(g: &Grip, s: &mut GripState, u: &GripInputs) {
     // the force changes fast (its rate from a_y's: the yaw jerk is left out).
     let l = g.l_f + g.l_r;
     let y_rate = (g.mass * g.l_r * s.a_y.rate / l / f_zf).abs();
-    // Unloading (|a_y| falling) the trail is read only while the force changes UNLOADING_RATE
-    // times slower: the aligning moment and F_yf_est part there (measured on the sine with
-    // dwell: mu_est fell to 0.30 on mu 0.5 through the force's reversal).
+    let steady = clamp01(2.0 - 2.0 * y_rate / (RATE_MAX * y));
+    // Unloading (|a_y| falling) mu is read from the trail only while the force changes
+    // UNLOADING_RATE times slower: the aligning moment and F_yf_est part most there (measured on
+    // the sine with dwell: mu_est fell to 0.30 on mu 0.5 through the force's reversal).
     let unloading = s.a_y.rate * s.a_y.x < 0.0;
-    let rate_max = if unloading { RATE_MAX * UNLOADING_RATE } else { RATE_MAX };
-    let steady = clamp01(2.0 - 2.0 * y_rate / (rate_max * y));
+    let unloaded = if unloading { clamp01(2.0 - 2.0 * y_rate / (RATE_MAX * UNLOADING_RATE * y)) } else { 1.0 };
     let seen = if moving { clamp01((y - Y_MIN) / Y_MIN) * steady } else { 0.0 };
     let learnable =
         if moving && y < TRAIL_LEARN_Y[1] { clamp01((y - TRAIL_LEARN_Y[0]) / TRAIL_LEARN_Y[0]) * steady } else { 0.0 };
@@ -365,6 +365,7 @@ pub fn step(g: &Grip, s: &mut GripState, u: &GripInputs) {
     let rho = (trail / s.trail_scale - g.n_c) / g.n_p0;
     let eta_trail = utilisation_from_trail(rho);
     let observable = seen
+        * unloaded
         * clamp01((y - MU_READ_Y[0]) / (MU_READ_Y[1] - MU_READ_Y[0]))
         * clamp01((eta_trail - ETA_OBSERVABLE[0]) / (ETA_OBSERVABLE[1] - ETA_OBSERVABLE[0]));
     s.confidence = observable;
