@@ -87,8 +87,7 @@ def record(kind: str, duration: float, folder: Path) -> dict:
     name, extra = RECORDS[kind]
     sc = S.SCENARIOS[name]
     realism = S.Realism()
-    # What the FMU gets in `steps`: the scenario's start values, the sensor effects', the record's.
-    params = {**observer_starts(), **sc.observer_start, **realism.observer_start(), **extra}
+    params = {**observer_starts(), **S.start_values(sc, realism, extra)}
     names = [f for _, f, _ in struct_fields("rfo_params")]
     missing = set(names) ^ (set(params) - grip_parameters())
     if missing:

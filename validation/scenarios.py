@@ -322,6 +322,12 @@ def warm_starts(scenario: Scenario, duration=None, **kw) -> dict:
 # ----------------------------------------------------------------------------------------------
 # The master loop.
 
+def start_values(scenario: Scenario, realism: Realism | None = None, start: dict | None = None) -> dict:
+    """What an observer of `steps` starts from: the scenario's own start values, the sensor
+    effects' mismatch, then `start` (each overriding the one before)."""
+    return {**scenario.observer_start, **(realism.observer_start() if realism else {}), **(start or {})}
+
+
 def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = None,
           plant_start=None, observer_start=None, rig=None, also: dict | None = None, fault=None,
           vehicle_signals: bool = True, final: dict | None = None, steering_only=(), vehicle: dict | None = None,
@@ -344,12 +350,11 @@ def steps(scenario: Scenario, h=1e-3, duration=None, realism: Realism | None = N
         rig.vehicle = SingleTrackVehicle(speed=rig.vehicle.speed, mu=rig.vehicle.mu,
                                          **dict({"tyre": rig.vehicle.tyre}, **vehicle))
     plant = cosim.plant(dict(scenario.plant_start, **(plant_start or {})))
-    first = dict(scenario.observer_start, **(realism.observer_start() if realism else {}))
-    observer = cosim.observer(dict(first, **(observer_start or {})))
+    observer = cosim.observer(start_values(scenario, realism, observer_start))
     others = {}
     try:
         for label, start in (also or {}).items():
-            others[label] = cosim.observer(dict(first, **start), name=label)
+            others[label] = cosim.observer(start_values(scenario, realism, start), name=label)
     except BaseException:
         plant.free()
         observer.free()

@@ -129,16 +129,15 @@ impl RackForceObserver {
         v.set(V::x_r_est, o.x_r_est);
         v.set(V::v_r_est, o.v_r_est);
         v.set(V::F_f_est, o.f_f_est);
+        // The paper's observer's are the core's too: scales 1, no load model.
+        for (output, c) in LEARNED_OUTPUTS.iter().zip(o.learned) {
+            v.set(*output, c);
+        }
         if d.extended().is_some() {
-            for (output, c) in LEARNED_OUTPUTS.iter().zip(o.learned) {
-                v.set(*output, c);
-            }
             v.set(V::F_r_load, o.f_r_load);
             v.set(V::learn_updates, o.learn_updates);
             v.set(V::load_share, o.load_share);
             v.set(V::learn_confidence, o.learn_confidence);
-        } else {
-            v.set(V::friction_scale, 1.0);
         }
         let g = &self.est.grip;
         v.set(V::grip_utilisation, g.utilisation);
