@@ -10,6 +10,7 @@
 //! * [`two_mass`]: the extended observer on a 2-mass model with friction, gain tables;
 //! * [`learn`]: learning the gear (friction level and the load model);
 //! * [`grip`]: the front axle's friction utilisation and the road's mu from the rack force;
+//! * [`mode`]: the gear's own mode notched out of the extended observer's estimate;
 //! * [`monitor`]: the plausibility checks of the inputs and innovations;
 //! * [`observer`]: the design from [`Params`] and the per-sample step of both observers;
 //! * [`motor`]: the torque path (dead time and lag of the motor);
@@ -30,6 +31,7 @@ pub mod grip;
 pub mod ldo;
 pub mod learn;
 pub mod math;
+pub mod mode;
 pub mod monitor;
 pub mod motor;
 pub mod observer;

@@ -122,6 +122,8 @@ pub struct Outputs {
     pub learn_updates: Real,
     pub load_share: Real,
     pub learn_confidence: Real,
+    /// Hz: the gear's mode the estimate is notched at ([`super::mode`]; 0 when off).
+    pub mode_frequency: Real,
     pub estimate_valid: bool,
     pub fault_code: u32,
     pub nis: Real,
@@ -214,7 +216,7 @@ impl<T: Borrow<Tables>> Design<T> {
             est.nis = nis(est);
             code |= self.monitor.innovation(&mut est.mon, est.nis);
         }
-        let estimate = if self.extended().is_some() { est.two.x[4] } else { est.x[2] };
+        let estimate = if self.extended().is_some() { est.two.mode.out } else { est.x[2] };
         let verdict = self.monitor.step(&mut est.mon, code, estimate);
         let learn = match verdict.filter {
             Filter::Hold => None,
@@ -262,7 +264,7 @@ impl<T: Borrow<Tables>> Design<T> {
     pub fn rack(&self, est: &Estimate) -> (Real, Real, bool) {
         let i_apa = self.one_mass.i_apa;
         let (f, x) = match self.extended() {
-            Some(_) => (est.two.x[4], est.two.x[2] + est.origin / i_apa),
+            Some(_) => (est.two.mode.out, est.two.x[2] + est.origin / i_apa),
             None => (est.x[2], (est.x[0] + est.origin) / i_apa),
         };
         (f, x, est.mon.valid())
@@ -275,7 +277,9 @@ impl<T: Borrow<Tables>> Design<T> {
             let e = &est.two;
             o.phi_ro_est = (e.x[0] + e.x[2]) * i_apa + est.origin;
             o.omega_ro_est = (e.x[1] + e.x[3]) * i_apa;
-            o.f_r_est = e.x[4];
+            // The estimate notched at the gear's own mode (the filter's F_r with mode_filter off).
+            o.f_r_est = e.mode.out;
+            o.mode_frequency = t.mode.frequency(&e.mode);
             o.t_f_est = e.rotor_friction + e.rack_friction / i_apa;
             o.x_r_est = e.x[2] + est.origin / i_apa;
             o.v_r_est = e.x[3];

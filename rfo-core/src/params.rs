@@ -155,6 +155,8 @@ params! {
     learn_speed = 0.0015, "m/s";
     inertia_scale_start = 1.0, "1";
     learn_inertia = 0.0, "";
+    // The gear's own mode notched out of the estimate (mode.rs, issue 23)
+    mode_filter = 1.0, "";
 }
 
 params! {

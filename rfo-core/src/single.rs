@@ -20,6 +20,8 @@ pub mod ldo;
 pub mod learn;
 #[path = "math.rs"]
 pub mod math;
+#[path = "mode.rs"]
+pub mod mode;
 #[path = "monitor.rs"]
 pub mod monitor;
 #[path = "motor.rs"]

@@ -60,6 +60,7 @@ use nalgebra::{SMatrix, SVector};
 
 use super::friction::Friction;
 use super::learn::{self, Coefficients, Learned, Learning, Vehicle};
+use super::mode;
 use crate::error::{Error, Kind};
 
 pub const N: usize = 6;
@@ -161,6 +162,8 @@ pub struct Spec {
     pub weights: Weights,
     pub adapt: Option<Adaptation>,
     pub learning: Option<(Learning, Coefficients, Real)>,
+    /// The gear's own mode notched out of the estimate ([`mode`]).
+    pub mode: mode::Design,
 }
 
 /// The tabulated design: the tables (owned, or a reference to a constant in an ECU's flash) and
@@ -172,6 +175,8 @@ pub struct TwoMass<T = Tables> {
     pub adapt: Option<Adaptation>,
     /// Learning the gear: the design and the coefficients to start from.
     pub learning: Option<LoadPath>,
+    /// The notch at the gear's own mode on the estimate ([`mode`]).
+    pub mode: mode::Design,
     pub tables: T,
 }
 
@@ -226,6 +231,8 @@ pub struct Estimate {
     pub learned: Learned,
     pub load: Real,
     pub load_share: Real,
+    /// The notch at the gear's mode; its output is the estimate the observer tells.
+    pub mode: mode::State,
 }
 
 impl Default for Estimate {
@@ -240,6 +247,7 @@ impl Default for Estimate {
             learned: Learned::default(),
             load: 0.0,
             load_share: 0.0,
+            mode: mode::State::default(),
         }
     }
 }
@@ -372,7 +380,14 @@ impl TwoMass {
 impl<T> TwoMass<T> {
     /// A design around given tables, its small parts not set yet ([`TwoMass::set_parts`]).
     pub fn with_tables(tables: T) -> TwoMass<T> {
-        TwoMass { phys: Physical::default(), c: SMatrix::<Real, 2, N>::zeros(), adapt: None, learning: None, tables }
+        TwoMass {
+            phys: Physical::default(),
+            c: SMatrix::<Real, 2, N>::zeros(),
+            adapt: None,
+            learning: None,
+            mode: mode::Design::default(),
+            tables,
+        }
     }
 
     /// The parts besides the tables (the tables must be those of `spec`, see
@@ -382,13 +397,14 @@ impl<T> TwoMass<T> {
         self.c = measurement(&spec.phys);
         self.phys = spec.phys;
         self.adapt = spec.adapt;
+        self.mode = spec.mode;
     }
 
     pub fn initial(&self, phi: Real, omega: Real) -> Estimate {
         let mut x = State::zeros();
         x[2] = phi / self.phys.i_apa;
         x[3] = omega / self.phys.i_apa;
-        match &self.learning {
+        let mut e = match &self.learning {
             Some(l) => Estimate {
                 x,
                 scale: l.start[learn::FRICTION],
@@ -396,7 +412,9 @@ impl<T> TwoMass<T> {
                 ..Default::default()
             },
             None => Estimate { x, scale: 1.0, ..Default::default() },
-        }
+        };
+        self.mode.rest(&mut e.mode, 0.0, None);
+        e
     }
 }
 
@@ -530,6 +548,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
             (None, Some(a)) if learn => self.adapt_at_reversal(e, a, &xf),
             _ => {}
         }
+        self.mode.step(&mut e.mode, e.x[4]);
         xf
     }
 
@@ -540,8 +559,10 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         let scale = e.scale;
         let reversals = e.reversals;
         let learned = e.learned;
+        let period = e.mode.period;
         *e = self.initial(phi, omega);
         e.x[4] = force;
+        self.mode.rest(&mut e.mode, force, Some(period));
         e.scale = scale;
         e.reversals = reversals;
         e.learned = Learned { run: 0.0, started: 0.0, ..learned };
@@ -632,7 +653,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
 }
 
 impl Estimate {
-    pub const WORDS: usize = N + 4 + Reversal::WORDS + Learned::WORDS + 2;
+    pub const WORDS: usize = N + 4 + Reversal::WORDS + Learned::WORDS + 2 + mode::State::WORDS;
 
     pub fn save(&self, out: &mut impl Extend<Real>) {
         out.extend(self.x.iter().copied());
@@ -643,9 +664,12 @@ impl Estimate {
         out.extend(w.sums);
         self.learned.save(out);
         out.extend([self.load, self.load_share]);
+        self.mode.save(out);
     }
 
-    pub fn load(words: &[Real]) -> Result<Estimate, Error> {
+    /// The state of `words` for the mode filter `d` (its coefficients are derived from its
+    /// tracked period, which must be one `d` tracks).
+    pub fn load(d: &mode::Design, words: &[Real]) -> Result<Estimate, Error> {
         if words.len() != Self::WORDS || !words.iter().all(|x| x.is_finite()) {
             return Err(Error::new(Kind::StateLength {
                 what: "2-mass observer state",
@@ -659,7 +683,10 @@ impl Estimate {
         let (ring, rest) = rest.split_at(2 * RING);
         let (scalars, rest) = rest.split_at(6);
         let (sums, rest) = rest.split_at(SUMS);
-        let (learned, load) = rest.split_at(Learned::WORDS);
+        let (learned, rest) = rest.split_at(Learned::WORDS);
+        let (load, modes) = rest.split_at(2);
+        let mode =
+            mode::State::load(d, modes).ok_or("2-mass observer state: the mode filter's period is out of its range")?;
         let mut watch = Reversal::default();
         for (slot, pair) in watch.ring.iter_mut().zip(ring.chunks_exact(2)) {
             *slot = [pair[0], pair[1]];
@@ -681,6 +708,7 @@ impl Estimate {
             learned: Learned::load(learned)?,
             load: load[0],
             load_share: load[1],
+            mode,
         })
     }
 }
@@ -715,6 +743,7 @@ impl<T> TwoMass<T> {
         self.c = d.c.to_precision();
         self.adapt = d.adapt.to_precision();
         self.learning = d.learning.to_precision();
+        self.mode = d.mode.to_precision();
     }
 }
 
@@ -767,7 +796,7 @@ mod tests {
             decay: [0.0, 0.0],
             stick_speed: stick,
         };
-        TwoMass::design(&Spec { phys, weights, adapt, learning: None }, 1e-3).unwrap()
+        TwoMass::design(&Spec { phys, weights, adapt, learning: None, mode: mode::Design::default() }, 1e-3).unwrap()
     }
 
     #[test]
@@ -1052,7 +1081,7 @@ mod tests {
         let mut words = Vec::new();
         e.save(&mut words);
         assert_eq!(words.len(), Estimate::WORDS);
-        let back = Estimate::load(&words).unwrap();
+        let back = Estimate::load(&t.mode, &words).unwrap();
         let mut again = Vec::new();
         back.save(&mut again);
         assert_eq!(words, again);
@@ -1069,8 +1098,8 @@ mod tests {
         for (index, value) in [(head, RING as f64), (head, 1.5), (head, -1.0), (head + 1, 5.0)] {
             let mut bad = words.clone();
             bad[index] = value;
-            assert!(Estimate::load(&bad).is_err(), "word {index} = {value} accepted");
+            assert!(Estimate::load(&t.mode, &bad).is_err(), "word {index} = {value} accepted");
         }
-        assert!(Estimate::load(&words[1..]).is_err());
+        assert!(Estimate::load(&t.mode, &words[1..]).is_err());
     }
 }

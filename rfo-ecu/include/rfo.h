@@ -127,6 +127,7 @@ typedef struct rfo_params {
     double learn_speed; /* m/s */
     double inertia_scale_start; /* 1 */
     double learn_inertia; /* 0 or 1, or a count */
+    double mode_filter; /* 0 or 1, or a count */
 } rfo_params;
 
 /* The grip estimate's parameters: the FMU's, same names, units and nominal values. */
@@ -170,6 +171,7 @@ typedef struct rfo_outputs {
     double learn_updates; /* samples learned from */
     double load_share; /* 1: the vehicle path's share */
     double learn_confidence; /* 1 */
+    double mode_frequency; /* Hz: the gear's mode the estimate is notched at (0: off) */
     double nis; /* 1: normalised innovation squared */
     uint32_t estimate_valid; /* 1 while the checks trust the estimate */
     uint32_t fault_code; /* the checks that fired in the current episode (bits) */
@@ -200,6 +202,7 @@ typedef struct rfo_outputs_f32 {
     float learn_updates; /* samples learned from */
     float load_share; /* 1: the vehicle path's share */
     float learn_confidence; /* 1 */
+    float mode_frequency; /* Hz: the gear's mode the estimate is notched at (0: off) */
     float nis; /* 1: normalised innovation squared */
     uint32_t estimate_valid; /* 1 while the checks trust the estimate */
     uint32_t fault_code; /* the checks that fired in the current episode (bits) */

@@ -162,6 +162,7 @@ pub struct RfoOutputsF32 {
     pub learn_updates: f32,
     pub load_share: f32,
     pub learn_confidence: f32,
+    pub mode_frequency: f32,
     pub nis: f32,
     pub estimate_valid: u32,
     pub fault_code: u32,
@@ -197,6 +198,8 @@ pub struct RfoOutputs {
     pub learn_updates: f64,
     pub load_share: f64,
     pub learn_confidence: f64,
+    /// Hz: the gear's mode the estimate is notched at (0: off)
+    pub mode_frequency: f64,
     pub nis: f64,
     pub estimate_valid: u32,
     pub fault_code: u32,
@@ -220,7 +223,14 @@ macro_rules! le_bytes {
                 ]
                 .into_iter()
                 .chain(self.learned)
-                .chain([self.f_r_load, self.learn_updates, self.load_share, self.learn_confidence, self.nis]);
+                .chain([
+                    self.f_r_load,
+                    self.learn_updates,
+                    self.load_share,
+                    self.learn_confidence,
+                    self.mode_frequency,
+                    self.nis,
+                ]);
                 let mut at = 0;
                 for w in words {
                     out[at..at + $w].copy_from_slice(&w.to_le_bytes());
@@ -255,6 +265,7 @@ macro_rules! from_core {
                     learn_updates: y.learn_updates,
                     load_share: y.load_share,
                     learn_confidence: y.learn_confidence,
+                    mode_frequency: y.mode_frequency,
                     nis: y.nis,
                     estimate_valid: y.estimate_valid as u32,
                     fault_code: y.fault_code,
@@ -771,6 +782,11 @@ pub mod header {
                 ("learn_updates", offset_of!($t, learn_updates), "samples learned from"),
                 ("load_share", offset_of!($t, load_share), "1: the vehicle path's share"),
                 ("learn_confidence", offset_of!($t, learn_confidence), "1"),
+                (
+                    "mode_frequency",
+                    offset_of!($t, mode_frequency),
+                    "Hz: the gear's mode the estimate is notched at (0: off)",
+                ),
                 ("nis", offset_of!($t, nis), "1: normalised innovation squared"),
             ]
         };

@@ -117,8 +117,12 @@ def test_extended_observers_frequency_response_on_its_own_model_is_the_linear_fi
     # of the loop [plant; predictor] built here from the FMU's own gain L2_* (the Riccati test
     # above checks that gain on its own). This checks the FMU's time update and output, the
     # decay rates included, against the linear filter at three frequencies, and shows the gain
-    # that the rate state's decay (default 15 1/s) takes out of the estimate near 10 Hz.
-    start = FRICTIONLESS if beta_dFr is None else {**FRICTIONLESS, "beta_dFr": beta_dFr}
+    # that the rate state's decay (default 15 1/s) takes out of the estimate near 10 Hz. The
+    # notch at the gear's mode is off: it is the filter's output, not the predictor's (with it
+    # the gain at 5 Hz is 0.0025 dB above, its lead's residue; mode.rs's tests hold it).
+    start = {**FRICTIONLESS, "mode_filter": False}
+    if beta_dFr is not None:
+        start["beta_dFr"] = beta_dFr
     obs = cosim.observer(start)
     o = dict(zip(MODEL2, obs.get(*MODEL2)))
     gain = np.array([obs.get(f"L2_{row}_phi", f"L2_{row}_omega") for row in L2_ROWS])

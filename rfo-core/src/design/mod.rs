@@ -17,6 +17,7 @@ use crate::friction::Friction;
 use crate::ldo::{Ldo, OneMass, Sensors, Weights};
 use crate::learn;
 use crate::math;
+use crate::mode;
 use crate::monitor::{self, Limits, Monitor};
 use crate::motor::{MotorPath, MAX_DELAY_SAMPLES};
 use crate::observer::{Design, Estimate, Observer, LEARNED_START};
@@ -345,7 +346,11 @@ fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Erro
         let start = learn::Coefficients::from(LEARNED_START.map(|p| v.get(p)));
         (design, start, v.sigma_v_load)
     });
-    Ok(two_mass::Spec { phys, weights, adapt, learning })
+    // The 2-mass model's own mode (mode.rs): the rotor side against the rack side on c_s.
+    let mode_hz =
+        math::sqrt(phys.stiffness * (1.0 / phys.rotor_mass + 1.0 / phys.rack_mass)) / (2.0 * core::f64::consts::PI);
+    let mode = mode::Design::new(v.mode_filter != 0.0, mode_hz, ts);
+    Ok(two_mass::Spec { phys, weights, adapt, learning, mode })
 }
 
 impl Observer {

@@ -139,6 +139,7 @@ impl RackForceObserver {
             v.set(V::load_share, o.load_share);
             v.set(V::learn_confidence, o.learn_confidence);
         }
+        v.set(V::mode_frequency, o.mode_frequency);
         let g = &self.est.grip;
         v.set(V::grip_utilisation, g.utilisation);
         v.set(V::mu_est, g.mu);
@@ -328,7 +329,8 @@ impl Model for RackForceObserver {
         let split = motor_words.len().saturating_sub(two_mass::Estimate::WORDS);
         let (motor_words, two_words) = motor_words.split_at(split);
         let motor = d.motor.load(motor_words).map_err(|e| e.to_string())?;
-        let two = two_mass::Estimate::load(two_words).map_err(|e| e.to_string())?;
+        let mode = d.extended().map(|t| t.mode).unwrap_or_default();
+        let two = two_mass::Estimate::load(&mode, two_words).map_err(|e| e.to_string())?;
         if !(next.fract() == 0.0 && *next >= 0.0 && [x0, x1, x2, t_f, t0].iter().all(|x| x.is_finite())) {
             return Err("observer state: invalid values".into());
         }

@@ -182,4 +182,7 @@ model_variables! {
     inertia_scale: Real Output Continuous = 1.0, "1", "Model 2 learning: the rotor side's inertia (rotor, belt, ball nut) in use relative to J_ro and J_ba, learned from the acceleration where the rack slides both ways with learn_inertia (0.7-1.5; else and until known to 2 % inertia_scale_start)";
     inertia_scale_start: Real Parameter Fixed = 1.0, "1", "Model 2 learning: inertia scale to start from (the inertia_scale output of an earlier run to carry it over)", min = 0.7, max = 1.5;
     learn_inertia: Boolean Parameter Fixed = 0.0, "", "Model 2 learning: use the learned inertia scale (on a test bench: in a car the tyres' relaxation is in the rack's acceleration too and biases it; there inertia_scale_start from the bench is used)";
+    // The gear's own mode notched out of the estimate (issue 23): appended, so earlier value references stay
+    mode_filter: Boolean Parameter Fixed = 1.0, "", "Model 2: notch F_r_est at the gear's own mode (the rotor side against the rack side on the ball screw and belt), which rings where the rack slides slowly on its falling friction; the notch follows the ring's frequency (mode_frequency), a lead keeps the phase below it";
+    mode_frequency: Real Output Continuous = 0.0, "Hz", "Model 2: the frequency F_r_est is notched at: the gear's mode, from the 2-mass model (sqrt(c_s (1/M_m + 1/m_2)) / 2 pi) and then the ring's own (0.5-1.5 times the model's); 0 with mode_filter off or the paper's observer";
 }
