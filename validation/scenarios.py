@@ -301,7 +301,9 @@ LEARNED = {"friction_scale": "friction_scale_start", "inertia_scale": "inertia_s
            "load_b": "load_b_start", "load_k_r": "load_k_r_start",
            # the grip estimate's trail level (issue 28): the car's, kept; mu is the road's and
            # each run starts from mu_start's default (a dry road)
-           "trail_scale": "trail_scale_start"}
+           "trail_scale": "trail_scale_start",
+           # the notch's frequency: the gear's own mode, kept like the learned values
+           "mode_frequency": "mode_frequency_start"}
 
 
 def warm_start(scenario: Scenario, duration=None, **kw) -> dict:

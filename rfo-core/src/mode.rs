@@ -53,12 +53,14 @@ pub const MIN_SAMPLES: Real = 4.0;
 
 const TAU: Real = 2.0 * core::f64::consts::PI as Real;
 
-/// The design: on or off, and the model's mode period in samples.
+/// The design: on or off, the model's mode period in samples and the one to start from.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Design {
     pub on: bool,
     /// The 2-mass model's mode period (samples).
     pub period: Real,
+    /// The period a run starts from (samples): the model's, or one carried over.
+    pub start: Real,
     /// T_s / ENVELOPE_TIME.
     pub envelope_rate: Real,
     /// T_s (s): the frequency output's unit.
@@ -149,13 +151,20 @@ impl Design {
     pub fn new(on: bool, frequency: Real, ts: Real) -> Design {
         let period = 1.0 / (frequency * ts);
         let on = on && period.is_finite() && period * MIN_RATIO >= MIN_SAMPLES;
-        Design { on, period, envelope_rate: (ts / ENVELOPE_TIME).min(1.0), ts }
+        Design { on, period, start: period, envelope_rate: (ts / ENVELOPE_TIME).min(1.0), ts }
     }
 
-    /// At rest at the estimate `f` (N), the period the model's unless `period` (samples) is
+    /// The design starting from `frequency` (Hz: the `mode_frequency` of an earlier run, carried
+    /// over); 0, or one outside the range tracked, starts from the model's.
+    pub fn starting_at(self, frequency: Real) -> Design {
+        let start = 1.0 / (frequency * self.ts);
+        Design { start: if self.in_range(start) { start } else { self.period }, ..self }
+    }
+
+    /// At rest at the estimate `f` (N), the period the start's unless `period` (samples) is
     /// in range (a restart keeps the tracked one).
     pub fn rest(&self, s: &mut State, f: Real, period: Option<Real>) {
-        let period = period.filter(|p| self.in_range(*p)).unwrap_or(self.period);
+        let period = period.filter(|p| self.in_range(*p)).unwrap_or(self.start);
         *s = State {
             period,
             since: -1.0,
@@ -261,7 +270,7 @@ impl State {
     }
 }
 
-precision!(crate::mode::Design => Design { on, period, envelope_rate, ts });
+precision!(crate::mode::Design => Design { on, period, start, envelope_rate, ts });
 
 #[cfg(test)]
 mod tests {
@@ -314,6 +323,16 @@ mod tests {
             let worst = (1000..2000).map(|k| (out[k] - f(k as f64 * TS)).abs()).fold(0.0, f64::max);
             assert!(worst < 5.0, "{hz} Hz: {worst} N");
             assert_eq!(d.frequency(&s), 1.0 / (d.period * TS));
+        }
+    }
+
+    #[test]
+    fn a_run_starts_from_a_carried_over_frequency_when_it_is_in_range() {
+        let d = Design::new(true, 95.0, TS);
+        let mut s = State::default();
+        for (start, expected) in [(75.0, 75.0), (0.0, 95.0), (30.0, 95.0), (200.0, 95.0)] {
+            d.starting_at(start).rest(&mut s, 0.0, None);
+            assert!((d.frequency(&s) - expected).abs() < 1e-9, "{start}: {}", d.frequency(&s));
         }
     }
 

@@ -157,6 +157,7 @@ params! {
     learn_inertia = 0.0, "";
     // The gear's own mode notched out of the estimate (mode.rs, issue 23)
     mode_filter = 1.0, "";
+    mode_frequency_start = 0.0, "Hz";
 }
 
 params! {

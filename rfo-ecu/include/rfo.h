@@ -128,6 +128,7 @@ typedef struct rfo_params {
     double inertia_scale_start; /* 1 */
     double learn_inertia; /* 0 or 1, or a count */
     double mode_filter; /* 0 or 1, or a count */
+    double mode_frequency_start; /* Hz */
 } rfo_params;
 
 /* The grip estimate's parameters: the FMU's, same names, units and nominal values. */

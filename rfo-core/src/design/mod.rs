@@ -349,7 +349,7 @@ fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Erro
     // The 2-mass model's own mode (mode.rs): the rotor side against the rack side on c_s.
     let mode_hz =
         math::sqrt(phys.stiffness * (1.0 / phys.rotor_mass + 1.0 / phys.rack_mass)) / (2.0 * core::f64::consts::PI);
-    let mode = mode::Design::new(v.mode_filter != 0.0, mode_hz, ts);
+    let mode = mode::Design::new(v.mode_filter != 0.0, mode_hz, ts).starting_at(v.mode_frequency_start);
     Ok(two_mass::Spec { phys, weights, adapt, learning, mode })
 }
 

@@ -185,4 +185,5 @@ model_variables! {
     // The gear's own mode notched out of the estimate (issue 23): appended, so earlier value references stay
     mode_filter: Boolean Parameter Fixed = 1.0, "", "Model 2: notch F_r_est at the gear's own mode (the rotor side against the rack side on the ball screw and belt), which rings where the rack slides slowly on its falling friction; the notch follows the ring's frequency (mode_frequency), a lead keeps the phase below it";
     mode_frequency: Real Output Continuous = 0.0, "Hz", "Model 2: the frequency F_r_est is notched at: the gear's mode, from the 2-mass model (sqrt(c_s (1/M_m + 1/m_2)) / 2 pi) and then the ring's own (0.5-1.5 times the model's); 0 with mode_filter off or the paper's observer";
+    mode_frequency_start: Real Parameter Fixed = 0.0, "Hz", "Model 2: the notch's frequency to start from (the mode_frequency output of an earlier run to carry it over); 0, or one outside 0.5-1.5 times the model's mode, starts from the model's", min = 0.0;
 }
