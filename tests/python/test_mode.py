@@ -56,23 +56,28 @@ def band_rms(error, h=1e-3, band=BAND):
 
 
 def test_the_worn_gears_ring_is_found_at_its_own_mode_and_taken_out():
-    # The worn gear in the car, warm (its friction learned by the 60 s drive), 8 s of the sweep:
-    # the ring where the rack slides slowly (2-8 s). Measured 2026-12-18: tracked 73.7 Hz (the
-    # plant's mode 73.8, the model's 95.3); within 10 Hz of the mode the error 31 -> 8 N cold,
-    # the whole error 15.6 -> 8.5 % warm over the full 30 s.
+    # The worn gear in the car, 8 s of the sweep: the ring where the rack slides slowly (2-8 s).
+    # Cold (from the model's mode) the notch must find the gear's own; warm (after the 60 s
+    # drive, its friction and mode carried over) the whole error must fall. Measured
+    # 2026-12-18: tracked 73.7 Hz (the plant's mode 73.8, the model's 95.3); within 10 Hz of the
+    # mode the error 31 -> 8 N cold; warm over the full 30 s 15.6 -> 8.0 %.
     worn = R.parameter_set("worn_gear", cosim.variable_names("EpsPlant"))
     sc = S.SCENARIOS["car_sine_sweep_70"]
-    warm = S.warm_start(sc, plant_start=worn)
-    rec = coupled(sc, 8.0, plant_start=worn, observer_start=warm, off_start=warm)
     truth, model = mode_hz(plant_values(worn)), mode_hz(plant_values({}))
     assert abs(model - 95.3) < 0.5 and abs(truth - 73.8) < 0.5, (model, truth)
-    assert abs(rec["mode_frequency"][-1] - truth) < 0.03 * truth, (rec["mode_frequency"][-1], truth)
-    keep = rec["time"] > 1.0
+    cold = coupled(sc, 8.0, plant_start=worn)
+    assert abs(cold["mode_frequency"][-1] - truth) < 0.03 * truth, (cold["mode_frequency"][-1], truth)
+    keep = cold["time"] > 1.0
     ring = (truth - 10.0, truth + 10.0)
-    with_notch = band_rms((rec["F_r_est"] - rec["F_r"])[keep], band=ring)
-    without = band_rms((rec["F_r_est off"] - rec["F_r"])[keep], band=ring)
+    with_notch = band_rms((cold["F_r_est"] - cold["F_r"])[keep], band=ring)
+    without = band_rms((cold["F_r_est off"] - cold["F_r"])[keep], band=ring)
     assert with_notch < 0.4 * without, (with_notch, without)
-    rms = {k: F.error_figures({"time": rec["time"], "F_r": rec["F_r"], "F_r_est": rec[k]})["rms_rel"]
+    start = S.warm_start(sc, plant_start=worn)
+    # The drive ends on the ring's own frequency, 71.5 Hz: a limit cycle's, a little below
+    # the linear mode.
+    assert abs(start["mode_frequency_start"] - truth) < 0.05 * truth, start
+    warm = coupled(sc, 8.0, plant_start=worn, observer_start=start, off_start=start)
+    rms = {k: F.error_figures({"time": warm["time"], "F_r": warm["F_r"], "F_r_est": warm[k]})["rms_rel"]
            for k in ("F_r_est", "F_r_est off")}
     assert rms["F_r_est"] < 0.75 * rms["F_r_est off"], rms
 
