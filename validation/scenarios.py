@@ -303,7 +303,9 @@ LEARNED = {"friction_scale": "friction_scale_start", "inertia_scale": "inertia_s
            # each run starts from mu_start's default (a dry road)
            "trail_scale": "trail_scale_start",
            # the notch's frequency: the gear's own mode, kept like the learned values
-           "mode_frequency": "mode_frequency_start"}
+           "mode_frequency": "mode_frequency_start",
+           # the ball screw's and belt's stiffness that mode says: the next run is designed for it
+           "stiffness_scale": "stiffness_scale_start"}
 
 
 def warm_start(scenario: Scenario, duration=None, **kw) -> dict:

@@ -174,8 +174,8 @@ def warm_starts(task: dict, sc) -> dict:
     """The learned values of the learning drive of the task's kind (car or bench) on its plant and
     car, for the observer with vehicle signals ("") and the steering-only one; a worker keeps
     them for the sample's other scenarios of the same kind (a run is deterministic, so this
-    changes no figure). The car's drive starts from the inertia its gear's bench run learned
-    (the end-of-line test; in a car the inertia is not learned, `learn_inertia`)."""
+    changes no figure). The car's drive starts from the inertia and the stiffness its gear's bench
+    run learned (the end-of-line test; in a car the inertia is not learned, `learn_inertia`)."""
     duration = S.WARMUP["car"].short_duration if task["short"] else None
     key = repr((task["start"], task["vehicle"], sc.is_car, duration))
     if key not in _WARM:
@@ -184,7 +184,7 @@ def warm_starts(task: dict, sc) -> dict:
         start = {}
         if sc.is_car:
             bench = warm_starts(task, S.SCENARIOS["bench_torque_sweep"])[""]
-            start = {"inertia_scale_start": bench["inertia_scale_start"]}
+            start = {k: bench[k] for k in ("inertia_scale_start", "stiffness_scale_start")}
         _WARM[key] = S.warm_starts(sc, duration=duration, plant_start=task["start"], vehicle=task["vehicle"],
                                    observer_start=start, also={"steering": start}, steering_only={"steering"})
     return _WARM[key]

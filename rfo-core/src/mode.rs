@@ -48,6 +48,9 @@ pub const MAX_WEIGHT: Real = 4.0;
 /// The tracked period's range, relative to the model's mode.
 pub const MIN_RATIO: Real = 0.5;
 pub const MAX_RATIO: Real = 1.5;
+/// The stiffness the tracked mode says is used only beyond this relative deviation from the
+/// model's (fully from twice it): [`Design::stiffness_scale`].
+pub const STIFFNESS_BAND: Real = 0.1;
 /// A mode with fewer samples per period than this is not resolved by the sampling: no filter.
 pub const MIN_SAMPLES: Real = 4.0;
 
@@ -61,6 +64,8 @@ pub struct Design {
     pub period: Real,
     /// The period a run starts from (samples): the model's, or one carried over.
     pub start: Real,
+    /// Whether `start` was carried over (then it is known: evidence 1).
+    pub carried: bool,
     /// T_s / ENVELOPE_TIME.
     pub envelope_rate: Real,
     /// T_s (s): the frequency output's unit.
@@ -97,6 +102,10 @@ pub struct State {
     /// The notch's last output (the lead's difference) and the filter's output.
     pub last: Real,
     pub out: Real,
+    /// How much of the tracked period the ring has measured, 0-1: the sum of the tracking's
+    /// steps (a start carried over counts as 1); what the gear's stiffness read from it is
+    /// weighted by.
+    pub evidence: Real,
     coefficients: Coefficients,
 }
 
@@ -151,20 +160,22 @@ impl Design {
     pub fn new(on: bool, frequency: Real, ts: Real) -> Design {
         let period = 1.0 / (frequency * ts);
         let on = on && period.is_finite() && period * MIN_RATIO >= MIN_SAMPLES;
-        Design { on, period, start: period, envelope_rate: (ts / ENVELOPE_TIME).min(1.0), ts }
+        Design { on, period, start: period, carried: false, envelope_rate: (ts / ENVELOPE_TIME).min(1.0), ts }
     }
 
     /// The design starting from `frequency` (Hz: the `mode_frequency` of an earlier run, carried
     /// over); 0, or one outside the range tracked, starts from the model's.
     pub fn starting_at(self, frequency: Real) -> Design {
         let start = 1.0 / (frequency * self.ts);
-        Design { start: if self.in_range(start) { start } else { self.period }, ..self }
+        let carried = self.in_range(start);
+        Design { start: if carried { start } else { self.period }, carried, ..self }
     }
 
-    /// At rest at the estimate `f` (N), the period the start's unless `period` (samples) is
-    /// in range (a restart keeps the tracked one).
-    pub fn rest(&self, s: &mut State, f: Real, period: Option<Real>) {
-        let period = period.filter(|p| self.in_range(*p)).unwrap_or(self.start);
+    /// At rest at the estimate `f` (N), the period and evidence the start's unless `kept`
+    /// (period in samples, evidence) has a period in range (a restart keeps the tracked one).
+    pub fn rest(&self, s: &mut State, f: Real, kept: Option<(Real, Real)>) {
+        let start = (self.start, if self.carried { 1.0 } else { 0.0 });
+        let (period, evidence) = kept.filter(|(p, _)| self.in_range(*p)).unwrap_or(start);
         *s = State {
             period,
             since: -1.0,
@@ -173,12 +184,32 @@ impl Design {
             notch: [f, f, f, f],
             last: f,
             out: f,
+            evidence,
             coefficients: Coefficients::at(period),
         };
     }
 
     fn in_range(&self, p: Real) -> bool {
         p >= self.period * MIN_RATIO && p <= self.period * MAX_RATIO
+    }
+
+    /// The gear's stiffness relative to the model's that the tracked mode says, for a rotor
+    /// side of `inertia` times the model's mass: f^2 = c (1 / (inertia M_m) + 1 / m_2) / (2 pi)^2
+    /// with the model's masses, so c / c_model = (f / f_model)^2 (1 + r) / (1 / inertia + r),
+    /// r = M_m / m_2. Used only where it says the gear is more than `STIFFNESS_BAND` off (fully
+    /// from twice that), and by the evidence: the ring's frequency is the limit cycle's, not
+    /// quite the linear mode's (measured: the worn gear's 75 / 71.5 Hz on the bench / in the car
+    /// against 73.8 Hz, a population sample's 98-101 against 95), so it tells the stiffness to
+    /// some 5-10 %, which is worth knowing only when the gear is farther off (a worn one: 40 %).
+    /// 1 when off.
+    pub fn stiffness_scale(&self, s: &State, inertia: Real, mass_ratio: Real) -> Real {
+        if !self.on {
+            return 1.0;
+        }
+        let ratio = self.period / s.period;
+        let raw = ratio * ratio * (1.0 + mass_ratio) / (1.0 / inertia + mass_ratio);
+        let weight = ((((raw - 1.0).abs() - STIFFNESS_BAND) / STIFFNESS_BAND).clamp(0.0, 1.0)) * s.evidence;
+        1.0 + weight * (raw - 1.0)
     }
 
     /// The tracked frequency (Hz).
@@ -216,7 +247,9 @@ impl Design {
             let ring = ((s.envelope - MIN_RING) / MIN_RING).clamp(0.0, MAX_WEIGHT);
             let near = (1.0 - 2.0 * (p - s.period).abs() / s.period).max(0.0);
             if s.since >= 0.0 && ring * near > 0.0 {
-                let period = s.period + (p - s.period) * (TRACK_GAIN * ring * near);
+                let step = TRACK_GAIN * ring * near;
+                s.evidence = (s.evidence + step).min(1.0);
+                let period = s.period + (p - s.period) * step;
                 s.period = period.clamp(self.period * MIN_RATIO, self.period * MAX_RATIO);
                 s.coefficients = Coefficients::at(s.period);
             }
@@ -239,20 +272,20 @@ impl Design {
 }
 
 impl State {
-    pub const WORDS: usize = 16;
+    pub const WORDS: usize = 17;
 
     pub fn save(&self, out: &mut impl Extend<Real>) {
         out.extend([self.period, self.since, self.envelope]);
         out.extend(self.detect);
         out.extend(self.notch);
-        out.extend([self.last]);
+        out.extend([self.last, self.evidence]);
     }
 
     /// The state of `words` (WORDS of them, finite: the caller checks), its coefficients
     /// derived again; `None` if the period is not one the design tracks.
     pub fn load(d: &Design, words: &[Real]) -> Option<State> {
         let period = words[0];
-        if d.on && !d.in_range(period) {
+        if d.on && !d.in_range(period) || !(0.0..=1.0).contains(&words[16]) {
             return None;
         }
         let mut s = State {
@@ -260,6 +293,7 @@ impl State {
             since: words[1],
             envelope: words[2],
             last: words[15],
+            evidence: words[16],
             coefficients: if d.on { Coefficients::at(period) } else { Coefficients::default() },
             ..Default::default()
         };
@@ -270,7 +304,7 @@ impl State {
     }
 }
 
-precision!(crate::mode::Design => Design { on, period, start, envelope_rate, ts });
+precision!(crate::mode::Design => Design { on, period, start, carried, envelope_rate, ts });
 
 #[cfg(test)]
 mod tests {

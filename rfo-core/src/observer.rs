@@ -124,6 +124,8 @@ pub struct Outputs {
     pub learn_confidence: Real,
     /// Hz: the gear's mode the estimate is notched at ([`super::mode`]; 0 when off).
     pub mode_frequency: Real,
+    /// The ball screw's and belt's stiffness in use relative to the model's (1: the model's).
+    pub stiffness_scale: Real,
     pub estimate_valid: bool,
     pub fault_code: u32,
     pub nis: Real,
@@ -280,6 +282,7 @@ impl<T: Borrow<Tables>> Design<T> {
             // The estimate notched at the gear's own mode (the filter's F_r with mode_filter off).
             o.f_r_est = e.mode.out;
             o.mode_frequency = t.mode.frequency(&e.mode);
+            o.stiffness_scale = t.stiffness_scale(e);
             o.t_f_est = e.rotor_friction + e.rack_friction / i_apa;
             o.x_r_est = e.x[2] + est.origin / i_apa;
             o.v_r_est = e.x[3];
@@ -303,6 +306,7 @@ impl<T: Borrow<Tables>> Design<T> {
             o.f_f_est = est.t_f * i_apa;
             o.learned[learn::FRICTION] = 1.0;
             o.learned[learn::INERTIA] = 1.0;
+            o.stiffness_scale = 1.0;
         }
         let m = &est.mon;
         if !m.valid() {

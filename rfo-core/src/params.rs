@@ -158,6 +158,8 @@ params! {
     // The gear's own mode notched out of the estimate (mode.rs, issue 23)
     mode_filter = 1.0, "";
     mode_frequency_start = 0.0, "Hz";
+    learn_stiffness = 1.0, "";
+    stiffness_scale_start = 1.0, "1";
 }
 
 params! {

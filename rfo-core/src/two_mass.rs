@@ -162,8 +162,11 @@ pub struct Spec {
     pub weights: Weights,
     pub adapt: Option<Adaptation>,
     pub learning: Option<(Learning, Coefficients, Real)>,
-    /// The gear's own mode notched out of the estimate ([`mode`]).
+    /// The gear's own mode notched out of the estimate ([`mode`]), whether the stiffness it says
+    /// is reported and the stiffness the design is for, relative to `c_sc` and `c_be`.
     pub mode: mode::Design,
+    pub learn_stiffness: bool,
+    pub stiffness_start: Real,
 }
 
 /// The tabulated design: the tables (owned, or a reference to a constant in an ECU's flash) and
@@ -175,8 +178,12 @@ pub struct TwoMass<T = Tables> {
     pub adapt: Option<Adaptation>,
     /// Learning the gear: the design and the coefficients to start from.
     pub learning: Option<LoadPath>,
-    /// The notch at the gear's own mode on the estimate ([`mode`]).
+    /// The notch at the gear's own mode on the estimate ([`mode`]), and whether the stiffness it
+    /// says is used.
     pub mode: mode::Design,
+    pub learn_stiffness: bool,
+    /// The design's stiffness relative to `c_sc` and `c_be` (`stiffness_scale_start`).
+    pub stiffness_start: Real,
     pub tables: T,
 }
 
@@ -386,6 +393,8 @@ impl<T> TwoMass<T> {
             adapt: None,
             learning: None,
             mode: mode::Design::default(),
+            learn_stiffness: false,
+            stiffness_start: 1.0,
             tables,
         }
     }
@@ -398,6 +407,8 @@ impl<T> TwoMass<T> {
         self.phys = spec.phys;
         self.adapt = spec.adapt;
         self.mode = spec.mode;
+        self.learn_stiffness = spec.learn_stiffness;
+        self.stiffness_start = spec.stiffness_start;
     }
 
     pub fn initial(&self, phi: Real, omega: Real) -> Estimate {
@@ -450,6 +461,22 @@ impl<T: Borrow<Tables>> TwoMass<T> {
     }
 
     /// The rotor side's inertia scale in use (1 without learning).
+    /// The ball screw's and belt's stiffness relative to `c_sc` and `c_be` that the gear's own
+    /// mode says (`learn_stiffness`, with the notch on): the design's scale
+    /// (`stiffness_scale_start`) times what the tracked mode says of the design's model. Not
+    /// used in the run (gains designed for another stiffness than the model's let the filter
+    /// ring at its own frequency, which the tracking followed: measured on the worn gear's bench,
+    /// the scale ran to its bound and the error from 32 to 52 %): a later run's design starts
+    /// from it, as a gear's end-of-line test hands its values on.
+    pub fn stiffness_scale(&self, e: &Estimate) -> Real {
+        let relative = if self.learn_stiffness {
+            self.mode.stiffness_scale(&e.mode, self.inertia(e), self.phys.rotor_mass / self.phys.rack_mass)
+        } else {
+            1.0
+        };
+        self.stiffness_start * relative
+    }
+
     pub fn inertia(&self, e: &Estimate) -> Real {
         self.learning.as_ref().map_or(1.0, |l| e.learned.inertia(&l.design, l.start[learn::INERTIA]))
     }
@@ -559,10 +586,10 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         let scale = e.scale;
         let reversals = e.reversals;
         let learned = e.learned;
-        let period = e.mode.period;
+        let kept = (e.mode.period, e.mode.evidence);
         *e = self.initial(phi, omega);
         e.x[4] = force;
-        self.mode.rest(&mut e.mode, force, Some(period));
+        self.mode.rest(&mut e.mode, force, Some(kept));
         e.scale = scale;
         e.reversals = reversals;
         e.learned = Learned { run: 0.0, started: 0.0, ..learned };
@@ -744,6 +771,8 @@ impl<T> TwoMass<T> {
         self.adapt = d.adapt.to_precision();
         self.learning = d.learning.to_precision();
         self.mode = d.mode.to_precision();
+        self.learn_stiffness = d.learn_stiffness;
+        self.stiffness_start = d.stiffness_start.to_precision();
     }
 }
 
@@ -796,7 +825,19 @@ mod tests {
             decay: [0.0, 0.0],
             stick_speed: stick,
         };
-        TwoMass::design(&Spec { phys, weights, adapt, learning: None, mode: mode::Design::default() }, 1e-3).unwrap()
+        TwoMass::design(
+            &Spec {
+                phys,
+                weights,
+                adapt,
+                learning: None,
+                mode: mode::Design::default(),
+                learn_stiffness: false,
+                stiffness_start: 1.0,
+            },
+            1e-3,
+        )
+        .unwrap()
     }
 
     #[test]

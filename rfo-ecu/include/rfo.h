@@ -129,6 +129,8 @@ typedef struct rfo_params {
     double learn_inertia; /* 0 or 1, or a count */
     double mode_filter; /* 0 or 1, or a count */
     double mode_frequency_start; /* Hz */
+    double learn_stiffness; /* 0 or 1, or a count */
+    double stiffness_scale_start; /* 1 */
 } rfo_params;
 
 /* The grip estimate's parameters: the FMU's, same names, units and nominal values. */
@@ -173,6 +175,7 @@ typedef struct rfo_outputs {
     double load_share; /* 1: the vehicle path's share */
     double learn_confidence; /* 1 */
     double mode_frequency; /* Hz: the gear's mode the estimate is notched at (0: off) */
+    double stiffness_scale; /* 1: the screw's and belt's stiffness in use / the model's */
     double nis; /* 1: normalised innovation squared */
     uint32_t estimate_valid; /* 1 while the checks trust the estimate */
     uint32_t fault_code; /* the checks that fired in the current episode (bits) */
@@ -204,6 +207,7 @@ typedef struct rfo_outputs_f32 {
     float load_share; /* 1: the vehicle path's share */
     float learn_confidence; /* 1 */
     float mode_frequency; /* Hz: the gear's mode the estimate is notched at (0: off) */
+    float stiffness_scale; /* 1: the screw's and belt's stiffness in use / the model's */
     float nis; /* 1: normalised innovation squared */
     uint32_t estimate_valid; /* 1 while the checks trust the estimate */
     uint32_t fault_code; /* the checks that fired in the current episode (bits) */

@@ -163,6 +163,7 @@ pub struct RfoOutputsF32 {
     pub load_share: f32,
     pub learn_confidence: f32,
     pub mode_frequency: f32,
+    pub stiffness_scale: f32,
     pub nis: f32,
     pub estimate_valid: u32,
     pub fault_code: u32,
@@ -200,6 +201,8 @@ pub struct RfoOutputs {
     pub learn_confidence: f64,
     /// Hz: the gear's mode the estimate is notched at (0: off)
     pub mode_frequency: f64,
+    /// the ball screw's and belt's stiffness in use relative to the model's
+    pub stiffness_scale: f64,
     pub nis: f64,
     pub estimate_valid: u32,
     pub fault_code: u32,
@@ -229,6 +232,7 @@ macro_rules! le_bytes {
                     self.load_share,
                     self.learn_confidence,
                     self.mode_frequency,
+                    self.stiffness_scale,
                     self.nis,
                 ]);
                 let mut at = 0;
@@ -266,6 +270,7 @@ macro_rules! from_core {
                     load_share: y.load_share,
                     learn_confidence: y.learn_confidence,
                     mode_frequency: y.mode_frequency,
+                    stiffness_scale: y.stiffness_scale,
                     nis: y.nis,
                     estimate_valid: y.estimate_valid as u32,
                     fault_code: y.fault_code,
@@ -786,6 +791,11 @@ pub mod header {
                     "mode_frequency",
                     offset_of!($t, mode_frequency),
                     "Hz: the gear's mode the estimate is notched at (0: off)",
+                ),
+                (
+                    "stiffness_scale",
+                    offset_of!($t, stiffness_scale),
+                    "1: the screw's and belt's stiffness in use / the model's",
                 ),
                 ("nis", offset_of!($t, nis), "1: normalised innovation squared"),
             ]

@@ -104,3 +104,41 @@ def test_off_it_tells_no_frequency_and_the_papers_observer_has_none():
         for _, _, _, _, _, rig, _ in S.steps(sc, duration=0.5, observer_start=start, record=("mode_frequency",)):
             out.append(rig.recorded["observed"]["mode_frequency"])
         assert max(out) == 0.0, start
+
+
+def series_stiffness(p: dict) -> float:
+    return 1.0 / (1.0 / p["c_sc"] + 1.0 / (p["c_be"] * p["i_sc"] ** 2))
+
+
+def test_the_worn_gears_stiffness_is_read_from_its_mode_and_a_design_for_it_follows_the_gear():
+    # The bench's torque sweep on the worn gear, cold: once the gear rings (from about 12 s) the
+    # stiffness its mode says is within 8 % of the truth (measured 2026-12-18: 0.598-0.639 from
+    # 20 s on, the truth 0.600). A run designed for that stiffness (stiffness_scale_start, what a
+    # later run starts from) follows the gear: 31.7 % with the model's stiffness, 8.8 % with 0.62
+    # (full length, friction learned).
+    worn = R.parameter_set("worn_gear", cosim.variable_names("EpsPlant"))
+    truth = series_stiffness(plant_values(worn)) / series_stiffness(plant_values({}))
+    assert abs(truth - 0.600) < 0.005, truth
+    sc = S.SCENARIOS["bench_torque_sweep"]
+    out = []
+    for _, _, _, _, _, rig, _ in S.steps(sc, duration=30.0, plant_start=worn, record=("stiffness_scale",)):
+        out.append(rig.recorded["observed"]["stiffness_scale"])
+    late = np.array(out[20000:])
+    assert np.all(np.abs(late - truth) < 0.08 * truth), (late.min(), late.max(), truth)
+    start = {"friction_scale_start": 2.0}
+    errors = {}
+    for scale in (1.0, 0.61):
+        rec = S.cosimulate(sc, duration=30.0, plant_start=worn, observer_start=dict(start, stiffness_scale_start=scale))
+        errors[scale] = F.error_figures(rec)["rms_rel"]
+    assert errors[0.61] < 0.5 * errors[1.0], errors
+
+
+def test_within_its_tolerance_the_gears_stiffness_is_the_models():
+    # The ring tells the stiffness to some 5-10 % (a limit cycle's frequency), so nothing within
+    # 10 % of the model's is taken: on the nominal gear stiffness_scale stays 1.
+    for name in ("bench_torque_sweep", "car_sine_sweep_70"):
+        sc = S.SCENARIOS[name]
+        out = []
+        for _, _, _, _, _, rig, _ in S.steps(sc, duration=sc.short_duration, record=("stiffness_scale",)):
+            out.append(rig.recorded["observed"]["stiffness_scale"])
+        assert max(out) == min(out) == 1.0, (name, min(out), max(out))

@@ -25,7 +25,9 @@ pub fn grip(v: &GripParams, ts: f64, i_li0: f64) -> Result<Grip, Error> {
     let l = v.l_f + v.l_r;
     let load = v.m_veh * crate::grip::GRAVITY * v.l_r / l;
     let finite = [l, v.m_veh * v.l_r, v.I_z_veh, load, v.n_c + v.n_p0, v.k_w * v.i_li2].iter().all(|x| x.is_finite());
-    if !(finite && load > 0.0 && load < 1e9) {
+    // The yaw term's scale bounded like the load's (an I_z_veh of f64::MAX made F_yf infinite at
+    // the first yaw acceleration: found by the no-panic test's random parameters, 2026-12-18).
+    if !(finite && load > 0.0 && load < 1e9 && v.I_z_veh / l < 1e9) {
         return Err(
             "the vehicle's parameters m_veh, I_z_veh, l_f, l_r, n_c, n_p0, k_w, i_li2 are far out of range".into()
         );

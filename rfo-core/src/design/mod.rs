@@ -280,6 +280,7 @@ fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Erro
             P::learn_balance_time,
             P::learn_speed,
             P::inertia_scale_start,
+            P::stiffness_scale_start,
         ],
         Rule::Positive,
     )?;
@@ -287,8 +288,10 @@ fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Erro
     let (i_sc, i_be) = (v.i_sc, v.i_be);
     // Ball screw and belt in series, at the rack; dampers weighted by each spring's compliance share.
     let c_belt = v.c_be * i_sc * i_sc;
-    let stiffness = 1.0 / (1.0 / v.c_sc + 1.0 / c_belt);
-    let damping = v.b_sc * math::sq(stiffness / v.c_sc) + v.b_be * i_sc * i_sc * math::sq(stiffness / c_belt);
+    let series = 1.0 / (1.0 / v.c_sc + 1.0 / c_belt);
+    let damping = v.b_sc * math::sq(series / v.c_sc) + v.b_be * i_sc * i_sc * math::sq(series / c_belt);
+    // Both springs scaled by what an earlier run's gear mode said (stiffness_scale_start).
+    let stiffness = v.stiffness_scale_start * series;
     let phys = two_mass::Physical {
         i_apa,
         i_pi: v.i_pi,
@@ -350,7 +353,9 @@ fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Erro
     let mode_hz =
         math::sqrt(phys.stiffness * (1.0 / phys.rotor_mass + 1.0 / phys.rack_mass)) / (2.0 * core::f64::consts::PI);
     let mode = mode::Design::new(v.mode_filter != 0.0, mode_hz, ts).starting_at(v.mode_frequency_start);
-    Ok(two_mass::Spec { phys, weights, adapt, learning, mode })
+    let learn_stiffness = v.learn_stiffness != 0.0 && learning.is_some();
+    let stiffness_start = v.stiffness_scale_start;
+    Ok(two_mass::Spec { phys, weights, adapt, learning, mode, learn_stiffness, stiffness_start })
 }
 
 impl Observer {

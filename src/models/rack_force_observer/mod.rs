@@ -140,6 +140,7 @@ impl RackForceObserver {
             v.set(V::learn_confidence, o.learn_confidence);
         }
         v.set(V::mode_frequency, o.mode_frequency);
+        v.set(V::stiffness_scale, o.stiffness_scale);
         let g = &self.est.grip;
         v.set(V::grip_utilisation, g.utilisation);
         v.set(V::mu_est, g.mu);
