@@ -393,13 +393,20 @@ def warm_key(sc: S.Scenario, kw: dict):
 
 
 def run_warm(task):
-    """The learning drive of a warm case (after it, the learned values carried over)."""
+    """The learning drive of a warm case (after it, the learned values carried over); a car's
+    starts from its gear's bench run's inertia and stiffness, as the population's does."""
     scenario, kw, h, short = task
     same = {k: kw[k] for k in ("plant_start", "vehicle_signals", "observer_start") if k in kw}
     if kw.get("realism") is not None:
         same["realism"] = S.Realism(mismatch=kw["realism"].mismatch)
     sc = S.SCENARIOS[scenario]
-    values = S.warm_start(sc, duration=S.WARMUP["car"].short_duration if short else None, h=h, **same)
+    duration = S.WARMUP["car"].short_duration if short else None
+    if sc.is_car:
+        # The car's drive starts from what its gear's bench run learned (the end-of-line test).
+        bench = {k: v for k, v in same.items() if k != "vehicle_signals"}
+        eol = S.end_of_line(S.warm_start(S.SCENARIOS["bench_torque_sweep"], duration=duration, h=h, **bench))
+        same["observer_start"] = {**eol, **(same.get("observer_start") or {})}
+    values = S.warm_start(sc, duration=duration, h=h, **same)
     cosim.cleanup()
     return values
 

@@ -285,13 +285,23 @@ def bench_multisine(t):
                                 + 0.1 * math.sin(2 * math.pi * 2.3 * t + 2.0))
 
 
+def bench_learning(t):
+    # The multi-sine for 40 s, then (blended over 1 s) 0.5 N m at 1.5 Hz: there the rack slides
+    # slowly and a worn gear rings at its own mode, which tells its stiffness (mode.rs; the
+    # multi-sine alone did not ring the worn gear: 91.7 Hz at its end, nothing learned).
+    if t < 40.0:
+        return bench_multisine(t)
+    w = min(t - 40.0, 1.0)
+    return (1.0 - w) * bench_multisine(t) + w * 0.5 * math.sin(2 * math.pi * 1.5 * (t - 40.0))
+
+
 # The learning drives (issue 23): 60 s on the same gear before a warm run, whose learned values
 # the warm run starts from (what an ECU keeps across ignition cycles). Not scored.
 WARMUP = {
     "car": Scenario("warmup_car", "Learning drive: country road at 80 km/h, multi-sine steering, 60 s", 60.0, 6.0,
                     lambda d: CarRig(80.0, multisine_angle)),
-    "bench": Scenario("warmup_bench", "Learning run on the bench: multi-sine motor torque, 60 s", 60.0, 6.0,
-                      lambda d: FunctionRig(lambda t, y, h: (0.0, bench_multisine(t),
+    "bench": Scenario("warmup_bench", "Learning run on the bench: multi-sine motor torque 40 s, 1.5 Hz 20 s", 60.0, 6.0,
+                      lambda d: FunctionRig(lambda t, y, h: (0.0, bench_learning(t),
                                                               BenchSpring().force(y["x_r"], y["v_r"]))),
                       observer_start=ON_THE_BENCH),
 }
@@ -306,6 +316,17 @@ LEARNED = {"friction_scale": "friction_scale_start", "inertia_scale": "inertia_s
            "mode_frequency": "mode_frequency_start",
            # the ball screw's and belt's stiffness that mode says: the next run is designed for it
            "stiffness_scale": "stiffness_scale_start"}
+
+
+# What a gear's end-of-line test (the bench's learning run) hands on to its car: the rotor side's
+# inertia (learned where the load has no dynamics of its own) and the stiffness its mode said.
+END_OF_LINE = ("inertia_scale_start", "stiffness_scale_start")
+
+
+def end_of_line(bench: dict) -> dict:
+    """The start values a car's learning drive takes from its gear's bench run (`bench`: the
+    bench's warm start values)."""
+    return {k: bench[k] for k in END_OF_LINE}
 
 
 def warm_start(scenario: Scenario, duration=None, **kw) -> dict:

@@ -184,7 +184,7 @@ def warm_starts(task: dict, sc) -> dict:
         start = {}
         if sc.is_car:
             bench = warm_starts(task, S.SCENARIOS["bench_torque_sweep"])[""]
-            start = {k: bench[k] for k in ("inertia_scale_start", "stiffness_scale_start")}
+            start = S.end_of_line(bench)
         _WARM[key] = S.warm_starts(sc, duration=duration, plant_start=task["start"], vehicle=task["vehicle"],
                                    observer_start=start, also={"steering": start}, steering_only={"steering"})
     return _WARM[key]
