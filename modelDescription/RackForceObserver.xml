@@ -719,7 +719,7 @@
       <Real start="0" unit="Hz" min="0"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="learn_stiffness" valueReference="169" causality="parameter" variability="fixed" description="Model 2 learning: report the ball screw's and belt's stiffness that the gear's own mode says (stiffness_scale, from mode_frequency and the inertia in use) where it is more than 10 % off the model's (fully from 20 %: the ring is a limit cycle's, a few % off the linear mode); needs mode_filter; a later run's design starts from it (stiffness_scale_start)">
+    <ScalarVariable name="learn_stiffness" valueReference="169" causality="parameter" variability="fixed" description="Model 2 learning: report the ball screw's and belt's stiffness that the gear's own mode says (stiffness_scale, from mode_frequency and the inertia in use) where it is more than 20 % off the model's (fully from 30 %: the ring is a limit cycle's, a few % off the linear mode, and the masses are the model's); needs mode_filter; a later run's design starts from it (stiffness_scale_start)">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 171 -->

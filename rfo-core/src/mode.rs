@@ -48,9 +48,12 @@ pub const MAX_WEIGHT: Real = 4.0;
 /// The tracked period's range, relative to the model's mode.
 pub const MIN_RATIO: Real = 0.5;
 pub const MAX_RATIO: Real = 1.5;
-/// The stiffness the tracked mode says is used only beyond this relative deviation from the
-/// model's (fully from twice it): [`Design::stiffness_scale`].
-pub const STIFFNESS_BAND: Real = 0.1;
+/// The stiffness the tracked mode says is used only beyond `STIFFNESS_BAND` of relative
+/// deviation from the model's, fully from `STIFFNESS_FULL` ([`Design::stiffness_scale`]): the
+/// ring tells it to some 5-10 %, and the model's own masses can be 10 % off (measured with the
+/// validation's 10 % mismatch of the inertias: 1.16 read on a nominal gear).
+pub const STIFFNESS_BAND: Real = 0.2;
+pub const STIFFNESS_FULL: Real = 0.3;
 /// A mode with fewer samples per period than this is not resolved by the sampling: no filter.
 pub const MIN_SAMPLES: Real = 4.0;
 
@@ -109,23 +112,46 @@ pub struct State {
     coefficients: Coefficients,
 }
 
-/// sin and cos of x for |x| <= 2 by their Taylor series (error below 1e-11 there).
+/// The Taylor coefficients of cos (x^0, x^2, ..., x^16) and sin (x^1, x^3, ..., x^17).
+const COS: [Real; 9] = [
+    1.0,
+    -1.0 / 2.0,
+    1.0 / 24.0,
+    -1.0 / 720.0,
+    1.0 / 40_320.0,
+    -1.0 / 3_628_800.0,
+    1.0 / 479_001_600.0,
+    -1.0 / 87_178_291_200.0,
+    1.0 / 20_922_789_888_000.0,
+];
+const SIN: [Real; 9] = [
+    1.0,
+    -1.0 / 6.0,
+    1.0 / 120.0,
+    -1.0 / 5_040.0,
+    1.0 / 362_880.0,
+    -1.0 / 39_916_800.0,
+    1.0 / 6_227_020_800.0,
+    -1.0 / 1_307_674_368_000.0,
+    1.0 / 355_687_428_096_000.0,
+];
+
+/// sin and cos of x for |x| <= 1.6 (a period of 4 samples or more) by their Taylor series in
+/// Horner's form (error below 1e-12 there).
 fn sin_cos(x: Real) -> (Real, Real) {
     let x2 = x * x;
     let (mut s, mut c) = (0.0, 0.0);
-    let (mut ts, mut tc) = (x, 1.0);
-    let mut k: Real = 0.0;
-    for _ in 0..11 {
-        s += ts;
-        c += tc;
-        ts *= -x2 / ((2.0 * k + 2.0) * (2.0 * k + 3.0));
-        tc *= -x2 / ((2.0 * k + 1.0) * (2.0 * k + 2.0));
-        k += 1.0;
+    for k in (0..9).rev() {
+        s = s * x2 + SIN[k];
+        c = c * x2 + COS[k];
     }
-    (s, c)
+    (s * x, c)
 }
 
 impl Coefficients {
+    // Called from the start, the restart, the tracking and the state's load: one copy (each
+    // inlined copy cost the f32 library on the Cortex-M4F 600 B of flash).
+    #[inline(never)]
     fn at(period: Real) -> Coefficients {
         let w = TAU / period;
         let (s, c) = sin_cos(w);
@@ -197,18 +223,19 @@ impl Design {
     /// side of `inertia` times the model's mass: f^2 = c (1 / (inertia M_m) + 1 / m_2) / (2 pi)^2
     /// with the model's masses, so c / c_model = (f / f_model)^2 (1 + r) / (1 / inertia + r),
     /// r = M_m / m_2. Used only where it says the gear is more than `STIFFNESS_BAND` off (fully
-    /// from twice that), and by the evidence: the ring's frequency is the limit cycle's, not
-    /// quite the linear mode's (measured: the worn gear's 75 / 71.5 Hz on the bench / in the car
-    /// against 73.8 Hz, a population sample's 98-101 against 95), so it tells the stiffness to
-    /// some 5-10 %, which is worth knowing only when the gear is farther off (a worn one: 40 %).
-    /// 1 when off.
+    /// from `STIFFNESS_FULL`), and by the evidence: the ring's frequency is the limit cycle's,
+    /// not quite the linear mode's (measured: the worn gear's 75 / 71.5 Hz on the bench / in the
+    /// car against 73.8 Hz, a population sample's 98-101 against 95), and the rack side's mass
+    /// is the model's, so it tells the stiffness to some 5-15 %, which is worth knowing only when
+    /// the gear is farther off (a worn one: 40 %). 1 when off.
     pub fn stiffness_scale(&self, s: &State, inertia: Real, mass_ratio: Real) -> Real {
         if !self.on {
             return 1.0;
         }
         let ratio = self.period / s.period;
         let raw = ratio * ratio * (1.0 + mass_ratio) / (1.0 / inertia + mass_ratio);
-        let weight = ((((raw - 1.0).abs() - STIFFNESS_BAND) / STIFFNESS_BAND).clamp(0.0, 1.0)) * s.evidence;
+        let off = (raw - 1.0).abs() - STIFFNESS_BAND;
+        let weight = (off / (STIFFNESS_FULL - STIFFNESS_BAND)).clamp(0.0, 1.0) * s.evidence;
         1.0 + weight * (raw - 1.0)
     }
 
@@ -322,10 +349,10 @@ mod tests {
 
     #[test]
     fn the_series_are_sin_and_cos() {
-        for k in 0..=200 {
+        for k in 0..=160 {
             let x = k as f64 * 0.01;
             let (s, c) = sin_cos(x);
-            assert!((s - x.sin()).abs() < 1e-11 && (c - x.cos()).abs() < 1e-11, "{x}");
+            assert!((s - x.sin()).abs() < 1e-12 && (c - x.cos()).abs() < 1e-12, "{x}");
         }
     }
 
