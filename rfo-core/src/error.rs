@@ -44,10 +44,14 @@ fn short(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
     if x.is_infinite() {
         return f.write_str(if x > 0.0 { "inf" } else { "-inf" });
     }
-    let sign = if x.is_sign_negative() { "-" } else { "" };
+    // Strings through write_str, never `{}`: str's Display pads, and the padding code costs an
+    // ECU's library 1.5 kB of flash.
+    if x.is_sign_negative() {
+        f.write_str("-")?;
+    }
     let a = x.abs();
     if a == libm::trunc(a) && a < 1e15 {
-        return write!(f, "{sign}{}", a as u64);
+        return write!(f, "{}", a as u64);
     }
     let mut e = libm::floor(libm::log10(a)) as i32;
     let mut m = libm::round(a / libm::pow(10.0, e as f64) * 1000.0) as u64;
@@ -58,7 +62,7 @@ fn short(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         m *= 10;
         e -= 1;
     }
-    write!(f, "{sign}{}.{:03}e{e}", m / 1000, m % 1000)
+    write!(f, "{}.{:03}e{e}", m / 1000, m % 1000)
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -128,7 +132,8 @@ impl From<&'static str> for Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         if let Some(what) = self.context {
-            write!(f, "{what}: ")?;
+            f.write_str(what)?;
+            f.write_str(": ")?;
         }
         match self.at_slope {
             Some((s, true)) => write!(f, "with the load model, at a rack friction slope of {:.3e} N s/m: ", Num(s))?,
@@ -141,20 +146,26 @@ impl fmt::Display for Error {
                 write!(f, "the Riccati solution does not satisfy the equation (residual {:e})", Num(r))
             }
             Kind::StateLength { what, words, expected, finite } => {
-                write!(f, "{what}: {words} words, expected {expected}{}", if finite { " finite ones" } else { "" })
+                f.write_str(what)?;
+                write!(f, ": {words} words, expected {expected}")?;
+                f.write_str(if finite { " finite ones" } else { "" })
             }
-            Kind::Parameter { name, value, rule: Rule::Positive } => {
-                write!(f, "parameter {name} = {} must be positive", Num(value))
+            Kind::Parameter { name, value, rule } => {
+                f.write_str("parameter ")?;
+                f.write_str(name)?;
+                write!(f, " = {}", Num(value))?;
+                f.write_str(match rule {
+                    Rule::Positive => " must be positive",
+                    Rule::NonNegative => " must not be negative",
+                })
             }
-            Kind::Parameter { name, value, rule: Rule::NonNegative } => {
-                write!(f, "parameter {name} = {} must not be negative", Num(value))
+            Kind::StaticBelowCoulomb { stiction, stiction_value, coulomb, coulomb_value } => {
+                f.write_str("static friction ")?;
+                f.write_str(stiction)?;
+                write!(f, " = {} is below the Coulomb friction ", Num(stiction_value))?;
+                f.write_str(coulomb)?;
+                write!(f, " = {}", Num(coulomb_value))
             }
-            Kind::StaticBelowCoulomb { stiction, stiction_value, coulomb, coulomb_value } => write!(
-                f,
-                "static friction {stiction} = {} is below the Coulomb friction {coulomb} = {}",
-                Num(stiction_value),
-                Num(coulomb_value)
-            ),
             Kind::FarOutOfRange { inertia, i_apa } => write!(
                 f,
                 "the parameters make J_1m = {} kg m^2, i_APA = {} rad/m; some value is far out of range",
