@@ -299,13 +299,13 @@ impl Design {
 }
 
 impl State {
-    pub const WORDS: usize = 17;
+    pub const WORDS: usize = 18;
 
     pub fn save(&self, out: &mut impl Extend<Real>) {
         out.extend([self.period, self.since, self.envelope]);
         out.extend(self.detect);
         out.extend(self.notch);
-        out.extend([self.last, self.evidence]);
+        out.extend([self.last, self.evidence, self.out]);
     }
 
     /// The state of `words` (WORDS of them, finite: the caller checks), its coefficients
@@ -326,7 +326,7 @@ impl State {
         };
         s.detect.copy_from_slice(&words[3..11]);
         s.notch.copy_from_slice(&words[11..15]);
-        s.out = s.last;
+        s.out = words[17];
         Some(s)
     }
 }
@@ -417,6 +417,7 @@ mod tests {
         s.save(&mut words);
         assert_eq!(words.len(), State::WORDS);
         let mut back = State::load(&d, &words).unwrap();
+        assert_eq!(back.out.to_bits(), s.out.to_bits(), "the output restored, not only the state");
         let (a, b) = (d.step(&mut s, 5.0), d.step(&mut back, 5.0));
         assert_eq!(a, b);
         words[0] = 2.0 * d.period;
