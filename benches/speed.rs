@@ -6,7 +6,9 @@
 //! * EpsPlant accuracy per cost: 4-mass, a multi-sine of all three inputs, each solver and
 //!   tolerance against a RODAS4 run at 1e-11, with a 1.5 ms and the nominal 1 ms dead time.
 //! * RackForceObserver: cost of one 1 ms step, with and without the sensor fault checks
-//!   (`BENCH_ONLY=observer cargo bench --bench speed` runs these lines alone).
+//!   (`BENCH_ONLY=observer cargo bench --bench speed` runs these lines alone;
+//!   `BENCH_ONLY=default` the default, learning observer alone for 2 M steps, for a profiler:
+//!   `perf record --call-graph dwarf` on the bench binary).
 //!
 //! `BENCH_DOCS=1 make bench` also writes the tables into docs/plant.md between its markers.
 
@@ -171,22 +173,34 @@ fn observer_step_ns(c: ObserverCase, steps: usize) -> f64 {
     set(&mut i, VarType::Boolean, V::grip_estimation, flag(c.grip));
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
     let h = 1e-3;
+    // The inputs of every step, computed before the clock starts (their sines are the harness's
+    // cost, not the FMU's: about 35 ns of a step when they were computed in the loop), and set
+    // in one call per step, as a host sets its input vector (fmpy's setReal with a list).
+    let steering = [V::omega_ro, V::phi_ro, V::T_em, V::T_sen].map(|v| v as u32);
+    let bus = [V::v_x, V::a_y, V::omega_z].map(|v| v as u32);
+    let vrs: Vec<u32> = if c.vehicle { [&steering[..], &bus[..]].concat() } else { steering.to_vec() };
+    let inputs: Vec<[f64; 7]> = (0..steps)
+        .map(|k| {
+            let t = k as f64 * h;
+            [
+                50.0 * (6.0 * t).sin(),
+                -50.0 / 6.0 * (6.0 * t).cos(),
+                0.3 * (6.0 * t).cos(),
+                // A torque sensor that moves with the rotor: a constant one is flagged as frozen,
+                // and the bench would time the fault path (no filter update) instead of the
+                // estimator.
+                1.2 * (6.0 * t).cos() + 0.1 * (23.0 * t).sin(),
+                // The vehicle bus: 20 m/s, a_y and yaw rate following the steering.
+                20.0,
+                2.0 * (6.0 * t - 0.3).sin(),
+                0.1 * (6.0 * t - 0.4).sin(),
+            ]
+        })
+        .collect();
     let clock = Instant::now();
-    for k in 0..steps {
+    for (k, u) in inputs.iter().enumerate() {
         let t = k as f64 * h;
-        let w = 50.0 * (6.0 * t).sin();
-        set(&mut i, VarType::Real, V::omega_ro, w);
-        set(&mut i, VarType::Real, V::phi_ro, -50.0 / 6.0 * (6.0 * t).cos());
-        set(&mut i, VarType::Real, V::T_em, 0.3 * (6.0 * t).cos());
-        // A torque sensor that moves with the rotor: a constant one is flagged as frozen, and
-        // the bench would time the fault path (no filter update) instead of the estimator.
-        set(&mut i, VarType::Real, V::T_sen, 1.2 * (6.0 * t).cos() + 0.1 * (23.0 * t).sin());
-        if c.vehicle {
-            // The vehicle bus: 20 m/s, a_y and yaw rate following the steering.
-            set(&mut i, VarType::Real, V::v_x, 20.0);
-            set(&mut i, VarType::Real, V::a_y, 2.0 * (6.0 * t - 0.3).sin());
-            set(&mut i, VarType::Real, V::omega_z, 0.1 * (6.0 * t - 0.4).sin());
-        }
+        assert_eq!(i.set("bench", VarType::Real, &vrs, &|j| u[j]), Status::Ok);
         assert_eq!(i.do_step(t, h), Status::Ok);
     }
     let elapsed = clock.elapsed().as_secs_f64() * 1e9 / steps as f64;
@@ -303,6 +317,19 @@ fn grip_line(out: &mut Report) {
 fn main() {
     let mut out = Report::default();
     // BENCH_ONLY=observer: the observers' lines alone (nothing written into the docs).
+    if std::env::var("BENCH_ONLY").as_deref() == Ok("default") {
+        let c = ObserverCase {
+            model: 2.0,
+            learn: true,
+            vehicle: true,
+            adapt: false,
+            checks: true,
+            grip: true,
+            name: "default",
+        };
+        println!("{:.0}", observer_step_ns(c, 2_000_000));
+        return;
+    }
     if std::env::var("BENCH_ONLY").as_deref() == Ok("observer") {
         observer_lines(&mut out);
         return;

@@ -40,30 +40,54 @@ pub fn tanh(x: Real) -> Real {
     t.copysign(x)
 }
 
+/// The law's two factors that depend on the speed and the body's speeds alone, not on its
+/// levels: exp(-|w| / w_s) (0 beyond 40 Stribeck speeds) and tanh(2 w / w_96). One evaluation
+/// serves the body at any friction scale (the observers evaluate rack and rotor side at the same
+/// speeds scaled and unscaled), with the same bits as [`Friction::eval`].
+#[derive(Clone, Copy, Debug)]
+pub struct Shape {
+    /// w (rad/s or m/s)
+    pub speed: Real,
+    /// exp(-|w| / w_s), 0 beyond 40 w_s
+    pub decay: Real,
+    /// tanh(2 w / w_96)
+    pub tanh: Real,
+}
+
 impl Friction {
     /// Friction torque or force at speed `w` and its derivative d/dw (eq. 4, 5).
     #[inline]
     pub fn eval(&self, w: Real) -> (Real, Real) {
-        self.law::<true>(w)
+        self.at::<true>(&self.shape(w))
     }
 
     /// Friction torque or force at speed `w` alone (eq. 4, 5): what the integrator's stages
     /// need, which do not use the slope.
     #[inline]
     pub fn force(&self, w: Real) -> Real {
-        self.law::<false>(w).0
+        self.at::<false>(&self.shape(w)).0
     }
 
-    /// The law, with its slope when `SLOPE` (else 0). One body of code for both, so the force
-    /// with and without the slope is the same number.
+    /// The speed's factors of the law (eq. 4): the two exponentials, for this body's speeds.
     #[inline(always)]
-    fn law<const SLOPE: bool>(&self, w: Real) -> (Real, Real) {
+    pub fn shape(&self, w: Real) -> Shape {
         let x = w.abs() / self.stribeck_speed;
         // Beyond 40 Stribeck speeds exp(-x) < 4.3e-18: below the last bit of the level.
-        let stribeck = if x < 40.0 { (self.stiction - self.coulomb) * math::exp(-x) } else { 0.0 };
+        let decay = if x < 40.0 { math::exp(-x) } else { 0.0 };
+        Shape { speed: w, decay, tanh: tanh(2.0 / self.speed_96 * w) }
+    }
+
+    /// The law at a shape of this body's speeds (or of a body with the same Stribeck speed and
+    /// w_96: the same body at another friction level), with its slope when `SLOPE` (else 0).
+    /// One body of code for every use, so the force with and without the slope is the same
+    /// number.
+    #[inline(always)]
+    pub fn at<const SLOPE: bool>(&self, s: &Shape) -> (Real, Real) {
+        let w = s.speed;
+        let stribeck = if s.decay > 0.0 { (self.stiction - self.coulomb) * s.decay } else { 0.0 };
         let level = self.coulomb + stribeck;
         let k = 2.0 / self.speed_96;
-        let th = tanh(k * w);
+        let th = s.tanh;
         let force = level * th + self.viscous * w;
         if !SLOPE {
             return (force, 0.0);

@@ -115,12 +115,20 @@ pub enum Event {
 /// Keeps `sorted` the sorted copy of a ring whose slot holding `old` now holds `new`: one
 /// removal and one insertion (total order, so a NaN has its place too).
 fn replace_sorted(sorted: &mut [Real; WINDOW], old: Real, new: Real) {
-    // `old` is in the ring, hence in `sorted`; were it not, the largest value goes instead.
-    let i = sorted.iter().position(|x| x.to_bits() == old.to_bits()).unwrap_or(WINDOW - 1);
-    sorted.copy_within(i + 1.., i);
-    let at = sorted[..WINDOW - 1].partition_point(|x| x.total_cmp(&new).is_le());
-    sorted.copy_within(at..WINDOW - 1, at + 1);
-    sorted[at] = new;
+    // `old` is in the ring, hence in `sorted` (found by bisection: in the total order equal
+    // values are equal bits); were it not, the largest value goes instead.
+    let first = sorted.partition_point(|x| x.total_cmp(&old).is_lt());
+    let mut j = if first < WINDOW && sorted[first].to_bits() == old.to_bits() { first } else { WINDOW - 1 };
+    // The hole at old's place moves to new's: after the values not above new, before the rest.
+    while j + 1 < WINDOW && sorted[j + 1].total_cmp(&new).is_le() {
+        sorted[j] = sorted[j + 1];
+        j += 1;
+    }
+    while j > 0 && sorted[j - 1].total_cmp(&new).is_gt() {
+        sorted[j] = sorted[j - 1];
+        j -= 1;
+    }
+    sorted[j] = new;
 }
 
 /// The monitor's state between samples.

@@ -210,12 +210,14 @@ impl<T: Borrow<Tables>> Design<T> {
         let t_motor = self.motor.sample(&mut est.motor, if t_em.is_finite() { t_em } else { est.mon.last_t_em });
         let y = [phi, omega];
         let mut code = code_in;
-        let nis = |est: &Estimate| match self.extended() {
-            Some(t) => t.nis(&est.two, y),
+        // The extended observer's prediction, shared by the innovation check and the update.
+        let mut prediction = None;
+        let nis = |est: &Estimate, p: &mut Option<two_mass::Prediction>| match self.extended() {
+            Some(t) => t.nis_of(p.get_or_insert_with(|| t.predict(&est.two, y))),
             None => self.ldo.nis(&est.x, y),
         };
         if code == 0 && est.mon.valid() {
-            est.nis = nis(est);
+            est.nis = nis(est, &mut prediction);
             code |= self.monitor.innovation(&mut est.mon, est.nis);
         }
         let estimate = if self.extended().is_some() { est.two.mode.out } else { est.x[2] };
@@ -224,10 +226,11 @@ impl<T: Borrow<Tables>> Design<T> {
             Filter::Hold => None,
             Filter::Run => Some(true),
             Filter::Settle => {
-                est.nis = nis(est);
+                est.nis = nis(est, &mut prediction);
                 Some(false)
             }
             Filter::Restart => {
+                prediction = None;
                 match self.extended() {
                     Some(t) => t.restart(&mut est.two, phi, omega, est.mon.held),
                     None => est.x = Vector3::new(phi, omega, est.mon.held),
@@ -239,7 +242,8 @@ impl<T: Borrow<Tables>> Design<T> {
             match self.extended() {
                 Some(t) => {
                     let origin = est.origin / self.one_mass.i_apa;
-                    t.sample(&mut est.two, y, t_motor, t_sen, learn, &inputs.vehicle, origin);
+                    let p = prediction.unwrap_or_else(|| t.predict(&est.two, y));
+                    t.update(&mut est.two, &p, t_motor, t_sen, learn, &inputs.vehicle, origin);
                 }
                 None => {
                     // The compensation at this sample's measured speed (eq. 9a).

@@ -58,7 +58,7 @@ use core::borrow::Borrow;
 
 use nalgebra::{SMatrix, SVector};
 
-use super::friction::Friction;
+use super::friction::{Friction, Shape};
 use super::learn::{self, Coefficients, Learned, Learning, Vehicle};
 use super::mode;
 use crate::error::{Error, Kind};
@@ -110,10 +110,30 @@ impl Physical {
     /// The dry friction of rack and rotor side at the rack, unscaled, at rack speed v (the
     /// adaptation's and the learning's regressor).
     pub fn nominal_friction(&self, v: Real) -> Real {
-        let dry = |f: &Friction, speed: Real| Friction { viscous: 0.0, ..*f }.eval(speed).0;
-        let omega = v * self.i_apa;
-        dry(&self.rack, v) + (dry(&self.rotor, omega) + dry(&self.nut, omega / self.i_be) / self.i_be) * self.i_apa
+        self.nominal_friction_at(&self.rack.shape(v), v)
     }
+
+    /// [`Physical::nominal_friction`] with the rack's law already shaped at v (`rack`, of
+    /// `self.rack.shape(v)`): the observer's step has it from the rack's friction at that speed.
+    pub fn nominal_friction_at(&self, rack: &Shape, v: Real) -> Real {
+        let dry = |f: &Friction, shape: &Shape| Friction { viscous: 0.0, ..*f }.at::<false>(shape).0;
+        let omega = v * self.i_apa;
+        let nut = omega / self.i_be;
+        dry(&self.rack, rack)
+            + (dry(&self.rotor, &self.rotor.shape(omega)) + dry(&self.nut, &self.nut.shape(nut)) / self.i_be)
+                * self.i_apa
+    }
+}
+
+/// What a sample's innovation check and its measurement update share, computed once: the
+/// rack's friction law at the predicted rack speed, where its slope sits in the gain tables and
+/// the innovation of y = (phi_ro, omega_ro).
+#[derive(Clone, Copy, Debug)]
+pub struct Prediction {
+    rack: Shape,
+    k: usize,
+    w: Real,
+    innovation: nalgebra::Vector2<Real>,
 }
 
 /// Process-noise standard deviations per sample (x_m, v_m, x, v in m and m/s at the rack, F_r in
@@ -482,15 +502,21 @@ impl<T: Borrow<Tables>> TwoMass<T> {
     }
 
     /// The rack friction's slope beyond its viscous part at speed v (N s/m).
+    #[cfg(test)]
     fn rack_slope(&self, rack: &Friction, v: Real) -> Real {
-        rack.eval(v).1 - rack.viscous
+        self.rack_slope_at(rack, &rack.shape(v))
+    }
+
+    /// The rack friction's slope beyond its viscous part at a shape of its law (N s/m).
+    fn rack_slope_at(&self, rack: &Friction, shape: &Shape) -> Real {
+        rack.at::<true>(shape).1 - rack.viscous
     }
 
     /// Friction of the rotor side at the rotor speed: the rotor's and the nut's (at omega /
     /// i_be, referred to the rotor), N m.
     fn rotor_side_friction(&self, scale: Real, omega: Real) -> Real {
         let p = &self.phys;
-        Self::scaled(&p.rotor, scale).eval(omega).0 + Self::scaled(&p.nut, scale).eval(omega / p.i_be).0 / p.i_be
+        Self::scaled(&p.rotor, scale).force(omega) + Self::scaled(&p.nut, scale).force(omega / p.i_be) / p.i_be
     }
 
     /// The unscaled dry friction (the part theta scales) of rack and rotor side at a rack speed,
@@ -502,11 +528,25 @@ impl<T: Borrow<Tables>> TwoMass<T> {
     /// The normalised innovation squared nu' S^-1 nu of y = (phi_ro, omega_ro) against the
     /// prediction, S interpolated like the gain at the predicted rack speed's friction slope.
     pub fn nis(&self, e: &Estimate, y: [Real; 2]) -> Real {
-        let rack = Self::scaled(&self.phys.rack, e.scale);
-        let (k, w) = self.locate(self.rack_slope(&rack, e.x[3]));
+        self.nis_of(&self.predict(e, y))
+    }
+
+    /// [`TwoMass::nis`] of a prediction.
+    pub fn nis_of(&self, p: &Prediction) -> Real {
+        let (k, w) = (p.k, p.w);
         let s_inv = self.t().s_inv[k] * (1.0 - w) + self.t().s_inv[k + 1] * w;
-        let nu = nalgebra::Vector2::new(y[0], y[1]) - self.c * e.x;
+        let nu = p.innovation;
         nu.dot(&(s_inv * nu))
+    }
+
+    /// The sample's prediction of y = (phi_ro, omega_ro) from the state e (before its
+    /// measurement update): shared by [`TwoMass::nis_of`] and [`TwoMass::update`].
+    pub fn predict(&self, e: &Estimate, y: [Real; 2]) -> Prediction {
+        let shape = self.phys.rack.shape(e.x[3]);
+        let rack = Self::scaled(&self.phys.rack, e.scale);
+        let (k, w) = self.locate(self.rack_slope_at(&rack, &shape));
+        let innovation = nalgebra::Vector2::new(y[0], y[1]) - self.c * e.x;
+        Prediction { rack: shape, k, w, innovation }
     }
 
     /// One sample: measurement update with y = (phi_ro, omega_ro) at the gain of the predicted
@@ -524,13 +564,29 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         vehicle: &Vehicle,
         origin: Real,
     ) -> State {
+        let p = self.predict(e, y);
+        self.update(e, &p, t_m, t_sen, learn, vehicle, origin)
+    }
+
+    /// [`TwoMass::sample`] at the prediction `p` of the state e (from [`TwoMass::predict`]).
+    #[allow(clippy::too_many_arguments)] // the sample's signals, each its own argument
+    pub fn update(
+        &self,
+        e: &mut Estimate,
+        p: &Prediction,
+        t_m: Real,
+        t_sen: Real,
+        learn: bool,
+        vehicle: &Vehicle,
+        origin: Real,
+    ) -> State {
         let rack = Self::scaled(&self.phys.rack, e.scale);
-        let (k, w) = self.locate(self.rack_slope(&rack, e.x[3]));
-        let innovation = nalgebra::Vector2::new(y[0], y[1]) - self.c * e.x;
+        let (k, w, innovation) = (p.k, p.w, p.innovation);
         let xf = match &self.learning {
             Some(l) => {
                 let yaw_acc = l.design.yaw_acceleration(&e.learned);
-                let phi = learn::regressors(self.nominal_friction(e.x[3]), e.x[2] + origin, e.x[3], vehicle, yaw_acc);
+                let nominal = self.phys.nominal_friction_at(&p.rack, e.x[3]);
+                let phi = learn::regressors(nominal, e.x[2] + origin, e.x[3], vehicle, yaw_acc);
                 e.load = l.design.load(&e.learned, &phi);
                 // Only with vehicle signals: without them (the bench, parking, a car that gives
                 // none) the load model of x and v alone is no model of a car's rack force.
@@ -547,7 +603,8 @@ impl<T: Borrow<Tables>> TwoMass<T> {
             None => e.x + (self.t().gain[k] * (1.0 - w) + self.t().gain[k + 1] * w) * innovation,
         };
         let v0 = xf[3];
-        let (force, slope) = rack.eval(v0);
+        let shape = self.phys.rack.shape(v0);
+        let (force, slope) = rack.at::<true>(&shape);
         let s = (slope - rack.viscous).max(0.0);
         let (k, w) = self.locate(s);
         let ad = self.t().ad[k] * (1.0 - w) + self.t().ad[k + 1] * w;
@@ -568,11 +625,12 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         e.rotor_friction = rotor;
         match (&self.learning, &self.adapt) {
             (Some(l), _) => {
-                let phi = learn::regressors(self.nominal_friction(xf[3]), xf[2] + origin, xf[3], vehicle, 0.0);
+                let nominal = self.phys.nominal_friction_at(&shape, v0);
+                let phi = learn::regressors(nominal, xf[2] + origin, xf[3], vehicle, 0.0);
                 l.design.sample(&mut e.learned, &phi, xf[4], xf[3], e.scale, kappa, learn);
                 e.scale = e.learned.scale(&l.design, l.start[learn::FRICTION]);
             }
-            (None, Some(a)) if learn => self.adapt_at_reversal(e, a, &xf),
+            (None, Some(a)) if learn => self.adapt_at_reversal(e, a, &xf, self.phys.nominal_friction_at(&shape, v0)),
             _ => {}
         }
         self.mode.step(&mut e.mode, e.x[4]);
@@ -597,9 +655,9 @@ impl<T: Borrow<Tables>> TwoMass<T> {
 
     /// The adaptation's step at a filtered state (module doc): follows the rack through a
     /// reversal and applies the fit's friction error once the window after it is full.
-    fn adapt_at_reversal(&self, e: &mut Estimate, a: &Adaptation, xf: &State) {
+    /// `f_nom`: the nominal friction at the filtered rack speed xf[3].
+    fn adapt_at_reversal(&self, e: &mut Estimate, a: &Adaptation, xf: &State, f_nom: Real) {
         let v = xf[3];
-        let f_nom = self.nominal_friction(v);
         let f_est = xf[4];
         let w = &mut e.watch;
         // Sliding from beyond 2 v_96 on, until below v_96: a speed estimate that hovers at the
@@ -971,7 +1029,7 @@ mod tests {
         let mut xf = State::zeros();
         xf[3] = v;
         xf[4] = f_est;
-        t.adapt_at_reversal(e, &t.adapt.unwrap(), &xf);
+        t.adapt_at_reversal(e, &t.adapt.unwrap(), &xf, t.nominal_friction(xf[3]));
     }
 
     /// Sliding at +5 mm/s, through zero at `ramp` samples per mm/s, sliding at `end` mm/s.

@@ -270,6 +270,10 @@ impl Model for RackForceObserver {
 
     fn messages(&mut self, emit: &mut dyn FnMut(crate::fmi::Status, &str)) {
         use std::fmt::Write;
+        // Slots fill from the first: an empty first slot is a step without events (most steps).
+        if self.est.pending.events[0].is_none() && self.est.pending.dropped == 0 {
+            return;
+        }
         let pending = std::mem::take(&mut self.est.pending);
         let ts = self.design.as_ref().map_or(1e-3, |d| d.ts);
         for (event, t, u) in pending.events.into_iter().flatten() {
