@@ -25,7 +25,10 @@
 //!    model's period.
 //! 3. **The notch** (Q 3) at the tracked frequency, with the first-order lead `1 + tau s`,
 //!    tau = 1 / (Q omega): the notch's delay below the mode (0.56 ms at 95 Hz) cancelled to
-//!    first order, so what the estimate tells below 30 Hz keeps its phase.
+//!    first order, so what the estimate tells below 30 Hz keeps its phase. The lead's
+//!    derivative is the two-sample difference (y_k - y_k-2) / (2 T_s): its gain falls to 0 at
+//!    the Nyquist frequency, where the sensors' noise is (the whole filter's gain there 1, not
+//!    2.1; 1.02 at 30 Hz, 1.03 at 40 Hz against 1.01 with the one-sample difference).
 //!
 //! Every coefficient is a polynomial of the period (sin and cos of omega T_s by their series):
 //! the same bits on every target. The tracked frequency is an output (`mode_frequency`).
@@ -100,10 +103,10 @@ pub struct State {
     pub envelope: Real,
     /// The detector's two band-passes: input and output of the last two samples each.
     pub detect: [Real; 8],
-    /// The notch's input and output of the last two samples.
+    /// The notch's input and output of the last two samples (the lead's difference reaches
+    /// back to the older output).
     pub notch: [Real; 4],
-    /// The notch's last output (the lead's difference) and the filter's output.
-    pub last: Real,
+    /// The filter's output.
     pub out: Real,
     /// How much of the tracked period the ring has measured, 0-1: the sum of the tracking's
     /// steps (a start carried over counts as 1); what the gear's stiffness read from it is
@@ -208,7 +211,6 @@ impl Design {
             envelope: 0.0,
             detect: [f, f, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
             notch: [f, f, f, f],
-            last: f,
             out: f,
             evidence,
             coefficients: Coefficients::at(period),
@@ -284,49 +286,52 @@ impl Design {
         } else if s.since > 4.0 * self.period {
             s.since = -1.0;
         }
-        // The notch, then the lead that cancels its delay below the mode.
+        // The notch, then the lead that cancels its delay below the mode: its derivative over two
+        // samples, (y - y_-2) / 2, whose zero at the Nyquist frequency keeps the lead's gain
+        // near 1 there (1 + 2 tau / T_s = 2.1 with the one-sample difference: with the quantised
+        // angle and the differentiated speed the estimate's noise above the mode doubled, the
+        // weave's error with sensors + mismatch 2.05 -> 3.14 %; with this difference 2.61 %).
         let n = &mut s.notch;
         let y = c.n0 * (f + n[1]) + c.n1 * (n[0] - n[2]) - c.m2 * n[3];
+        let before = n[3];
         n[1] = n[0];
         n[0] = f;
         n[3] = n[2];
         n[2] = y;
-        let out = y + c.lead * (y - s.last);
-        s.last = y;
+        let out = y + c.lead * 0.5 * (y - before);
         s.out = out;
         out
     }
 }
 
 impl State {
-    pub const WORDS: usize = 18;
+    pub const WORDS: usize = 17;
 
     pub fn save(&self, out: &mut impl Extend<Real>) {
         out.extend([self.period, self.since, self.envelope]);
         out.extend(self.detect);
         out.extend(self.notch);
-        out.extend([self.last, self.evidence, self.out]);
+        out.extend([self.evidence, self.out]);
     }
 
     /// The state of `words` (WORDS of them, finite: the caller checks), its coefficients
     /// derived again; `None` if the period is not one the design tracks.
     pub fn load(d: &Design, words: &[Real]) -> Option<State> {
         let period = words[0];
-        if d.on && !d.in_range(period) || !(0.0..=1.0).contains(&words[16]) {
+        if d.on && !d.in_range(period) || !(0.0..=1.0).contains(&words[15]) {
             return None;
         }
         let mut s = State {
             period,
             since: words[1],
             envelope: words[2],
-            last: words[15],
-            evidence: words[16],
+            evidence: words[15],
             coefficients: if d.on { Coefficients::at(period) } else { Coefficients::default() },
             ..Default::default()
         };
         s.detect.copy_from_slice(&words[3..11]);
         s.notch.copy_from_slice(&words[11..15]);
-        s.out = words[17];
+        s.out = words[16];
         Some(s)
     }
 }
