@@ -307,6 +307,9 @@ WARMUP = {
 }
 # What the observer learned (outputs) and the parameters that start a run from it.
 LEARNED = {"friction_scale": "friction_scale_start", "inertia_scale": "inertia_scale_start", "load_k_x": "load_k_x_start",
+           # how well the friction scale is known: the next run moves it only as far as its own
+           # evidence outweighs that (a lane change's few seconds no longer undo a drive's minute)
+           "friction_scale_sd": "friction_scale_sd_start",
            "load_k_x3": "load_k_x3_start", "load_k_ay": "load_k_ay_start", "load_k_yaw": "load_k_yaw_start",
            "load_b": "load_b_start", "load_k_r": "load_k_r_start",
            # the grip estimate's trail level (issue 28): the car's, kept; mu is the road's and

@@ -154,6 +154,10 @@ pub struct Learning {
     pub rotor_mass: Real,
     /// Whether the learned inertia scale is used (1) or its start (0).
     pub learn_inertia: Real,
+    /// The friction scale's standard deviation at the start (1: an earlier run's
+    /// `friction_scale_sd`, carried over with its scale); 0 (or beyond the prior) starts from
+    /// the prior, knowing nothing.
+    pub friction_sd_start: Real,
 }
 
 /// The vehicle signals of one sample (m/s, m/s^2, rad/s).
@@ -206,13 +210,29 @@ impl Default for Learned {
 impl Learned {
     pub const WORDS: usize = K + K * K + 7 + 2 * FILTERS;
 
-    /// The start: the given coefficients with the prior's covariance.
+    /// The start: the given coefficients with the prior's covariance, the friction's that of
+    /// the design's `friction_sd_start` where one is given. The load model's coefficients start
+    /// from their prior in every run (they are the road's and the manoeuvre's as much as the
+    /// car's), the friction scale from what the gear's last run knew of it: started from the
+    /// prior, a lane change's few seconds of slow sliding, where the load model is least right,
+    /// moved a warm scale from 1.195 to 1.127 and the estimate by 26 N (population sample 79,
+    /// 3.5 % against 1.0 % with its learning drive's certainty carried over).
     pub fn new(start: Coefficients, design: &Learning) -> Learned {
         let mut p = Cov::zeros();
         for i in 0..K {
             p[(i, i)] = math::powi(prior(design, i), 2);
         }
+        let carried = design.friction_sd_start * design.friction_level;
+        if carried > 0.0 && carried < prior(design, FRICTION) {
+            p[(FRICTION, FRICTION)] = carried * carried;
+        }
         Learned { c: start, p, ..Learned::default() }
+    }
+
+    /// The fit's friction scale's standard deviation (1): what a later run starts from
+    /// (`friction_sd_start`).
+    pub fn friction_sd(&self, d: &Learning) -> Real {
+        math::sqrt(self.variance(FRICTION)) / d.friction_level
     }
 
     pub fn save(&self, out: &mut impl Extend<Real>) {
@@ -515,7 +535,7 @@ impl Learning {
     }
 }
 
-precision!(crate::learn::Learning => Learning { friction_level, settle, walk, residual, smoothing, filter, ts, min_updates, min_confidence, sliding_speed, balance, rotor_mass, learn_inertia });
+precision!(crate::learn::Learning => Learning { friction_level, settle, walk, residual, smoothing, filter, ts, min_updates, min_confidence, sliding_speed, balance, rotor_mass, learn_inertia, friction_sd_start });
 
 #[cfg(test)]
 mod tests {
@@ -538,6 +558,7 @@ mod tests {
             balance: TS / 5.0,
             rotor_mass: 900.0,
             learn_inertia: 1.0,
+            friction_sd_start: 0.0,
         }
     }
 
@@ -619,6 +640,42 @@ mod tests {
         let mut t = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), &d);
         drive(&d, &mut t, 20_000, 0.01, 1.6, 1.3);
         assert!((t.c[FRICTION] - 1.6).abs() < 0.016, "scale {}", t.c[FRICTION]);
+    }
+
+    #[test]
+    fn a_carried_certainty_weighs_the_start_against_the_runs_evidence() {
+        // The run's own evidence: a short drive on a gear of scale 1.3, from the prior.
+        let d = design();
+        let cold = |d: &Learning| {
+            let mut s = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), d);
+            drive(d, &mut s, 3_000, 0.01, 1.3, 1.0);
+            s
+        };
+        let evidence = cold(&d);
+        let (seen, sd_seen) = (evidence.c[FRICTION], evidence.friction_sd(&d));
+        assert!((seen - 1.3).abs() < 0.02 && sd_seen < 0.05, "the drive alone: {seen} +- {sd_seen}");
+        // Started from 1.0 known as well as the drive knows 1.3: the two weighed equally (the
+        // precision-weighted mean of a linear Gaussian fit), the certainty of both together.
+        let carried = Learning { friction_sd_start: sd_seen, ..d };
+        let mut s = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), &carried);
+        assert!((s.friction_sd(&carried) - sd_seen).abs() < 1e-12 * sd_seen, "the start's sd is the carried one");
+        drive(&carried, &mut s, 3_000, 0.01, 1.3, 1.0);
+        let want = 0.5 * (1.0 + seen);
+        assert!((s.c[FRICTION] - want).abs() < 0.1 * (seen - 1.0), "{} against {want}", s.c[FRICTION]);
+        let sd_want = sd_seen / 2f64.sqrt();
+        assert!((s.friction_sd(&carried) / sd_want - 1.0).abs() < 0.1, "{} against {sd_want}", s.friction_sd(&carried));
+        // Known ten times better than the drive knows its own: the start holds (1 % of the way
+        // by the weights; without the friction's walk, of which 3 s at this test's one-hour
+        // memory add some 70 times the firm start's variance).
+        let firm = Learning { friction_sd_start: 0.1 * sd_seen, walk: 0.0, ..d };
+        let mut s = Learned::new(Coefficients::from([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), &firm);
+        drive(&firm, &mut s, 3_000, 0.01, 1.3, 1.0);
+        assert!(s.c[FRICTION] - 1.0 < 0.03 * (seen - 1.0), "a firm start moved to {}", s.c[FRICTION]);
+        // 0, or an sd beyond the prior's: the prior, bit for bit the cold start.
+        for sd in [0.0, SCALE_PRIOR, 10.0] {
+            let s = cold(&Learning { friction_sd_start: sd, ..d });
+            assert_eq!((s.c, s.p), (evidence.c, evidence.p), "sd {sd}");
+        }
     }
 
     #[test]

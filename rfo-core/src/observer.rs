@@ -126,6 +126,8 @@ pub struct Outputs {
     pub mode_frequency: Real,
     /// The ball screw's and belt's stiffness in use relative to the model's (1: the model's).
     pub stiffness_scale: Real,
+    /// The learned friction scale's standard deviation (1; 0 without learning).
+    pub friction_scale_sd: Real,
     pub estimate_valid: bool,
     pub fault_code: u32,
     pub nis: Real,
@@ -300,6 +302,7 @@ impl<T: Borrow<Tables>> Design<T> {
             o.learn_updates = l.updates;
             o.load_share = e.load_share;
             o.learn_confidence = t.learning.as_ref().map_or(0.0, |p| l.confidence(&p.design));
+            o.friction_scale_sd = t.learning.as_ref().map_or(0.0, |p| l.friction_sd(&p.design));
         } else {
             o.phi_ro_est = est.x[0] + est.origin;
             o.omega_ro_est = est.x[1];

@@ -160,6 +160,8 @@ params! {
     mode_frequency_start = 0.0, "Hz";
     learn_stiffness = 1.0, "";
     stiffness_scale_start = 1.0, "1";
+    // How well an earlier run knew the friction scale it hands over (learn.rs, issue 23)
+    friction_scale_sd_start = 0.0, "1";
 }
 
 params! {

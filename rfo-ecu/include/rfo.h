@@ -131,6 +131,7 @@ typedef struct rfo_params {
     double mode_frequency_start; /* Hz */
     double learn_stiffness; /* 0 or 1, or a count */
     double stiffness_scale_start; /* 1 */
+    double friction_scale_sd_start; /* 1 */
 } rfo_params;
 
 /* The grip estimate's parameters: the FMU's, same names, units and nominal values. */
@@ -176,6 +177,7 @@ typedef struct rfo_outputs {
     double learn_confidence; /* 1 */
     double mode_frequency; /* Hz: the gear's mode the estimate is notched at (0: off) */
     double stiffness_scale; /* 1: the screw's and belt's stiffness in use / the model's */
+    double friction_scale_sd; /* 1: the learned friction scale's standard deviation */
     double nis; /* 1: normalised innovation squared */
     uint32_t estimate_valid; /* 1 while the checks trust the estimate */
     uint32_t fault_code; /* the checks that fired in the current episode (bits) */
@@ -208,6 +210,7 @@ typedef struct rfo_outputs_f32 {
     float learn_confidence; /* 1 */
     float mode_frequency; /* Hz: the gear's mode the estimate is notched at (0: off) */
     float stiffness_scale; /* 1: the screw's and belt's stiffness in use / the model's */
+    float friction_scale_sd; /* 1: the learned friction scale's standard deviation */
     float nis; /* 1: normalised innovation squared */
     uint32_t estimate_valid; /* 1 while the checks trust the estimate */
     uint32_t fault_code; /* the checks that fired in the current episode (bits) */

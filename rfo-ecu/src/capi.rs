@@ -164,6 +164,7 @@ pub struct RfoOutputsF32 {
     pub learn_confidence: f32,
     pub mode_frequency: f32,
     pub stiffness_scale: f32,
+    pub friction_scale_sd: f32,
     pub nis: f32,
     pub estimate_valid: u32,
     pub fault_code: u32,
@@ -203,6 +204,8 @@ pub struct RfoOutputs {
     pub mode_frequency: f64,
     /// the ball screw's and belt's stiffness in use relative to the model's
     pub stiffness_scale: f64,
+    /// the learned friction scale's standard deviation (carry it over with the scale)
+    pub friction_scale_sd: f64,
     pub nis: f64,
     pub estimate_valid: u32,
     pub fault_code: u32,
@@ -233,6 +236,7 @@ macro_rules! le_bytes {
                     self.learn_confidence,
                     self.mode_frequency,
                     self.stiffness_scale,
+                    self.friction_scale_sd,
                     self.nis,
                 ]);
                 let mut at = 0;
@@ -271,6 +275,7 @@ macro_rules! from_core {
                     learn_confidence: y.learn_confidence,
                     mode_frequency: y.mode_frequency,
                     stiffness_scale: y.stiffness_scale,
+                    friction_scale_sd: y.friction_scale_sd,
                     nis: y.nis,
                     estimate_valid: y.estimate_valid as u32,
                     fault_code: y.fault_code,
@@ -796,6 +801,11 @@ pub mod header {
                     "stiffness_scale",
                     offset_of!($t, stiffness_scale),
                     "1: the screw's and belt's stiffness in use / the model's",
+                ),
+                (
+                    "friction_scale_sd",
+                    offset_of!($t, friction_scale_sd),
+                    "1: the learned friction scale's standard deviation",
                 ),
                 ("nis", offset_of!($t, nis), "1: normalised innovation squared"),
             ]

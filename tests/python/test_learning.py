@@ -58,6 +58,27 @@ def test_a_learning_drives_values_start_the_next_run_where_it_ended():
     assert abs(learned["friction_scale"] - warm["friction_scale_start"]) < 0.05
 
 
+def test_a_carried_friction_certainty_holds_the_scale_through_a_lane_change():
+    # Population sample 79 of make spread (rack friction +29 %: the lane change's worst warm
+    # figure in the spread before, 3.5 %): its learning drive's friction scale carried over with
+    # how well the drive knew it. Started from the prior instead, the lane change's few seconds
+    # of slow sliding, where the load model is least right, moved the scale from 1.195 to 1.13
+    # and the estimate by 26 N (measured 2026-12-18: 3.53 % against 1.03 % carried).
+    import spread
+    task = next(t for t in spread.tasks_for(80, 1, ["iso3888_dlc_80"], False) if t["sample"] == 79)
+    sc = S.SCENARIOS["iso3888_dlc_80"]
+    warm = spread.warm_starts(task, sc)[""]
+    assert 0.0 < warm["friction_scale_sd_start"] < 0.01, warm
+    final = {}
+    rec = S.cosimulate(sc, plant_start=task["start"], vehicle=task["vehicle"], observer_start=warm, final=final,
+                       also={"prior": dict(warm, friction_scale_sd_start=0.0)})
+    carried = F.error_figures(rec)["rms_rel"]
+    prior = F.error_figures(dict(rec, F_r_est=rec["F_r_est prior"]))["rms_rel"]
+    assert carried < 0.015 and prior > 2.0 * carried, (carried, prior)
+    assert abs(final[""]["friction_scale"] - warm["friction_scale_start"]) < 0.01, final[""]
+    assert abs(final["prior"]["friction_scale"] - warm["friction_scale_start"]) > 0.03, final["prior"]
+
+
 def test_straight_ahead_with_sensor_noise_moves_nothing_learned():
     # 120 s at 100 km/h, the wheel held at the centre: the sensors' noise and quantisation and the
     # bus's noise reach the observer, the rack does not slide. Started warm from a learning drive.

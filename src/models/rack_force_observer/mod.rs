@@ -141,6 +141,7 @@ impl RackForceObserver {
         }
         v.set(V::mode_frequency, o.mode_frequency);
         v.set(V::stiffness_scale, o.stiffness_scale);
+        v.set(V::friction_scale_sd, o.friction_scale_sd);
         let g = &self.est.grip;
         v.set(V::grip_utilisation, g.utilisation);
         v.set(V::mu_est, g.mu);
