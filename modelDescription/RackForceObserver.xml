@@ -567,7 +567,7 @@
       <Real unit="N/m3"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="load_k_ay" valueReference="131" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: identified load model, lateral-acceleration coefficient (front axle side force times trail)">
+    <ScalarVariable name="load_k_ay" valueReference="131" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: identified load model, lateral-acceleration coefficient (front axle side force times trail); without vehicle signals in a car (learn_inertia off) the coefficient of a_y's stand-in, the rack position lagged by 0.1 s times 1000 1/s^2 (1 m/s^2 per mm)">
       <Real unit="N.s2/m"/>
     </ScalarVariable>
     <!-- index 133 -->

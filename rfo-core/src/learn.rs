@@ -124,6 +124,15 @@ const SCALE_PRIOR: Real = 0.5;
 /// regressor's unit (the rotor side's inertial force at it, M_m times 1 m/s^2).
 const INERTIA_PRIOR: Real = 0.2;
 const ACCELERATION_UNIT: Real = 1.0;
+/// Without the bus's a_y its regressor is the rack position through a first-order lag of
+/// `STEER_LAG` (s) times `STEER_GAIN` (1/s^2): the car's lateral response to the steer, a
+/// stand-in of a_y's size (the validation car at 80 km/h: 1 m/s^2 per mm of rack travel). With
+/// x, x^3 and v alone the fit cannot follow a car whose response lags the steer, and friction
+/// took the misfit: regressing the true rack force of a population sample's car sweep on them
+/// gave a friction coefficient of -0.139 (10.6 N of misfit), with the lagged position -0.005
+/// (3.6 N; 0.05 s: -0.056), on its lane change -0.031 -> +0.001.
+pub const STEER_LAG: Real = 0.1;
+pub const STEER_GAIN: Real = 1000.0;
 
 /// The design: the parameters after checking.
 #[derive(Clone, Copy, Debug)]
@@ -154,6 +163,8 @@ pub struct Learning {
     pub rotor_mass: Real,
     /// Whether the learned inertia scale is used (1) or its start (0).
     pub learn_inertia: Real,
+    /// The steer lag's gain per sample, 1 - exp(-T_s / STEER_LAG).
+    pub steer_filter: Real,
     /// The friction scale's standard deviation at the start (1: an earlier run's
     /// `friction_scale_sd`, carried over with its scale); 0 (or beyond the prior) starts from
     /// the prior, knowing nothing.
@@ -189,6 +200,8 @@ pub struct Learned {
     pub started: Real,
     /// The recent share of time sliding in + and in - direction.
     pub sliding: [Real; 2],
+    /// The rack position through the lag `STEER_LAG` (m): the stand-in of a_y without the bus.
+    pub steer: Real,
 }
 
 impl Default for Learned {
@@ -203,12 +216,13 @@ impl Default for Learned {
             filt: [[0.0; 2]; FILTERS],
             started: 0.0,
             sliding: [0.0; 2],
+            steer: 0.0,
         }
     }
 }
 
 impl Learned {
-    pub const WORDS: usize = K + K * K + 7 + 2 * FILTERS;
+    pub const WORDS: usize = K + K * K + 8 + 2 * FILTERS;
 
     /// The start: the given coefficients with the prior's covariance, the friction's that of
     /// the design's `friction_sd_start` where one is given. The load model's coefficients start
@@ -238,7 +252,16 @@ impl Learned {
     pub fn save(&self, out: &mut impl Extend<Real>) {
         out.extend(self.c.iter().copied());
         out.extend(self.p.iter().copied());
-        out.extend([self.run, self.updates, self.residual, self.power, self.started, self.sliding[0], self.sliding[1]]);
+        out.extend([
+            self.run,
+            self.updates,
+            self.residual,
+            self.power,
+            self.started,
+            self.sliding[0],
+            self.sliding[1],
+            self.steer,
+        ]);
         out.extend(self.filt.iter().flatten().copied());
     }
 
@@ -253,7 +276,7 @@ impl Learned {
         }
         let (c, rest) = words.split_at(K);
         let (p, rest) = rest.split_at(K * K);
-        let (s, filt) = rest.split_at(7);
+        let (s, filt) = rest.split_at(8);
         let p = Cov::from_column_slice(p);
         if (0..K).any(|i| p[(i, i)] < 0.0) || s[1] < 0.0 || s[2] < 0.0 || s[3] < 0.0 {
             return Err("learning state: a negative variance".into());
@@ -267,6 +290,7 @@ impl Learned {
             power: s[3],
             started: s[4],
             sliding: [s[5], s[6]],
+            steer: s[7],
             filt: [[0.0; 2]; FILTERS],
         };
         for (slot, pair) in l.filt.iter_mut().zip(filt.chunks_exact(2)) {
@@ -372,9 +396,11 @@ fn prior(d: &Learning, i: usize) -> Real {
 
 /// The regressors in physical units: F_nom (N), x, x^3, a_y, omega_z', v, omega_z and the
 /// inertial force (0 here: [`Learning::sample`] takes it from its filter); without vehicle
-/// signals the vehicle's are 0.
-pub fn regressors(f_nom: Real, x: Real, v: Real, vehicle: &Vehicle, yaw_acc: Real) -> Coefficients {
-    let (a_y, yaw_acc, yaw) = if present(vehicle) { (vehicle.a_y, yaw_acc, vehicle.omega_z) } else { (0.0, 0.0, 0.0) };
+/// signals the yaw's are 0 and a_y's is the stand-in of the lagged rack position `steer` (m,
+/// [`Learned::steer`]): `STEER_GAIN` times it.
+pub fn regressors(f_nom: Real, x: Real, v: Real, vehicle: &Vehicle, yaw_acc: Real, steer: Real) -> Coefficients {
+    let (a_y, yaw_acc, yaw) =
+        if present(vehicle) { (vehicle.a_y, yaw_acc, vehicle.omega_z) } else { (STEER_GAIN * steer, 0.0, 0.0) };
     Coefficients::from([f_nom, x, x * x * x, a_y, yaw_acc, v, yaw, 0.0])
 }
 
@@ -401,6 +427,18 @@ impl Learning {
     fn rate(&self, s: &Learned, i: usize) -> Real {
         let [a, b] = s.filt[i];
         (a - b) * self.filter / (1.0 - self.filter) / self.ts
+    }
+
+    /// The lagged rack position that stands in for a_y without the bus (m): in a car, where
+    /// the load has dynamics of its own; 0 on a bench (`learn_inertia` on, the load static),
+    /// where it only doubled the spring's x (measured: bench torque sweep cold 2.95 -> 4.33 %,
+    /// warm 3.67 -> 4.11 on the population's worst, with it).
+    pub fn steer(&self, s: &Learned) -> Real {
+        if self.learn_inertia == 0.0 {
+            s.steer
+        } else {
+            0.0
+        }
     }
 
     /// The yaw acceleration of the regression filter (rad/s^2): the derivative of its yaw rate.
@@ -449,6 +487,9 @@ impl Learning {
         inertia: Real,
         learn: bool,
     ) {
+        // The steer's lag (a_y's stand-in without the bus), from the first sample's position on.
+        s.steer =
+            if s.started == 0.0 { phi[STIFFNESS] } else { s.steer + self.steer_filter * (phi[STIFFNESS] - s.steer) };
         let y = f_est + scale * phi[FRICTION];
         let signals = [phi[FRICTION], phi[STIFFNESS], phi[PROGRESSION], phi[LATERAL], phi[DAMPING], phi[YAW_RATE], y];
         let f = self.filter(s, &signals);
@@ -535,7 +576,7 @@ impl Learning {
     }
 }
 
-precision!(crate::learn::Learning => Learning { friction_level, settle, walk, residual, smoothing, filter, ts, min_updates, min_confidence, sliding_speed, balance, rotor_mass, learn_inertia, friction_sd_start });
+precision!(crate::learn::Learning => Learning { friction_level, settle, walk, residual, smoothing, filter, ts, min_updates, min_confidence, sliding_speed, balance, rotor_mass, learn_inertia, steer_filter, friction_sd_start });
 
 #[cfg(test)]
 mod tests {
@@ -558,6 +599,7 @@ mod tests {
             balance: TS / 5.0,
             rotor_mass: 900.0,
             learn_inertia: 1.0,
+            steer_filter: 1.0 - (-TS / STEER_LAG).exp(),
             friction_sd_start: 0.0,
         }
     }
@@ -578,7 +620,7 @@ mod tests {
             let (x, v) = (amplitude * (w * t).sin(), amplitude * w * (w * t).cos());
             let load = k * x + b * v;
             let f_est = load + (theta_true - scale) * f_nom(v);
-            let phi = regressors(f_nom(v), x, v, &Vehicle::default(), 0.0);
+            let phi = regressors(f_nom(v), x, v, &Vehicle::default(), 0.0, 0.0);
             d.sample(s, &phi, f_est, v, scale, 1.0, true);
         }
     }
@@ -599,7 +641,7 @@ mod tests {
                 a -= amp * w * w * (w * t).sin();
             }
             let f_est = k * x + b * v + (theta_true - 1.0) * f_nom(v) + (kappa_true - inertia) * d.rotor_mass * a;
-            let phi = regressors(f_nom(v), x, v, &Vehicle::default(), 0.0);
+            let phi = regressors(f_nom(v), x, v, &Vehicle::default(), 0.0, 0.0);
             d.sample(s, &phi, f_est, v, 1.0, inertia, true);
         }
     }
@@ -699,7 +741,7 @@ mod tests {
         let mut s = slid;
         for i in 0..3_000 {
             let v = 1e-3 * ((i as f64) * 0.01).sin();
-            let phi = regressors(f_nom(v), 0.002, v, &Vehicle::default(), 0.0);
+            let phi = regressors(f_nom(v), 0.002, v, &Vehicle::default(), 0.0, 0.0);
             d.sample(&mut s, &phi, 500.0 * ((i as f64) * 0.37).sin(), v, 1.0, 1.0, true);
         }
         assert!(s.sliding.iter().all(|share| *share > MIN_BALANCE), "still balanced: {:?}", s.sliding);
@@ -708,7 +750,7 @@ mod tests {
         let mut s = start;
         for i in 0..20_000 {
             let v = 1e-3 * ((i as f64) * 0.01).sin();
-            let phi = regressors(f_nom(v), 0.002, v, &Vehicle::default(), 0.0);
+            let phi = regressors(f_nom(v), 0.002, v, &Vehicle::default(), 0.0, 0.0);
             d.sample(&mut s, &phi, 500.0 * ((i as f64) * 0.37).sin(), v, 1.0, 1.0, true);
         }
         assert_eq!(s.updates, 0.0);
@@ -719,7 +761,7 @@ mod tests {
         for i in 0..20_000 {
             let v = 0.01;
             let x = v * i as f64 * TS;
-            let phi = regressors(f_nom(v), x, v, &Vehicle::default(), 0.0);
+            let phi = regressors(f_nom(v), x, v, &Vehicle::default(), 0.0, 0.0);
             d.sample(&mut s, &phi, 9.0e4 * x + 300.0, v, 1.0, 1.0, true);
         }
         assert_eq!(s.updates, 0.0, "sliding one way only");
@@ -728,7 +770,7 @@ mod tests {
         let mut s = start;
         for i in 0..20_000 {
             let v = 0.01 * (i as f64 * 0.005).sin();
-            let phi = regressors(f_nom(v), 0.0, v, &Vehicle::default(), 0.0);
+            let phi = regressors(f_nom(v), 0.0, v, &Vehicle::default(), 0.0, 0.0);
             d.sample(&mut s, &phi, 100.0, v, 1.0, 1.0, false);
         }
         assert_eq!((s.updates, s.c, s.p), (0.0, start.c, start.p));
@@ -746,7 +788,7 @@ mod tests {
             seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             let noise = (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
             let v = 4e-4 * noise;
-            let phi = regressors(f_nom(v), 1e-4 * noise, v, &Vehicle::default(), 0.0);
+            let phi = regressors(f_nom(v), 1e-4 * noise, v, &Vehicle::default(), 0.0, 0.0);
             let scale = s.scale(&d, 1.0);
             d.sample(&mut s, &phi, 50.0 * noise, v, scale, 1.0, true);
         }
@@ -755,14 +797,30 @@ mod tests {
     }
 
     #[test]
-    fn without_vehicle_signals_their_regressors_are_zero() {
+    fn without_vehicle_signals_a_y_is_the_lagged_steer_and_the_yaw_regressors_are_zero() {
         let at_rest = Vehicle { v_x: 0.5, a_y: 3.0, omega_z: 0.2 };
-        let phi = regressors(100.0, 0.01, 0.02, &at_rest, 1.5);
-        assert_eq!([phi[LATERAL], phi[YAW], phi[YAW_RATE]], [0.0; 3]);
+        let phi = regressors(100.0, 0.01, 0.02, &at_rest, 1.5, 0.002);
+        assert_eq!([phi[LATERAL], phi[YAW], phi[YAW_RATE]], [STEER_GAIN * 0.002, 0.0, 0.0]);
         let driving = Vehicle { v_x: 20.0, ..at_rest };
-        let phi = regressors(100.0, 0.01, 0.02, &driving, 1.5);
+        let phi = regressors(100.0, 0.01, 0.02, &driving, 1.5, 0.002);
         assert_eq!([phi[LATERAL], phi[YAW], phi[YAW_RATE]], [3.0, 1.5, 0.2]);
         assert!(!present(&Vehicle { a_y: f64::NAN, ..driving }));
+        // The lag: from the first sample's position, then first order with STEER_LAG.
+        let d = design();
+        let mut s = Learned::new(Coefficients::zeros(), &d);
+        let step = |s: &mut Learned, x: f64| {
+            d.sample(s, &regressors(0.0, x, 0.0, &at_rest, 0.0, s.steer), 0.0, 0.0, 1.0, 1.0, true)
+        };
+        step(&mut s, 0.004);
+        assert_eq!(s.steer, 0.004);
+        for _ in 0..(STEER_LAG / TS) as usize {
+            step(&mut s, 0.0);
+        }
+        let e = 0.004 * (-1.0f64).exp();
+        assert!((s.steer - e).abs() < 0.01 * e, "{} after one lag, not {e}", s.steer);
+        // In a car (learn_inertia off) the stand-in is the lag; on a bench none.
+        assert_eq!(Learning { learn_inertia: 0.0, ..d }.steer(&s), s.steer);
+        assert_eq!(Learning { learn_inertia: 1.0, ..d }.steer(&s), 0.0);
     }
 
     #[test]
@@ -772,7 +830,7 @@ mod tests {
         let driving = Vehicle { v_x: 20.0, a_y: 0.0, omega_z: 0.0 };
         for i in 0..3000 {
             let omega = 0.5 * i as f64 * TS; // 0.5 rad/s^2
-            let phi = regressors(0.0, 0.0, 0.0, &Vehicle { omega_z: omega, ..driving }, 0.0);
+            let phi = regressors(0.0, 0.0, 0.0, &Vehicle { omega_z: omega, ..driving }, 0.0, 0.0);
             d.sample(&mut s, &phi, 0.0, 0.0, 1.0, 1.0, true);
         }
         assert!((d.yaw_acceleration(&s) - 0.5).abs() < 1e-3, "{}", d.yaw_acceleration(&s));

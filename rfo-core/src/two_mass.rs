@@ -586,7 +586,8 @@ impl<T: Borrow<Tables>> TwoMass<T> {
             Some(l) => {
                 let yaw_acc = l.design.yaw_acceleration(&e.learned);
                 let nominal = self.phys.nominal_friction_at(&p.rack, e.x[3]);
-                let phi = learn::regressors(nominal, e.x[2] + origin, e.x[3], vehicle, yaw_acc);
+                let phi =
+                    learn::regressors(nominal, e.x[2] + origin, e.x[3], vehicle, yaw_acc, l.design.steer(&e.learned));
                 e.load = l.design.load(&e.learned, &phi);
                 // Only with vehicle signals: without them (the bench, parking, a car that gives
                 // none) the load model of x and v alone is no model of a car's rack force.
@@ -626,7 +627,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         match (&self.learning, &self.adapt) {
             (Some(l), _) => {
                 let nominal = self.phys.nominal_friction_at(&shape, v0);
-                let phi = learn::regressors(nominal, xf[2] + origin, xf[3], vehicle, 0.0);
+                let phi = learn::regressors(nominal, xf[2] + origin, xf[3], vehicle, 0.0, l.design.steer(&e.learned));
                 l.design.sample(&mut e.learned, &phi, xf[4], xf[3], e.scale, kappa, learn);
                 e.scale = e.learned.scale(&l.design, l.start[learn::FRICTION]);
             }

@@ -79,6 +79,23 @@ def test_a_carried_friction_certainty_holds_the_scale_through_a_lane_change():
     assert abs(final["prior"]["friction_scale"] - warm["friction_scale_start"]) > 0.03, final["prior"]
 
 
+def test_a_car_without_its_bus_keeps_its_friction_through_the_sweep():
+    # Population sample 64 of make spread, steering-only (no v_x, a_y, omega_z), warm. With x,
+    # x^3 and v alone the load model cannot follow the car's response, which lags the steer more
+    # as the sweep's frequency rises, and the friction scale took the misfit: 1.009 -> 0.934 over
+    # the sweep, the estimate 6.1 %. With a_y's stand-in (the rack position lagged by 0.1 s) it
+    # stays within 0.01 of where the drive left it (measured 2026-12-18: 2.65 %).
+    import spread
+    task = next(t for t in spread.tasks_for(65, 1, ["car_sine_sweep_70"], False) if t["sample"] == 64)
+    sc = S.SCENARIOS["car_sine_sweep_70"]
+    warm = spread.warm_starts(task, sc)["steering"]
+    final = {}
+    rec = S.cosimulate(sc, plant_start=task["start"], vehicle=task["vehicle"], observer_start=warm, final=final,
+                       vehicle_signals=False)
+    assert F.error_figures(rec)["rms_rel"] < 0.035
+    assert abs(final[""]["friction_scale"] - warm["friction_scale_start"]) < 0.01, (final[""], warm)
+
+
 def test_straight_ahead_with_sensor_noise_moves_nothing_learned():
     # 120 s at 100 km/h, the wheel held at the centre: the sensors' noise and quantisation and the
     # bus's noise reach the observer, the rack does not slide. Started warm from a learning drive.

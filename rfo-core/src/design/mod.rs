@@ -346,6 +346,7 @@ fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Erro
             balance: (ts / v.learn_balance_time).min(1.0),
             rotor_mass: phys.rotor_mass,
             learn_inertia: v.learn_inertia,
+            steer_filter: 1.0 - math::exp(-ts / learn::STEER_LAG),
             friction_sd_start: v.friction_scale_sd_start,
         };
         let start = learn::Coefficients::from(LEARNED_START.map(|p| v.get(p)));

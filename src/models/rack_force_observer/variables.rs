@@ -145,7 +145,7 @@ model_variables! {
     load_b_start: Real Parameter Fixed = 0.0, "N.s/m", "Model 2 learning: load model's rack-speed coefficient to start from (load_b of an earlier run)";
     load_k_x: Real Output Continuous = 0.0, "N/m", "Model 2 learning: identified load model, rack-position coefficient";
     load_k_x3: Real Output Continuous = 0.0, "N/m3", "Model 2 learning: identified load model, cubic rack-position coefficient (the linkage's progression)";
-    load_k_ay: Real Output Continuous = 0.0, "N.s2/m", "Model 2 learning: identified load model, lateral-acceleration coefficient (front axle side force times trail)";
+    load_k_ay: Real Output Continuous = 0.0, "N.s2/m", "Model 2 learning: identified load model, lateral-acceleration coefficient (front axle side force times trail); without vehicle signals in a car (learn_inertia off) the coefficient of a_y's stand-in, the rack position lagged by 0.1 s times 1000 1/s^2 (1 m/s^2 per mm)";
     load_k_yaw: Real Output Continuous = 0.0, "N.s2/rad", "Model 2 learning: identified load model, yaw-acceleration coefficient";
     load_b: Real Output Continuous = 0.0, "N.s/m", "Model 2 learning: identified load model, rack-speed coefficient (the force in phase with the rack speed)";
     F_r_load: Real Output Continuous = 0.0, "N", "Model 2 learning: the load model's rack force at the present state and vehicle signals";
