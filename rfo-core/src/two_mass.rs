@@ -110,14 +110,14 @@ impl Physical {
     /// The dry friction of rack and rotor side at the rack, unscaled, at rack speed v (the
     /// adaptation's and the learning's regressor).
     pub fn nominal_friction(&self, v: Real) -> Real {
-        self.nominal_friction_at(&self.rack.shape(v), v)
+        self.nominal_friction_at(&self.rack.shape(v))
     }
 
-    /// [`Physical::nominal_friction`] with the rack's law already shaped at v (`rack`, of
-    /// `self.rack.shape(v)`): the observer's step has it from the rack's friction at that speed.
-    pub fn nominal_friction_at(&self, rack: &Shape, v: Real) -> Real {
+    /// [`Physical::nominal_friction`] at the rack speed of the rack's law already shaped there
+    /// (`rack`, of `self.rack.shape(v)`): the observer's step has it from the rack's friction.
+    pub fn nominal_friction_at(&self, rack: &Shape) -> Real {
         let dry = |f: &Friction, shape: &Shape| Friction { viscous: 0.0, ..*f }.at::<false>(shape).0;
-        let omega = v * self.i_apa;
+        let omega = rack.speed * self.i_apa;
         let nut = omega / self.i_be;
         dry(&self.rack, rack)
             + (dry(&self.rotor, &self.rotor.shape(omega)) + dry(&self.nut, &self.nut.shape(nut)) / self.i_be)
@@ -585,7 +585,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         let xf = match &self.learning {
             Some(l) => {
                 let yaw_acc = l.design.yaw_acceleration(&e.learned);
-                let nominal = self.phys.nominal_friction_at(&p.rack, e.x[3]);
+                let nominal = self.phys.nominal_friction_at(&p.rack);
                 let phi =
                     learn::regressors(nominal, e.x[2] + origin, e.x[3], vehicle, yaw_acc, l.design.steer(&e.learned));
                 e.load = l.design.load(&e.learned, &phi);
@@ -626,12 +626,12 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         e.rotor_friction = rotor;
         match (&self.learning, &self.adapt) {
             (Some(l), _) => {
-                let nominal = self.phys.nominal_friction_at(&shape, v0);
+                let nominal = self.phys.nominal_friction_at(&shape);
                 let phi = learn::regressors(nominal, xf[2] + origin, xf[3], vehicle, 0.0, l.design.steer(&e.learned));
                 l.design.sample(&mut e.learned, &phi, xf[4], xf[3], e.scale, kappa, learn);
                 e.scale = e.learned.scale(&l.design, l.start[learn::FRICTION]);
             }
-            (None, Some(a)) if learn => self.adapt_at_reversal(e, a, &xf, self.phys.nominal_friction_at(&shape, v0)),
+            (None, Some(a)) if learn => self.adapt_at_reversal(e, a, &xf, self.phys.nominal_friction_at(&shape)),
             _ => {}
         }
         self.mode.step(&mut e.mode, e.x[4]);

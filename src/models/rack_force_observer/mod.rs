@@ -55,6 +55,11 @@ struct Pending {
 }
 
 impl Pending {
+    /// No event in this step (slots fill from the first): most steps.
+    fn is_empty(&self) -> bool {
+        self.events[0].is_none() && self.dropped == 0
+    }
+
     fn push(&mut self, event: Event, t: f64, inputs: [f64; 4]) {
         match self.events.iter_mut().find(|e| e.is_none()) {
             Some(slot) => *slot = Some((event, t, inputs)),
@@ -271,8 +276,7 @@ impl Model for RackForceObserver {
 
     fn messages(&mut self, emit: &mut dyn FnMut(crate::fmi::Status, &str)) {
         use std::fmt::Write;
-        // Slots fill from the first: an empty first slot is a step without events (most steps).
-        if self.est.pending.events[0].is_none() && self.est.pending.dropped == 0 {
+        if self.est.pending.is_empty() {
             return;
         }
         let pending = std::mem::take(&mut self.est.pending);
