@@ -290,6 +290,7 @@ fn grip_line(out: &mut Report) {
             GripInputs {
                 f_r: 300.0 * a_y + 20.0 * (7.0 * t).sin(),
                 x_r: 0.002 * a_y,
+                v_r: 0.012 * std::f64::consts::PI * (2.0 * std::f64::consts::PI * t).cos(),
                 valid: true,
                 v_x: 22.0,
                 a_y,

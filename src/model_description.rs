@@ -31,6 +31,7 @@ pub fn unit_definition(unit: &str) -> (BaseUnits, DisplayUnit) {
         "kg" => (&[("kg", 1)], None),
         "kg.m2" => (&[("kg", 1), ("m", 2)], None),
         "N.m/rad" => (&[("kg", 1), ("m", 2), ("s", -2), ("rad", -1)], None),
+        "N.m2/rad" => (&[("kg", 1), ("m", 3), ("s", -2), ("rad", -1)], None),
         "N.m.s/rad" => (&[("kg", 1), ("m", 2), ("s", -1), ("rad", -1)], None),
         "rad/m" => (&[("rad", 1), ("m", -1)], None),
         "rad/m3" => (&[("rad", 1), ("m", -3)], None),

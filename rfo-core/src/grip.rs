@@ -76,6 +76,8 @@ pub struct Grip {
     pub n_p0: Real,
     /// N m/rad: the kingpin's jacking moment per wheel angle
     pub k_w: Real,
+    /// N m^2/rad: the tyres' torsional damping while rolling, M = turn_damping delta' / v_x
+    pub turn_damping: Real,
     /// rad/m, rad/m^3: linkage ratio i_li(x) = i_li0 + i_li2 x^2
     pub i_li0: Real,
     pub i_li2: Real,
@@ -91,7 +93,7 @@ pub struct Grip {
     pub trail_scale_start: Real,
 }
 
-precision!(crate::grip::Grip => Grip { on, mass, yaw_inertia, l_f, l_r, n_c, n_p0, k_w, i_li0, i_li2, omega, ts, slots, stride, trail_rate, mu_start, trail_scale_start });
+precision!(crate::grip::Grip => Grip { on, mass, yaw_inertia, l_f, l_r, n_c, n_p0, k_w, turn_damping, i_li0, i_li2, omega, ts, slots, stride, trail_rate, mu_start, trail_scale_start });
 
 /// A critically damped second-order low-pass (corner omega) with its rate: what the filter of
 /// a bus signal delivers, the signal and its derivative.
@@ -112,9 +114,10 @@ impl LowPass {
 /// What the step reads besides the design: the observer's estimate and the bus.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct GripInputs {
-    /// N, m: the estimated rack force and rack position
+    /// N, m, m/s: the estimated rack force, rack position and rack speed
     pub f_r: Real,
     pub x_r: Real,
+    pub v_r: Real,
     /// whether the estimate is valid (the observer's checks)
     pub valid: bool,
     /// m/s, m/s^2, rad/s
@@ -243,10 +246,14 @@ pub fn front_axle(g: &Grip, a_y: Real, yaw_acceleration: Real) -> (Real, Real) {
 }
 
 /// N m: the aligning moment about the kingpins that the rack force carries,
-/// F_r = i_li (M_KP) with M_KP = (n_c + n_p) F_yf + k_w delta, delta = i_li(x_r) x_r.
-pub fn aligning_moment(g: &Grip, f_r: Real, x_r: Real) -> Real {
+/// F_r = i_li (M_KP + M_d) with M_KP = (n_c + n_p) F_yf + k_w delta, delta = i_li(x_r) x_r, and
+/// the rolling tyres' torsional damping M_d = turn_damping delta' / v_x, delta' = i_li' v_r with
+/// i_li' = d(i_li x)/dx = i_li0 + 3 i_li2 x_r^2 (`v_x` at least SPEED_MIN: below, nothing is read).
+pub fn aligning_moment(g: &Grip, f_r: Real, x_r: Real, v_r: Real, v_x: Real) -> Real {
     let i_li = g.i_li0 + g.i_li2 * x_r * x_r;
-    f_r / i_li - g.k_w * i_li * x_r
+    let steer_rate = (g.i_li0 + 3.0 * g.i_li2 * x_r * x_r) * v_r;
+    let speed = if v_x.abs() > SPEED_MIN { v_x.abs() } else { SPEED_MIN };
+    f_r / i_li - g.k_w * i_li * x_r - g.turn_damping * steer_rate / speed
 }
 
 /// The brush model's pneumatic trail relative to its value at zero slip, 3 u^3 / (1 + u + u^2)
@@ -325,7 +332,7 @@ pub fn step(g: &Grip, s: &mut GripState, u: &GripInputs) {
         return;
     }
     // The rack force and angle when the bus's signals were measured: slots x stride samples ago.
-    let fresh = aligning_moment(g, u.f_r, u.x_r);
+    let fresh = aligning_moment(g, u.f_r, u.x_r, u.v_r, u.v_x);
     // N m: beyond any steering's aligning moment (the estimate's checks let no such force out).
     const MOMENT_MAX: Real = 1e5;
     let valid = u.valid && fresh.abs() <= MOMENT_MAX;
@@ -437,7 +444,7 @@ mod tests {
         let moment = (g.n_c + g.n_p0 * trail_ratio(u)) * f_yf + g.k_w * (g.i_li0 + g.i_li2 * x_r * x_r) * x_r;
         let f_r = moment * (g.i_li0 + g.i_li2 * x_r * x_r);
         let mut s = GripState::new(&g);
-        let inputs = GripInputs { f_r, x_r, valid: true, v_x: 20.0, a_y, omega_z: 0.3 };
+        let inputs = GripInputs { f_r, x_r, v_r: 0.0, valid: true, v_x: 20.0, a_y, omega_z: 0.3 };
         for _ in 0..3000 {
             step(&g, &mut s, &inputs);
         }
@@ -449,6 +456,41 @@ mod tests {
         step(&g, &mut s, &still);
         assert_eq!((s.confidence, s.utilisation), (0.0, 0.0));
         assert!((s.mu - mu).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_tyres_damping_while_steering_is_not_read_as_trail() {
+        // The corner of the test above while the wheels turn at 0.2 rad/s: the rolling tyres'
+        // damping adds turn_damping delta' / v_x (18 N m at 20 m/s, a fifth of the aligning
+        // moment) to the rack force. Subtracted, the utilisation and mu are the steady corner's;
+        // left in (turn_damping 0), the trail looks longer and mu reads far too high.
+        let mu = 0.6;
+        let eta: f64 = 0.7;
+        let u = (1.0 - eta).cbrt();
+        let x_r = 0.01;
+        let v_x = 20.0;
+        let read = |turn_damping: f64| {
+            let params = crate::GripParams { turn_damping, ..crate::GripParams::NOMINAL };
+            let g = crate::design::grip(&params, 1e-3, 8.6).unwrap();
+            let (_, fz) = front_axle(&g, 0.0, 0.0);
+            let f_yf = eta * mu * fz;
+            let a_y = f_yf * (g.l_f + g.l_r) / (g.mass * g.l_r);
+            let i_li = g.i_li0 + g.i_li2 * x_r * x_r;
+            let steer_rate = 0.2;
+            let v_r = steer_rate / (g.i_li0 + 3.0 * g.i_li2 * x_r * x_r);
+            let damping = crate::GripParams::NOMINAL.turn_damping * steer_rate / v_x;
+            let moment = (g.n_c + g.n_p0 * trail_ratio(u)) * f_yf + g.k_w * i_li * x_r + damping;
+            let inputs = GripInputs { f_r: moment * i_li, x_r, v_r, valid: true, v_x, a_y, omega_z: 0.3 };
+            let mut s = GripState::new(&g);
+            for _ in 0..3000 {
+                step(&g, &mut s, &inputs);
+            }
+            (s.utilisation, s.mu)
+        };
+        let (utilisation, mu_est) = read(crate::GripParams::NOMINAL.turn_damping);
+        assert!((utilisation - eta).abs() < 1e-6 && (mu_est - mu).abs() < 1e-6, "{utilisation} {mu_est}");
+        let (utilisation, mu_est) = read(0.0);
+        assert!(utilisation < eta - 0.1 && mu_est > mu + 0.1, "{utilisation} {mu_est}");
     }
 
     #[test]
@@ -467,7 +509,8 @@ mod tests {
                 let f_yf = y * fz;
                 let moment = 1.2 * (g.n_c + g.n_p0 * trail_ratio(u)) * f_yf;
                 let a_y = f_yf * (g.l_f + g.l_r) / (g.mass * g.l_r);
-                let inputs = GripInputs { f_r: moment * g.i_li0, x_r: 0.0, valid: true, v_x: 20.0, a_y, omega_z: 0.0 };
+                let inputs =
+                    GripInputs { f_r: moment * g.i_li0, x_r: 0.0, v_r: 0.0, valid: true, v_x: 20.0, a_y, omega_z: 0.0 };
                 step(&g, &mut s, &inputs);
             }
             assert!((s.trail_scale - 1.2).abs() < 0.024, "mu {mu}: {}", s.trail_scale);
@@ -502,7 +545,7 @@ mod tests {
     fn the_state_saves_and_loads_word_for_word() {
         let g = design();
         let mut s = GripState::new(&g);
-        let inputs = GripInputs { f_r: 900.0, x_r: 0.004, valid: true, v_x: 20.0, a_y: 3.0, omega_z: 0.2 };
+        let inputs = GripInputs { f_r: 900.0, x_r: 0.004, v_r: 0.01, valid: true, v_x: 20.0, a_y: 3.0, omega_z: 0.2 };
         for _ in 0..100 {
             step(&g, &mut s, &inputs);
         }

@@ -268,14 +268,15 @@ impl<T: Borrow<Tables>> Design<T> {
     }
 
     /// What the grip estimate reads each sample ([`crate::grip`]): the rack force estimate (N),
-    /// the rack position (m) and whether the estimate is valid; [`Design::outputs`]'s values.
-    pub fn rack(&self, est: &Estimate) -> (Real, Real, bool) {
+    /// the rack position (m) and speed (m/s) and whether the estimate is valid;
+    /// [`Design::outputs`]'s values.
+    pub fn rack(&self, est: &Estimate) -> (Real, Real, Real, bool) {
         let i_apa = self.one_mass.i_apa;
-        let (f, x) = match self.extended() {
-            Some(_) => (est.two.mode.out, est.two.x[2] + est.origin / i_apa),
-            None => (est.x[2], (est.x[0] + est.origin) / i_apa),
+        let (f, x, v) = match self.extended() {
+            Some(_) => (est.two.mode.out, est.two.x[2] + est.origin / i_apa, est.two.x[3]),
+            None => (est.x[2], (est.x[0] + est.origin) / i_apa, est.x[1] / i_apa),
         };
-        (f, x, est.mon.valid())
+        (f, x, v, est.mon.valid())
     }
 
     pub fn outputs(&self, est: &Estimate) -> Outputs {

@@ -181,6 +181,8 @@ params! {
     trail_memory = 20.0, "s";
     mu_start = 1.0, "1";
     trail_scale_start = 1.0, "1";
+    // The tyres' torsional damping while rolling (grip.rs, issue 28)
+    turn_damping = 1800.0, "N.m2/rad";
 }
 
 impl Params {

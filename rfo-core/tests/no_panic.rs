@@ -103,11 +103,11 @@ proptest! {
             let mut s32 = rfo_core::single::grip::GripState::new(&rfo_core::ToPrecision::to_precision(&g));
             let g32: rfo_core::single::grip::Grip = rfo_core::ToPrecision::to_precision(&g);
             for x in &u {
-                let inputs = GripInputs { f_r: x[0] * 100.0, x_r: x[1] * 1e-3, valid: x[2] > 0.0, v_x: x[3], a_y: x[4], omega_z: x[5] };
+                let inputs = GripInputs { f_r: x[0] * 100.0, x_r: x[1] * 1e-3, v_r: x[2] * 1e-2, valid: x[2] > 0.0, v_x: x[3], a_y: x[4], omega_z: x[5] };
                 grip::step(&g, &mut s, &inputs);
                 let f = |v: f64| v as f32;
                 let inputs32 = rfo_core::single::grip::GripInputs {
-                    f_r: f(inputs.f_r), x_r: f(inputs.x_r), valid: inputs.valid, v_x: f(x[3]), a_y: f(x[4]), omega_z: f(x[5]),
+                    f_r: f(inputs.f_r), x_r: f(inputs.x_r), v_r: f(inputs.v_r), valid: inputs.valid, v_x: f(x[3]), a_y: f(x[4]), omega_z: f(x[5]),
                 };
                 rfo_core::single::grip::step(&g32, &mut s32, &inputs32);
             }

@@ -89,15 +89,19 @@ fn the_f32_grip_step_follows_the_f64_one() {
         let f_yf = y * f_zf;
         let x_r = 0.002 + 0.01 * y;
         let i_li = g.i_li0 + g.i_li2 * x_r * x_r;
-        let moment = (g.n_c + g.n_p0 * grip::trail_ratio(u)) * f_yf + g.k_w * i_li * x_r;
+        // The wheels turning with the weave (the rolling tyres' damping in the rack force).
+        let v_r = 0.0004 * std::f64::consts::PI * (2.0 * std::f64::consts::PI * 0.3 * t).cos();
+        let damping = g.turn_damping * (g.i_li0 + 3.0 * g.i_li2 * x_r * x_r) * v_r / 22.0;
+        let moment = (g.n_c + g.n_p0 * grip::trail_ratio(u)) * f_yf + g.k_w * i_li * x_r + damping;
         let f_r = moment * i_li + 5.0 * (37.0 * t).sin();
         let a_y = f_yf * (g.l_f + g.l_r) / (g.mass * g.l_r);
-        let inputs = GripInputs { f_r, x_r, valid: true, v_x: 22.0, a_y, omega_z: a_y / 22.0 };
+        let inputs = GripInputs { f_r, x_r, v_r, valid: true, v_x: 22.0, a_y, omega_z: a_y / 22.0 };
         grip::step(&g, &mut s64, &inputs);
         let f = |v: f64| v as f32;
         let inputs32 = single::grip::GripInputs {
             f_r: f(f_r),
             x_r: f(x_r),
+            v_r: f(v_r),
             valid: true,
             v_x: 22.0,
             a_y: f(a_y),

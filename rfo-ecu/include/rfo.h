@@ -150,6 +150,7 @@ typedef struct rfo_grip_params {
     double trail_memory; /* s */
     double mu_start; /* 1 */
     double trail_scale_start; /* 1 */
+    double turn_damping; /* N.m2/rad */
 } rfo_grip_params;
 
 typedef struct rfo_inputs {

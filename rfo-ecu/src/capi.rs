@@ -685,6 +685,7 @@ pub unsafe extern "C" fn rfo_grip_step(
     let seen = GripInputs {
         f_r: e.f_r_est,
         x_r: e.x_r_est,
+        v_r: e.v_r_est,
         valid: e.estimate_valid != 0,
         v_x: u.v_x,
         a_y: u.a_y,
@@ -1028,13 +1029,19 @@ mod tests {
         for k in 0..3000 {
             let t = k as f64 * 1e-3;
             let a_y = 5.0 * (t / 3.0).min(1.0);
-            let estimate =
-                RfoOutputs { f_r_est: 240.0 * a_y, x_r_est: 0.002 * a_y, estimate_valid: 1, ..Default::default() };
+            let estimate = RfoOutputs {
+                f_r_est: 240.0 * a_y,
+                x_r_est: 0.002 * a_y,
+                v_r_est: 0.002 * a_y.min(5.0 - a_y),
+                estimate_valid: 1,
+                ..Default::default()
+            };
             let inputs = RfoInputs { v_x: 20.0, a_y, omega_z: a_y / 20.0, ..Default::default() };
             assert_eq!(unsafe { rfo_grip_step(&mut *storage, &estimate, &inputs, &mut out) }, RFO_OK);
             let seen = GripInputs {
                 f_r: estimate.f_r_est,
                 x_r: estimate.x_r_est,
+                v_r: estimate.v_r_est,
                 valid: true,
                 v_x: 20.0,
                 a_y,

@@ -39,6 +39,17 @@ def test_the_front_axle_force_follows_the_truth_in_a_transient():
     assert fig["f_yf_rms_error"] <= 0.03, fig
 
 
+def test_while_the_wheels_turn_fast_the_tyres_damping_is_not_read_as_trail():
+    # The sine with dwell turns the wheels at up to 0.4 rad/s: the rolling tyres' damping adds
+    # about 30 N m to the aligning moment as the axle saturates. Subtracted (turn_damping),
+    # mu_est is within 0.1 of the road once the axle uses half its grip (measured P95 0.044);
+    # read as trail, the trail looks long, the utilisation low and mu high (P95 0.196).
+    g, rec, fig = run("grip_dwell_mu05")
+    assert fig["mu_p95"] <= G.MU_TOLERANCE, fig
+    g, rec, fig = run("grip_dwell_mu05", observer_start={"turn_damping": 0.0})
+    assert fig["mu_p95"] > 1.5 * G.MU_TOLERANCE, fig
+
+
 def test_through_the_forces_reversal_mu_est_does_not_fall_below_the_road():
     # The sine with dwell on mu 0.5: from the first saturation on (1 s) mu_est stays within 0.1
     # of the road while the force reverses. Reading the trail while the force falls put it at

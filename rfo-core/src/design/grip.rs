@@ -21,10 +21,12 @@ fn check(v: &GripParams, ps: &[G], rule: Rule) -> Result<(), Error> {
 pub fn grip(v: &GripParams, ts: f64, i_li0: f64) -> Result<Grip, Error> {
     use G::*;
     check(v, &[m_veh, I_z_veh, l_f, l_r, n_p0, grip_filter, mu_start, trail_scale_start], Rule::Positive)?;
-    check(v, &[n_c, k_w, i_li2, grip_delay, trail_memory], Rule::NonNegative)?;
+    check(v, &[n_c, k_w, i_li2, grip_delay, trail_memory, turn_damping], Rule::NonNegative)?;
     let l = v.l_f + v.l_r;
     let load = v.m_veh * crate::grip::GRAVITY * v.l_r / l;
-    let finite = [l, v.m_veh * v.l_r, v.I_z_veh, load, v.n_c + v.n_p0, v.k_w * v.i_li2].iter().all(|x| x.is_finite());
+    let finite = [l, v.m_veh * v.l_r, v.I_z_veh, load, v.n_c + v.n_p0, v.k_w * v.i_li2, v.turn_damping]
+        .iter()
+        .all(|x| x.is_finite());
     // The yaw term's scale bounded like the load's (an I_z_veh of f64::MAX made F_yf infinite at
     // the first yaw acceleration: found by the no-panic test's random parameters, 2026-12-18).
     if !(finite && load > 0.0 && load < 1e9 && v.I_z_veh / l < 1e9) {
@@ -61,6 +63,7 @@ pub fn grip(v: &GripParams, ts: f64, i_li0: f64) -> Result<Grip, Error> {
         n_c: v.n_c,
         n_p0: v.n_p0,
         k_w: v.k_w,
+        turn_damping: v.turn_damping,
         i_li0,
         i_li2: v.i_li2,
         omega,

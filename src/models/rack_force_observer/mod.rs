@@ -260,9 +260,9 @@ impl Model for RackForceObserver {
                 est.pending.push(event, est.t0 + est.next as f64 * d.ts, inputs.steering());
             }
             if self.grip.on {
-                let (f_r, x_r, valid) = d.rack(&est.core);
+                let (f_r, x_r, v_r, valid) = d.rack(&est.core);
                 let bus = &inputs.vehicle;
-                let seen = GripInputs { f_r, x_r, valid, v_x: bus.v_x, a_y: bus.a_y, omega_z: bus.omega_z };
+                let seen = GripInputs { f_r, x_r, v_r, valid, v_x: bus.v_x, a_y: bus.a_y, omega_z: bus.omega_z };
                 grip::step(&self.grip, &mut est.grip, &seen);
             }
             est.next += 1;

@@ -192,4 +192,6 @@ model_variables! {
     // How well the learning knows the friction scale, carried over with it (issue 23): appended
     friction_scale_sd: Real Output Continuous = 0.0, "1", "Model 2 learning: standard deviation of the learned friction scale (the fit's, whether or not its scale is in use yet; 0 with learning off); carry it over with friction_scale as friction_scale_sd_start";
     friction_scale_sd_start: Real Parameter Fixed = 0.0, "1", "Model 2 learning: how well the friction scale to start from is known (the friction_scale_sd output of the earlier run that gave friction_scale_start); the run then moves it only as far as its own evidence outweighs that; 0 starts from the prior (knowing nothing, standard deviation 0.5)", min = 0.0;
+    // The tyres' rolling resistance to steering in the aligning moment (issue 28): appended
+    turn_damping: Real Parameter Fixed = 1800.0, "N.m2/rad", "Tyres' torsional damping while rolling: the rack force's part turn_damping delta' / v_x (delta' the wheels' steering rate from the estimated rack speed), subtracted from the aligning moment above v_x 5 m/s (a rolling tyre resists steering like a damper whose rate falls with speed: the torsion k_p's relaxation over sigma_p gives k_p sigma_p); 0: not subtracted", min = 0.0;
 }
