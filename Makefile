@@ -41,10 +41,12 @@ grip: fmus
 
 test: fmus test-rust memcheck-short test-python
 
-# The full staleness check of the validation's tables: reruns `validation/run.py all` (about 4 min)
-# and compares every generated table; make test compares the sources' fingerprint only.
+# The full staleness check of the validation's and the ECU's tables: reruns `validation/run.py all`
+# (about 4 min) and `validation/ecu.py --check-docs` (about 2 min) and compares every generated
+# table; make test compares the sources' fingerprints only.
 docs-check: fmus
-	EPS_DOCS_RERUN=1 $(PY) -m pytest tests/python/test_validation_suite.py -q -k readme_validation_tables
+	EPS_DOCS_RERUN=1 $(PY) -m pytest tests/python/test_validation_suite.py tests/python/test_ecu.py -q \
+		-k 'readme_validation_tables or ecu_tables_of_the_readme'
 
 # The test-only library with a model that panics on purpose (never packaged).
 panic-probe: setup

@@ -2,10 +2,15 @@
 Cortex-M7 under qemu-system-arm it computes the same bits as on linux64 and as the FMU, and its
 f32 step on a Cortex-M4F the same bits as the f32 step on linux64, within 0.05 % of the f64 core
 (`make ecu` runs the long form with both records, both boards and both precisions)."""
+import os
 import re
 import subprocess
 import sys
 from pathlib import Path
+
+import pytest
+
+import ecu as ECU
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -41,6 +46,32 @@ def test_the_cortex_m7_core_is_bit_identical_with_linux64_and_the_fmu_and_the_m4
     assert deviation <= 0.05, out.stdout
 
 
+def test_the_ecu_tables_come_from_these_sources():
+    # The tables of docs/ecu.md and the README are `ECU_DOCS=1 make ecu`'s; it records the
+    # fingerprint of what decides them (the core, its C API and programs, the FMU the records come
+    # from, the harness, the set-up script). A change to any without `make ecu` afterwards fails
+    # here; `make docs-check` reruns it all and compares the tables themselves.
+    recorded = ECU.RECORD.read_text().strip() if ECU.RECORD.is_file() else None
+    assert recorded is not None, "docs/data/ecu-sources.txt is missing: run `ECU_DOCS=1 make ecu`"
+    assert recorded == ECU.fingerprint(), (
+        "the ECU tables' sources changed since they were written: run `ECU_DOCS=1 make ecu` and commit "
+        "the tables with the change")
+
+
+def test_the_ecu_fingerprint_covers_every_module_ecu_py_imports():
+    code = ("import sys, ecu; print(chr(10).join(m.__file__ or '' for m in list(sys.modules.values()) "
+            "if getattr(m, '__file__', None)))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT / "validation", capture_output=True, text=True,
+                         check=True)
+    import sources
+    covered = {p.resolve() for p in sources.files(patterns=ECU.ECU_PATTERNS)}
+    local = {Path(f).resolve() for f in out.stdout.split() if Path(f).resolve().parent == ROOT / "validation"}
+    assert local and local - {ROOT / "validation" / "sources.py"} <= covered, sorted(local - covered)
+
+
+@pytest.mark.skipif(os.environ.get("EPS_DOCS_RERUN") != "1",
+                    reason="the full rerun of make ecu's records (about 100 s) is `make docs-check`; make test "
+                           "checks the fingerprint")
 def test_the_ecu_tables_of_the_readme_and_docs_are_current():
     # A staleness check: the full `make ecu` (both records and the paper's observer, Cortex-M7 and
     # M4F, both ways to the tables; QEMU's instruction count makes every figure reproducible) must
