@@ -37,6 +37,21 @@ def fingerprint(root: Path = ROOT, patterns=None) -> str:
     return h.hexdigest()
 
 
+def uncovered_imports(script: str, patterns=None, root: Path = ROOT) -> tuple[set[Path], set[Path]]:
+    """The modules of validation/ that importing `script` (a module name) loads, and those of them
+    the fingerprint of `patterns` does not cover (this module, which decides no figure, aside):
+    what a test of a fingerprint's reach asserts empty."""
+    import subprocess
+    import sys
+    code = (f"import sys, {script}; print(chr(10).join(m.__file__ or '' for m in list(sys.modules.values()) "
+            "if getattr(m, '__file__', None)))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=root / "validation", capture_output=True, text=True,
+                         check=True)
+    local = {Path(f).resolve() for f in out.stdout.split() if Path(f).resolve().parent == root / "validation"}
+    covered = {p.resolve() for p in files(root, patterns)}
+    return local, local - covered - {(root / "validation" / "sources.py").resolve()}
+
+
 def write(root: Path = ROOT) -> None:
     RECORD.write_text(f"{fingerprint(root)}\n")
 

@@ -59,14 +59,9 @@ def test_the_ecu_tables_come_from_these_sources():
 
 
 def test_the_ecu_fingerprint_covers_every_module_ecu_py_imports():
-    code = ("import sys, ecu; print(chr(10).join(m.__file__ or '' for m in list(sys.modules.values()) "
-            "if getattr(m, '__file__', None)))")
-    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT / "validation", capture_output=True, text=True,
-                         check=True)
     import sources
-    covered = {p.resolve() for p in sources.files(patterns=ECU.ECU_PATTERNS)}
-    local = {Path(f).resolve() for f in out.stdout.split() if Path(f).resolve().parent == ROOT / "validation"}
-    assert local and local - {ROOT / "validation" / "sources.py"} <= covered, sorted(local - covered)
+    local, uncovered = sources.uncovered_imports("ecu", ECU.ECU_PATTERNS)
+    assert local and not uncovered, sorted(uncovered)
 
 
 @pytest.mark.skipif(os.environ.get("EPS_DOCS_RERUN") != "1",

@@ -100,16 +100,9 @@ def test_the_grip_tables_come_from_these_sources():
 
 
 def test_the_grip_fingerprint_covers_every_module_grip_py_imports():
-    import subprocess
-    import sys
-    from pathlib import Path
-    out = subprocess.run([sys.executable, "-c", "import sys, grip; print('\\n'.join(m.__file__ or '' for m in "
-                          "list(sys.modules.values()) if getattr(m, '__file__', None)))"],
-                         cwd=G.ROOT / "validation", capture_output=True, text=True, check=True)
     import sources
-    covered = {p.resolve() for p in sources.files(patterns=G.GRIP_PATTERNS)}
-    local = {Path(f).resolve() for f in out.stdout.split() if Path(f).resolve().parent == G.ROOT / "validation"}
-    assert local and local - {G.ROOT / "validation" / "sources.py"} <= covered, sorted(local - covered)
+    local, uncovered = sources.uncovered_imports("grip", G.GRIP_PATTERNS)
+    assert local and not uncovered, sorted(uncovered)
 
 
 @pytest.mark.parametrize("theta", [0.1, 0.4, 0.8])

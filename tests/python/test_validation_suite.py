@@ -164,13 +164,9 @@ def test_the_fingerprint_sees_a_change_in_the_observer(tmp_path):
 
 
 def test_the_fingerprint_covers_every_module_run_py_imports():
-    out = subprocess.run([sys.executable, "-c", "import sys, run; print('\\n'.join(m.__file__ or '' for m in "
-                          "list(sys.modules.values()) if getattr(m, '__file__', None)))"],
-                         cwd=ROOT / "validation", capture_output=True, text=True, check=True)
     import sources
-    covered = {p.resolve() for p in sources.files()}
-    local = {Path(f).resolve() for f in out.stdout.split() if Path(f).resolve().parent == ROOT / "validation"}
-    assert local and local - {ROOT / "validation" / "sources.py"} <= covered, sorted(local - covered)
+    local, uncovered = sources.uncovered_imports("run")
+    assert local and not uncovered, sorted(uncovered)
 
 
 @pytest.mark.skipif(os.environ.get("EPS_DOCS_RERUN") != "1",
