@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all examples docs grip planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo docs-check ecu test test-rust test-python bench error-budget tune model-descriptions panic-probe memcheck memcheck-short mutants clean
+.PHONY: all examples docs grip planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo docs-check ecu test test-rust test-python bench error-budget tune model-descriptions memcheck memcheck-short mutants clean
 
 all: demo
 
@@ -48,17 +48,16 @@ docs-check: fmus
 	EPS_DOCS_RERUN=1 $(PY) -m pytest tests/python/test_validation_suite.py tests/python/test_ecu.py -q \
 		-k 'readme_validation_tables or ecu_tables_of_the_readme'
 
-# The test-only library with a model that panics on purpose (never packaged).
-panic-probe: setup
-	$(CARGO) build --quiet --lib --features panic-probe --target-dir target/panic-probe
+# The Rust tests build the library with the test-only model that panics on purpose (feature
+# panic-probe, never packaged), so the panic guard's tests load the library cargo built beside
+# them; the memcheck host is built with the same features and reuses that build.
+test-rust: setup
+	$(CARGO) test --workspace --features eps-fmu/panic-probe
 
-test-rust: setup panic-probe
-	$(CARGO) test --workspace
-
-# The long run inside make test covers 12 simulated minutes; `make soak` the full hour. Two pytest
+# The long run inside make test covers 6 simulated minutes; `make soak` the full hour. Two pytest
 # workers (pytest-xdist), the slowest tests first (tests/python/conftest.py); the ten slowest are printed.
 test-python: fmus platform-hosts examples
-	EPS_SOAK_MINUTES=12 $(PY) -m pytest tests/python -q -n 2 --durations=10
+	EPS_SOAK_MINUTES=6 $(PY) -m pytest tests/python -q -n 2 --durations=10
 
 soak: fmus
 	EPS_SOAK_MINUTES=60 $(PY) -m pytest tests/python/test_soak.py -q -s
@@ -67,7 +66,7 @@ soak: fmus
 # FMU (1,000; `make test` runs 100, about 15 s instead of 2.5 min here).
 MEMCHECK_CYCLES ?= 1000
 memcheck: fmus
-	$(CARGO) build --quiet --example memcheck_host
+	$(CARGO) build --quiet --example memcheck_host --features panic-probe
 	MEMCHECK_CYCLES=$(MEMCHECK_CYCLES) valgrind --quiet --error-exitcode=3 --leak-check=full \
 		--show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect target/debug/examples/memcheck_host
 

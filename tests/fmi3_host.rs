@@ -345,17 +345,14 @@ fn fmu_state_restores_and_serialises_bit_identically_across_instances() {
 }
 
 #[test]
+#[cfg_attr(
+    not(feature = "panic-probe"),
+    ignore = "needs the panic probe: cargo test --features panic-probe (make test-rust)"
+)]
 fn a_panic_inside_the_model_is_fatal_for_its_instance_only() {
-    // The test-only library (`make panic-probe`) carries both ABIs and a model that panics.
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/panic-probe/debug/libeps_fmu.so");
-    if !path.exists() && host::packaging_only("needs the panic-probe build (`make panic-probe`)") {
-        return;
-    }
-    assert!(
-        path.exists(),
-        "{} missing: cargo build --lib --features panic-probe --target-dir target/panic-probe",
-        path.display()
-    );
+    // The library cargo built beside this test, with the model that panics (feature panic-probe).
+    let path = host::cargo_built_library();
+    assert!(path.exists(), "{} missing", path.display());
     let fmu = Fmu3::load_path(path);
     let guid = "{3f6c1a52-8e0b-4d1e-9a57-eb5f0c4a2999}"; // src/models/panic_probe.rs
     let probe = fmu.instantiate(guid, false);

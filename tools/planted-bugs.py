@@ -66,8 +66,9 @@ def run_test(test: str, kind: str) -> str:
 def rest_of_suite(kind: str) -> str | None:
     """The first failing part of the suite, or None when every test passes."""
     env = {"EPS_FMU_CARGO_LIBRARY": "1"} if kind == "lib" else {}
-    if sh(["cargo", "test", "-q", "--workspace"], env).returncode != 0:
-        return "cargo test --workspace"
+    # make test-rust's command: the panic guard's tests need the test-only panic probe.
+    if sh(["cargo", "test", "-q", "--workspace", "--features", "eps-fmu/panic-probe"], env).returncode != 0:
+        return "cargo test --workspace --features eps-fmu/panic-probe"
     out = sh([PY, "-m", "pytest", "-q", "-n", "2", "tests/python", "--deselect", README_TEST,
               # the host-only rebuild leaves the other platforms' binaries out
               "--deselect", "tests/python/test_platforms.py"])

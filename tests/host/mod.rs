@@ -109,10 +109,17 @@ pub fn extraction_dir(fmu: &Path, id: &str) -> PathBuf {
 /// only packaging gives (one model and one ABI per library, stripped) skip themselves then.
 pub fn cargo_library() -> Option<PathBuf> {
     std::env::var_os("EPS_FMU_CARGO_LIBRARY")?;
-    let exe = std::env::current_exe().expect("test executable");
-    let lib = exe.parent().expect("deps folder").join(format!("libeps_fmu.{}", PLATFORM.1));
+    let lib = cargo_built_library();
     assert!(lib.exists(), "EPS_FMU_CARGO_LIBRARY is set but {} is missing", lib.display());
     Some(lib)
+}
+
+/// The library cargo built beside this test executable (its `deps` folder): every model of the
+/// test build's features, both ABIs; with `--features panic-probe` (`make test-rust`) also the
+/// model that panics on purpose.
+pub fn cargo_built_library() -> PathBuf {
+    let exe = std::env::current_exe().expect("test executable");
+    exe.parent().expect("deps folder").join(format!("libeps_fmu.{}", PLATFORM.1))
 }
 
 /// True (with a note on stderr) when a test of what only packaging gives must skip itself: the

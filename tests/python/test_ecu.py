@@ -17,10 +17,13 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def test_the_core_and_its_c_api_build_for_a_cortex_m_without_std():
     # thumbv7em-none-eabihf has no std: a use of std (or of an allocating crate) in rfo-core or
-    # rfo-ecu fails this build.
-    out = subprocess.run(["cargo", "build", "--quiet", "-p", "rfo-core", "-p", "rfo-ecu", "--target",
-                          "thumbv7em-none-eabihf", "--target-dir", str(ROOT / "target" / "ecu" / "no-std-check")],
-                         cwd=ROOT, capture_output=True, text=True)
+    # rfo-ecu fails this build. It is tools/ecu.sh's build for the Cortex-M7 (its profile, CPU and
+    # target folder), so the two share what they compile.
+    out = subprocess.run(["cargo", "build", "--quiet", "-p", "rfo-core", "-p", "rfo-ecu", "--profile", "ecu",
+                          "--target", "thumbv7em-none-eabihf",
+                          "--target-dir", str(ROOT / "target" / "ecu" / "m7" / "cargo")],
+                         cwd=ROOT, capture_output=True, text=True,
+                         env=dict(os.environ, RUSTFLAGS="-C target-cpu=cortex-m7"))
     assert out.returncode == 0, out.stderr[-3000:]
 
 

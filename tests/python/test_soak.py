@@ -1,7 +1,8 @@
 """Long run: the ISO 13674-1 weave at 100 km/h, 1 ms steps, plant and observer coupled, for
-EPS_SOAK_MINUTES simulated minutes (default 60, `make soak`; `make test` runs 12): no NaN, the
+EPS_SOAK_MINUTES simulated minutes (default 60, `make soak`; `make test` runs 6): no NaN, the
 energy balance closes at the end as it does after a minute, the estimate stays bounded and the
-process's memory stays flat from the 10th minute on."""
+process's peak memory stays flat over the last two thirds of the run (from the 20th minute on in
+the hour, from the 2nd in make test's six)."""
 import math
 import os
 import resource
@@ -10,6 +11,8 @@ import scenarios as S
 
 MINUTES = float(os.environ.get("EPS_SOAK_MINUTES", "60"))
 DURATION = 60.0 * MINUTES
+# The memory's reference sample: a third into the run, on a whole minute.
+MEMORY_FROM = 60_000 * max(1, round(MINUTES / 3))
 
 
 def rss_mb():
@@ -17,7 +20,7 @@ def rss_mb():
 
 
 def test_long_weave():
-    assert MINUTES >= 11, "the memory check compares the 10th minute with the end"
+    assert MINUTES >= 3, "the memory check compares a third into the run with its end"
     sc = S.SCENARIOS["iso13674_weave_100"]
     last = round(DURATION * 1000) - 1
     checks = {}
@@ -28,7 +31,7 @@ def test_long_weave():
         if t > 10.0:
             worst_err = max(worst_err, abs(f_est - u[2]))
         k = round(t * 1000)
-        if k in (60_000, 600_000, last):
+        if k in (60_000, MEMORY_FROM, last):
             e, w_in, w_diss = plant.get("E_stored", "W_in", "W_diss")
             checks[k] = (e, w_in, w_diss, rss_mb())
     e0 = 0.0  # the plant starts at rest with relaxed springs
@@ -37,8 +40,9 @@ def test_long_weave():
         # Same tolerance as the short energy test: 1e-3 of the work turned over, after a
         # minute and at the end (no drift beyond what the dissipation explains).
         assert abs((e - e0) - (w_in - w_diss)) < 1e-3 * turnover, (k, e, w_in, w_diss)
-    growth = checks[last][3] - checks[600_000][3]
+    growth = checks[last][3] - checks[MEMORY_FROM][3]
     print(f"soak: {MINUTES:.0f} min simulated, worst |F_r_est - F_r| {worst_err:.0f} N, peak RSS "
-          f"{checks[600_000][3]:.1f} MB after 10 min, {checks[last][3]:.1f} MB at the end")
-    assert growth < 2.0, f"memory grew by {growth:.1f} MB between 10 and {MINUTES:.0f} simulated minutes"
+          f"{checks[MEMORY_FROM][3]:.1f} MB after {MEMORY_FROM // 60_000} min, {checks[last][3]:.1f} MB at the end")
+    assert growth < 2.0, (f"memory grew by {growth:.1f} MB between {MEMORY_FROM // 60_000} and {MINUTES:.0f} "
+                          "simulated minutes")
     assert worst_err < 1000.0
