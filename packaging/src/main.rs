@@ -210,11 +210,11 @@ fn build_library(info: &ModelInfo, fmi: Fmi, platform: &Platform) -> Result<Path
         println!("{what} for {}: up to date", platform.folder);
     } else {
         let started = std::time::Instant::now();
-        let args = ["--quiet", "--release", "--lib", "-p", "eps-fmu", "--no-default-features", "--features", &features];
+        // The fmu-lib profile (Cargo.toml): fat LTO, one codegen unit, no debug info (the library is
+        // stripped anyway).
+        let args = ["--quiet", "--profile", "fmu-lib", "--lib", "-p", "eps-fmu", "--no-default-features", "--features", &features];
         let target = library_build_dir().join(platform.folder);
-        // Without debug info (the release profile's `debug = 1` is for the bench and profilers):
-        // the library is stripped anyway, and each build takes about a quarter less time.
-        cargo_build(platform, &args, &target, &[("CARGO_PROFILE_RELEASE_DEBUG", "0")], &what)?;
+        cargo_build(platform, &args, &target, &[], &what)?;
         let built = platform.built_path(&target);
         let staging = cached.with_extension("partial");
         fs::create_dir_all(cached.parent().unwrap()).map_err(|e| e.to_string())?;

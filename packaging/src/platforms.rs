@@ -22,7 +22,7 @@ pub struct Platform {
     pub folder3: &'static str,
     /// The rust target triple; `None` for the host.
     pub triple: Option<&'static str>,
-    /// What the build writes under `target/<triple>/release/`.
+    /// What the build writes under `target/<triple>/fmu-lib/` (the fmu-lib profile's folder).
     pub built: &'static str,
     /// The binary's extension inside the FMU.
     pub extension: &'static str,
@@ -117,8 +117,8 @@ impl Platform {
     /// Where cargo writes the library for this platform.
     pub fn built_path(&self, target_dir: &Path) -> PathBuf {
         match self.triple {
-            Some(triple) => target_dir.join(triple).join("release").join(self.built),
-            None => target_dir.join("release").join(self.built),
+            Some(triple) => target_dir.join(triple).join("fmu-lib").join(self.built),
+            None => target_dir.join("fmu-lib").join(self.built),
         }
     }
 }

@@ -7,10 +7,10 @@
 //! * the front axle's lateral force from the single-track balance of forces and moments,
 //!   F_yf = (m l_r a_y + I_z r') / l, over its load F_zf = m g l_r / l: y = F_yf / F_zf
 //!   ([`front_axle`]; a_y and the yaw rate through a critically damped filter whose rate is r');
-//! * the aligning moment about the kingpins from the rack force, M = F_r / i_li(x_r) - k_w delta
-//!   - turn_damping delta' / v_x with delta = i_li(x_r) x_r (the last term the rolling tyres'
-//!   resistance to being turned; [`aligning_moment`]), delayed by the bus's latency and filtered
-//!   like the bus signals;
+//! * the aligning moment about the kingpins from the rack force,
+//!   M = F_r / i_li(x_r) - k_w delta - turn_damping delta' / v_x with delta = i_li(x_r) x_r (the
+//!   last term the rolling tyres' resistance to being turned; [`aligning_moment`]), delayed by the
+//!   bus's latency and filtered like the bus signals;
 //! * the total trail n = M / F_yf; its pneumatic part relative to the tyre's at zero slip,
 //!   rho = (n / s - n_c) / n_p0, with s the trail level ([`learn_trail_level`]: the intercept of
 //!   M / F_zf = a y + b y |y| at small |y|, whatever mu is);
