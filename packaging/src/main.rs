@@ -212,7 +212,17 @@ fn build_library(info: &ModelInfo, fmi: Fmi, platform: &Platform) -> Result<Path
         let started = std::time::Instant::now();
         // The fmu-lib profile (Cargo.toml): fat LTO, one codegen unit, no debug info (the library is
         // stripped anyway).
-        let args = ["--quiet", "--profile", "fmu-lib", "--lib", "-p", "eps-fmu", "--no-default-features", "--features", &features];
+        let args = [
+            "--quiet",
+            "--profile",
+            "fmu-lib",
+            "--lib",
+            "-p",
+            "eps-fmu",
+            "--no-default-features",
+            "--features",
+            &features,
+        ];
         let target = library_build_dir().join(platform.folder);
         cargo_build(platform, &args, &target, &[], &what)?;
         let built = platform.built_path(&target);
