@@ -684,3 +684,41 @@ fn each_model_order_ties_exactly_the_bodies_it_should() {
         }
     }
 }
+
+#[test]
+fn a_host_clock_that_sums_its_steps_takes_one_sample_per_step_however_long_it_runs() {
+    // Hosts commonly advance time as t += h. Far from zero that sum runs ahead of t0 + k h by more
+    // than a millionth of a sample within a few hundred steps (here from t = 1e5 s); the observer
+    // must still take exactly one sample per 1 ms step. It did not: a step took two samples,
+    // the next input set arrived a sample late by the observer's count, and at a rotor speed
+    // above 10 rad/s the angle-and-speed check fired (an hour's drive from t = 0 hit it at
+    // t = 2256.7 s).
+    let fmu = Fmu::load("RackForceObserver");
+    let i = fmu.instantiate(OBSERVER_GUID);
+    let start = 1e5;
+    assert_eq!(i.setup(start), OK);
+    assert_eq!(i.enter_init(), OK);
+    assert_eq!(i.exit_init(), OK, "{:?}", i.messages());
+    let (h, omega) = (1e-3, 15.0);
+    let mut t = start;
+    let mut drift_ahead = 0.0f64;
+    for k in 0..2000 {
+        let phi = omega * k as f64 * h;
+        // A torque sensor that is never exactly still (a still one is a frozen sensor).
+        let t_sen = 0.01 * (0.7 * k as f64).sin();
+        let inputs = [vr(O::T_em), vr(O::T_sen), vr(O::phi_ro), vr(O::omega_ro)];
+        assert_eq!(i.set_real(&inputs, &[0.0, t_sen, phi, omega]), OK);
+        assert_eq!(i.do_step(t, h), OK, "{:?}", i.messages());
+        assert_eq!(i.integer(vr(O::fault_code)), 0, "step {k} at t = {t}: {:?}", i.messages());
+        t += h;
+        drift_ahead = drift_ahead.max(t - (start + (k + 1) as f64 * h));
+    }
+    // One sample per step, none ahead: the estimated angle (predicted to the next sample
+    // instant, the end of the last step) is the measured one a step on, well within the step's
+    // rotation.
+    let phi_est = i.real(vr(O::phi_ro_est));
+    let expected = omega * 2000.0 * h;
+    assert!((phi_est - expected).abs() < 0.2 * omega * h, "phi_ro_est {phi_est}, expected {expected}");
+    // The run did reach the drift that broke it (the old tolerance was 1e-9 s).
+    assert!(drift_ahead > 5e-9, "the host's clock drifted ahead by {drift_ahead} s only");
+}

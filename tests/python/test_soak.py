@@ -1,8 +1,8 @@
 """Long run: the ISO 13674-1 weave at 100 km/h, 1 ms steps, plant and observer coupled, for
 EPS_SOAK_MINUTES simulated minutes (default 60, `make soak`; `make test` runs 6): no NaN, the
-energy balance closes at the end as it does after a minute, the estimate stays bounded and the
-process's peak memory stays flat over the last two thirds of the run (from the 20th minute on in
-the hour, from the 2nd in make test's six)."""
+energy balance closes at the end as it does after a minute, the estimate stays bounded, no
+plausibility check fires, and the process's peak memory stays flat over the last two thirds of
+the run (from the 20th minute on in the hour, from the 2nd in make test's six)."""
 import math
 import os
 import resource
@@ -25,9 +25,13 @@ def test_long_weave():
     last = round(DURATION * 1000) - 1
     checks = {}
     worst_err = 0.0
-    for t, u, y, f_est, _, _, plant in S.steps(sc, duration=DURATION):
+    for t, u, y, f_est, _, rig, plant in S.steps(sc, duration=DURATION):
         if not all(math.isfinite(v) for v in y.values()) or not math.isfinite(f_est):
             raise AssertionError(f"non-finite value at t = {t}: {y}, {f_est}")
+        # A fault-free run: no plausibility check may fire (over an hour the host's clock, a sum
+        # of steps, once made one fire; see c_abi_host.rs).
+        if rig.recorded["fault_code"] != 0:
+            raise AssertionError(f"fault_code {rig.recorded['fault_code']} at t = {t} s on a fault-free run")
         if t > 10.0:
             worst_err = max(worst_err, abs(f_est - u[2]))
         k = round(t * 1000)

@@ -72,8 +72,12 @@ impl Pending {
 #[derive(Clone, Debug, Default)]
 struct Estimate {
     core: core_observer::Estimate,
-    /// Time of sample 0 and the index of the next sample.
-    t0: f64,
+    /// Time from the communication point to the next sample instant (s, in [0, T_s) between
+    /// steps when the steps are whole samples) and the index of the next sample. The phase, not
+    /// an absolute time: a host's clock that sums its steps (t += h) drifts from t0 + k T_s by
+    /// more than any fixed tolerance over a long run, while the phase is a small number whose
+    /// rounding stays below 1e-12 s over hours of steps.
+    lead: f64,
     next: u64,
     started: bool,
     /// The grip estimate's state (rfo-core's grip.rs).
@@ -219,7 +223,8 @@ impl Model for RackForceObserver {
     }
 
     /// Processes every sample instant t0 + k T_s in [t, t + h) with the inputs held over the
-    /// step; the outputs hold the latest estimate (predicted to the next sample instant). The
+    /// step, t0 the first step's time and the instants counted from the steps' sizes (the phase
+    /// `lead`), not from the host's clock; the outputs hold the latest estimate (predicted to the next sample instant). The
     /// monitor checks each new set of inputs and every sample's innovations; while it is not
     /// valid the filter holds (see [`monitor`]).
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64) -> Result<(), String> {
@@ -237,12 +242,11 @@ impl Model for RackForceObserver {
         if !est.started {
             // Sample 0 is at the first step; the estimate starts at the measured angle and speed.
             est.started = true;
-            est.t0 = t;
+            est.lead = 0.0;
             est.next = 0;
             est.core = d.initial(inputs.phi_ro, inputs.omega_ro);
             est.grip = GripState::new(&self.grip);
         }
-        let end = t + h;
         if h / d.ts > MAX_SAMPLES_PER_STEP {
             return Err(format!(
                 "a step of {h} s holds more than {MAX_SAMPLES_PER_STEP:e} samples of T_s = {} s",
@@ -250,14 +254,14 @@ impl Model for RackForceObserver {
             ));
         }
         // A sample instant within a millionth of a sample of the step's end belongs to the next
-        // step: the host's clock (a running sum of steps) drifts from t0 + k T_s by rounding.
+        // step (the phase's own rounding is far below it).
         let eps = 1e-6 * d.ts;
         let mut input_code = None;
-        while est.t0 + est.next as f64 * d.ts < end - eps {
+        while est.lead < h - eps {
             // The inputs are checked once per step, with the first sample that sees them.
             let code = *input_code.get_or_insert_with(|| d.check_inputs(&mut est.core, &inputs, est.next));
             if let Some(event) = d.sample(&mut est.core, &inputs, code) {
-                est.pending.push(event, est.t0 + est.next as f64 * d.ts, inputs.steering());
+                est.pending.push(event, t + est.lead, inputs.steering());
             }
             if self.grip.on {
                 let (f_r, x_r, v_r, valid) = d.rack(&est.core);
@@ -266,7 +270,9 @@ impl Model for RackForceObserver {
                 grip::step(&self.grip, &mut est.grip, &seen);
             }
             est.next += 1;
+            est.lead += d.ts;
         }
+        est.lead -= h;
         if !d.finite(&est.core) {
             return Err("the estimate is no longer finite".into());
         }
@@ -319,7 +325,7 @@ impl Model for RackForceObserver {
 
     fn save_state(&self, out: &mut Vec<f64>) {
         let (e, c) = (&self.est, &self.est.core);
-        out.extend([c.x[0], c.x[1], c.x[2], c.t_f, e.t0, e.next as f64, e.started as u8 as f64, c.nis]);
+        out.extend([c.x[0], c.x[1], c.x[2], c.t_f, e.lead, e.next as f64, e.started as u8 as f64, c.nis]);
         c.mon.save(out);
         c.motor.save(out);
         c.two.save(out);
@@ -330,7 +336,7 @@ impl Model for RackForceObserver {
         let (data, grip_words) = data.split_at(data.len().saturating_sub(grip::WORDS));
         let grip = GripState::load(grip_words).ok_or("observer state: the grip estimate's words are invalid")?;
         let (head, rest) = data.split_at(data.len().min(8));
-        let [x0, x1, x2, t_f, t0, next, started, nis] = head else {
+        let [x0, x1, x2, t_f, lead, next, started, nis] = head else {
             return Err(format!("observer state: {} words, expected at least 8", data.len()));
         };
         let (mon_words, motor_words) = rest.split_at(rest.len().min(MonitorState::WORDS));
@@ -341,7 +347,10 @@ impl Model for RackForceObserver {
         let motor = d.motor.load(motor_words).map_err(|e| e.to_string())?;
         let mode = d.extended().map(|t| t.mode).unwrap_or_default();
         let two = two_mass::Estimate::load(&mode, two_words).map_err(|e| e.to_string())?;
-        if !(next.fract() == 0.0 && *next >= 0.0 && [x0, x1, x2, t_f, t0].iter().all(|x| x.is_finite())) {
+        // The phase lies within a sample of the communication point (one sample beyond it at most
+        // when a step is shorter than a sample).
+        let phase_ok = lead.abs() <= d.ts;
+        if !(next.fract() == 0.0 && *next >= 0.0 && phase_ok && [x0, x1, x2, t_f].iter().all(|x| x.is_finite())) {
             return Err("observer state: invalid values".into());
         }
         self.est = Estimate {
@@ -354,7 +363,7 @@ impl Model for RackForceObserver {
                 nis: *nis,
                 origin: 0.0,
             },
-            t0: *t0,
+            lead: *lead,
             next: *next as u64,
             started: *started != 0.0,
             grip,
