@@ -722,3 +722,49 @@ fn a_host_clock_that_sums_its_steps_takes_one_sample_per_step_however_long_it_ru
     // The run did reach the drift that broke it (the old tolerance was 1e-9 s).
     assert!(drift_ahead > 5e-9, "the host's clock drifted ahead by {drift_ahead} s only");
 }
+
+#[test]
+fn the_observer_samples_every_t_s_whatever_the_communication_step() {
+    // Inputs that change every `hold` ms, stepped at T_s = 1 ms, at a multiple of it (several
+    // samples per step) and at a quarter of it (a sample every fourth step): the estimate at every
+    // common communication point is the same bits. The plausibility checks are off: they look at
+    // each step's inputs once, so a step held over several samples is another input history for
+    // them.
+    let fmu = Fmu::load("RackForceObserver");
+    let inputs = |ms: usize| {
+        let t = ms as f64 * 1e-3;
+        let w = 2.0 * std::f64::consts::PI * 1.5;
+        [
+            0.2 * (w * t).sin(),
+            0.5 * (w * t).sin() + 0.01 * (0.7 * ms as f64).sin(),
+            3.0 * (w * t).sin(),
+            3.0 * w * (w * t).cos(),
+        ]
+    };
+    let run = |h_ms: f64, hold: usize| {
+        let i = fmu.instantiate(OBSERVER_GUID);
+        assert_eq!(i.set_boolean(&[vr(O::fault_detection)], &[0]), OK);
+        i.initialize();
+        let refs = [vr(O::T_em), vr(O::T_sen), vr(O::phi_ro), vr(O::omega_ro), vr(O::F_r_est)];
+        let mut at_4ms = Vec::new();
+        let steps = (400.0 / h_ms).round() as usize;
+        for k in 0..steps {
+            let start_ms = k as f64 * h_ms;
+            let held = (start_ms / hold as f64).floor() as usize * hold;
+            assert_eq!(i.set_real(&refs[..4], &inputs(held)), OK);
+            assert_eq!(i.do_step(start_ms * 1e-3, h_ms * 1e-3), OK, "{:?}", i.messages());
+            if (((k + 1) as f64 * h_ms) / 4.0).fract() == 0.0 {
+                at_4ms.push(i.real(refs[4]).to_bits());
+            }
+        }
+        at_4ms
+    };
+    let every_4ms = run(1.0, 4);
+    assert_eq!(every_4ms.len(), 100);
+    assert_eq!(every_4ms, run(4.0, 4), "four samples per 4 ms step");
+    assert_eq!(every_4ms, run(2.0, 4), "two samples per 2 ms step");
+    let every_ms = run(1.0, 1);
+    assert_ne!(every_ms, every_4ms, "the inputs' history is seen");
+    assert_eq!(every_ms, run(0.25, 1), "a sample every fourth 0.25 ms step");
+    assert_eq!(every_ms, run(0.5, 1), "a sample every other 0.5 ms step");
+}
