@@ -55,9 +55,10 @@ test-rust: setup
 	$(CARGO) test --workspace --features eps-fmu/panic-probe
 
 # The long run inside make test covers 6 simulated minutes; `make soak` the full hour. Two pytest
-# workers (pytest-xdist), the slowest tests first (tests/python/conftest.py); the ten slowest are printed.
+# workers (pytest-xdist; the tests that share a costly fixture one group on one worker), the slowest
+# tests first (tests/python/conftest.py); the ten slowest are printed.
 test-python: fmus platform-hosts examples
-	EPS_SOAK_MINUTES=6 $(PY) -m pytest tests/python -q -n 2 --durations=10
+	EPS_SOAK_MINUTES=6 $(PY) -m pytest tests/python -q -n 2 --dist loadgroup --durations=10
 
 soak: fmus
 	EPS_SOAK_MINUTES=60 $(PY) -m pytest tests/python/test_soak.py -q -s

@@ -11,8 +11,11 @@ SLOW_FIRST = (
     "test_long_weave",
     "test_the_ecu_tables_of_the_readme_and_docs_are_current",
     "test_packaging_without_cross_toolchains",
+    # test_spread.py's group of the module fixture `both`, together (it is computed once).
     "test_two_workers_and_serial_give_the_same_table",
     "test_a_killed_worker_s_tasks_are_rerun",
+    "test_a_refused_sample_is_a_row_with_the_plants_reason",
+    "test_summary_and_plots_are_written",
 )
 
 

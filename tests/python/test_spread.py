@@ -11,6 +11,8 @@ SCENARIOS = ["bench_torque_sweep", "parking"]
 INVALID = {"m_r": -1.0}
 
 
+# The study both ways takes about 35 s: every test of it is one xdist group (`make test` runs
+# `--dist loadgroup`), on one worker, one after another (conftest's order), so it is computed once.
 @pytest.fixture(scope="module")
 def both(tmp_path_factory):
     out_serial = tmp_path_factory.mktemp("serial")
@@ -20,12 +22,14 @@ def both(tmp_path_factory):
     return (serial, out_serial), (dask, out_dask)
 
 
+@pytest.mark.xdist_group("spread_both")
 def test_two_workers_and_serial_give_the_same_table_bit_for_bit(both):
     (_, out_serial), (dask, out_dask) = both
     assert (out_serial / "spread.csv").read_text() == (out_dask / "spread.csv").read_text()
     assert "2 worker(s)" in dask[1]
 
 
+@pytest.mark.xdist_group("spread_both")
 def test_a_refused_sample_is_a_row_with_the_plants_reason(both):
     (serial, _), _ = both
     rows = serial[0]
@@ -39,6 +43,7 @@ def test_a_refused_sample_is_a_row_with_the_plants_reason(both):
     assert all(0 < r["rms_extended"] < 1 and 0 < r["rms_paper"] < 1 for r in good)
 
 
+@pytest.mark.xdist_group("spread_both")
 def test_summary_and_plots_are_written(both):
     (_, out), _ = both
     text = (out / "summary.md").read_text()
@@ -61,6 +66,7 @@ def test_samples_are_drawn_within_their_tolerances_and_independently_of_order():
     assert spread.draw(7, 6, factors) != samples[7]
 
 
+@pytest.mark.xdist_group("spread_both")
 def test_a_killed_worker_s_tasks_are_rerun_and_the_table_stays_the_same(both, tmp_path):
     # One of the two worker processes is killed (SIGKILL) after three tasks are done; its nanny
     # restarts it and Dask re-runs what it held.
