@@ -149,10 +149,11 @@ def deviation(f32: np.ndarray, f64: np.ndarray) -> float:
     return float(100.0 * np.max(np.abs(f32["F_r_est"].astype(np.float64) - ref)) / np.sqrt(np.mean(ref ** 2)))
 
 
-def hour(folder: Path) -> list[str]:
+def hour(folder: Path) -> tuple[list[str], bool]:
     """One hour of the car (the sine sweep stretched over the hour) on linux64, f32 against f64,
     with the learning (the default) and without it: the worst deviation in each ten minutes (a
-    divergence would grow)."""
+    divergence would grow). Also whether the FMU's estimate over the hour (its host's clock a
+    sum of steps) is the f64 core's through its C API, bit for bit."""
     rec = record("car", 3600.0, folder)
     runs = {}
     names = [f for _, f, _ in struct_fields("rfo_params")]
@@ -164,6 +165,9 @@ def hour(folder: Path) -> list[str]:
         params[names.index("learn_gear")] = learn
         params.tofile(sub / "params.bin")
         f64, f32 = host_replay(sub), host_replay(sub, f32=True)
+        if learn:
+            fmu_diff = int(np.sum(f64["F_r_est"].view(np.uint64) != rec["fmu"].view(np.uint64)))
+            print(f"one hour of the car: host core vs FMU: {fmu_diff} samples differ in F_r_est", flush=True)
         runs[label] = (f64["F_r_est"], f32["F_r_est"].astype(np.float64), f64["learned"][:, 0], f32["learned"][:, 0])
     rms = float(np.sqrt(np.mean(runs["learning"][0] ** 2)))
     lines = ["| minutes | worst \\|F_r_est(f32) - F_r_est(f64)\\| (N) | % of the hour's RMS F_r | friction scale in use, "
@@ -178,7 +182,7 @@ def hour(folder: Path) -> list[str]:
                      f"{sc64[s][-1]:.4f} / {sc32[s][-1]:.4f} | {plain:.3f} | {100 * plain / rms:.4f} |")
     print(f"one hour of the car ({rec['samples']} samples, RMS F_r {rms:.0f} N), f32 against f64:", flush=True)
     print("\n".join(lines), flush=True)
-    return lines
+    return lines, fmu_diff == 0
 
 
 def qemu_replay(cpu: str, folder: Path, program: str = "run") -> tuple[np.ndarray, dict]:
@@ -342,7 +346,9 @@ def main(argv=None) -> int:
     blocks = [(ROOT / "docs" / "ecu.md", DOCS_BEGIN, DOCS_END, table), (ROOT / "README.md", DOCS_BEGIN, DOCS_END, "\n".join(short))]
     if args.hour:
         with tempfile.TemporaryDirectory() as tmp:
-            blocks.append((ROOT / "docs" / "ecu.md", HOUR_BEGIN, HOUR_END, "\n".join(hour(Path(tmp) / "hour"))))
+            lines, same = hour(Path(tmp) / "hour")
+            ok &= same
+            blocks.append((ROOT / "docs" / "ecu.md", HOUR_BEGIN, HOUR_END, "\n".join(lines)))
     if args.write_docs or args.check_docs:
         for path, begin, end, content in blocks:
             text = path.read_text()
