@@ -918,4 +918,18 @@ mod tests {
             p = expected;
         }
     }
+
+    #[test]
+    fn the_load_model_reads_neither_the_friction_nor_the_inertia_regressor() {
+        // The observer's step leaves the friction regressor of the load's prediction at 0
+        // instead of computing it (two_mass.rs): the load must not read it.
+        let d = design();
+        let s = Learned::new(Coefficients::from([1.1, 9.0e4, -1.0e8, 30.0, -20.0, 2.9e3, -100.0, 1.2]), &d);
+        let phi = regressors(250.0, 0.01, 0.02, &Vehicle { v_x: 20.0, a_y: 2.0, omega_z: 0.1 }, 1.5, 0.0);
+        let mut other = phi;
+        other[FRICTION] = 0.0;
+        other[INERTIA] = 7.0;
+        assert_eq!(d.load(&s, &phi).to_bits(), d.load(&s, &other).to_bits());
+        assert_ne!(d.load(&s, &phi), 0.0);
+    }
 }

@@ -125,12 +125,11 @@ impl Physical {
     }
 }
 
-/// What a sample's innovation check and its measurement update share, computed once: the
-/// rack's friction law at the predicted rack speed, where its slope sits in the gain tables and
-/// the innovation of y = (phi_ro, omega_ro).
+/// What a sample's innovation check and its measurement update share, computed once: where
+/// the rack friction's slope at the predicted rack speed sits in the gain tables and the
+/// innovation of y = (phi_ro, omega_ro).
 #[derive(Clone, Copy, Debug)]
 pub struct Prediction {
-    rack: Shape,
     k: usize,
     w: Real,
     innovation: nalgebra::Vector2<Real>,
@@ -546,7 +545,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         let rack = Self::scaled(&self.phys.rack, e.scale);
         let (k, w) = self.locate(self.rack_slope_at(&rack, &shape));
         let innovation = nalgebra::Vector2::new(y[0], y[1]) - self.c * e.x;
-        Prediction { rack: shape, k, w, innovation }
+        Prediction { k, w, innovation }
     }
 
     /// One sample: measurement update with y = (phi_ro, omega_ro) at the gain of the predicted
@@ -585,9 +584,9 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         let xf = match &self.learning {
             Some(l) => {
                 let yaw_acc = l.design.yaw_acceleration(&e.learned);
-                let nominal = self.phys.nominal_friction_at(&p.rack);
-                let phi =
-                    learn::regressors(nominal, e.x[2] + origin, e.x[3], vehicle, yaw_acc, l.design.steer(&e.learned));
+                // The load model has no friction term: its regressor (the nominal friction at
+                // the predicted speed, four exponentials) is not read, so it is not computed.
+                let phi = learn::regressors(0.0, e.x[2] + origin, e.x[3], vehicle, yaw_acc, l.design.steer(&e.learned));
                 e.load = l.design.load(&e.learned, &phi);
                 // Only with vehicle signals: without them (the bench, parking, a car that gives
                 // none) the load model of x and v alone is no model of a car's rack force.
