@@ -165,10 +165,10 @@ def hour(folder: Path) -> tuple[list[str], bool]:
         params[names.index("learn_gear")] = learn
         params.tofile(sub / "params.bin")
         f64, f32 = host_replay(sub), host_replay(sub, f32=True)
-        if learn:
-            fmu_diff = int(np.sum(f64["F_r_est"].view(np.uint64) != rec["fmu"].view(np.uint64)))
-            print(f"one hour of the car: host core vs FMU: {fmu_diff} samples differ in F_r_est", flush=True)
         runs[label] = (f64["F_r_est"], f32["F_r_est"].astype(np.float64), f64["learned"][:, 0], f32["learned"][:, 0])
+    # The FMU ran with the learning (the default): its estimate against the core's.
+    fmu_diff = int(np.sum(runs["learning"][0].view(np.uint64) != rec["fmu"].view(np.uint64)))
+    print(f"one hour of the car: host core vs FMU: {fmu_diff} samples differ in F_r_est", flush=True)
     rms = float(np.sqrt(np.mean(runs["learning"][0] ** 2)))
     lines = ["| minutes | worst \\|F_r_est(f32) - F_r_est(f64)\\| (N) | % of the hour's RMS F_r | friction scale in use, "
              "f64 / f32 (end) | without learning: worst (N) | % |", "|---|---|---|---|---|---|"]

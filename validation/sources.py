@@ -76,5 +76,6 @@ def block(path: Path, begin: str, end: str, content: str, write: bool, rerun: st
     return True
 
 
-def recorded() -> str | None:
-    return RECORD.read_text().strip() if RECORD.is_file() else None
+def recorded(record: Path = RECORD) -> str | None:
+    """The fingerprint a record file holds (the validation's unless given), None without the file."""
+    return record.read_text().strip() if record.is_file() else None

@@ -54,7 +54,8 @@ def test_the_ecu_tables_come_from_these_sources():
     # fingerprint of what decides them (the core, its C API and programs, the FMU the records come
     # from, the harness, the set-up script). A change to any without `make ecu` afterwards fails
     # here; `make docs-check` reruns it all and compares the tables themselves.
-    recorded = ECU.RECORD.read_text().strip() if ECU.RECORD.is_file() else None
+    import sources
+    recorded = sources.recorded(ECU.RECORD)
     assert recorded is not None, "docs/data/ecu-sources.txt is missing: run `ECU_DOCS=1 make ecu`"
     assert recorded == ECU.fingerprint(), (
         "the ECU tables' sources changed since they were written: run `ECU_DOCS=1 make ecu` and commit "

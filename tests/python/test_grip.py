@@ -92,7 +92,8 @@ def test_switched_off_the_grip_outputs_stay_at_their_start():
 
 
 def test_the_grip_tables_come_from_these_sources():
-    recorded = G.RECORD.read_text().strip() if G.RECORD.is_file() else None
+    import sources
+    recorded = sources.recorded(G.RECORD)
     assert recorded is not None, "docs/data/grip-sources.txt is missing: run `make grip`"
     assert recorded == G.fingerprint(), (
         "the grip table's sources changed since it was written: run `make grip` "
