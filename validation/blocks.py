@@ -163,7 +163,7 @@ class EcuAssist:
     ts: float = 1e-3               # s, the ECU task period
     linear_speed_gain: bool = False  # the first release's gain: linear in speed to 120 km/h
     # state
-    _next: float = field(default=0.0, repr=False)
+    _samples: int = field(default=0, repr=False)
     _out: float = field(default=0.0, repr=False)
     _lead: LeadFilter | None = field(default=None, repr=False)
     _split: float | None = field(default=None, repr=False)
@@ -228,10 +228,12 @@ class EcuAssist:
         return max(-self.t_max, min(self.t_max, torque))
 
     def __call__(self, t: float, t_sen: float, omega_ro: float, speed_kmh: float) -> float:
-        """The command in force at time t: a new sample at each multiple of ts, held between."""
-        if t >= self._next - 1e-9 * self.ts:
+        """The command in force at time t: a new sample at each multiple of ts, held between.
+        The instants are the sample count times ts, not a running sum of ts: a sum drifts from
+        the host's t = k h (at t = 7.984 s by more than the tolerance, which skipped a sample)."""
+        if t >= self._samples * self.ts - 1e-9 * self.ts:
             self._out = self.command(t_sen, omega_ro, speed_kmh)
-            self._next += self.ts
+            self._samples += 1
         return self._out
 
     @classmethod
@@ -375,15 +377,17 @@ class VehicleBus:
     rng: np.random.Generator = field(init=False)
     _queue: list = field(default_factory=list)
     _held: tuple = (0.0, 0.0, 0.0)
-    _next: float = 0.0
+    _samples: int = 0
 
     def __post_init__(self):
         self.rng = np.random.default_rng(self.seed)
 
     def __call__(self, t: float, v_x: float, a_y: float, yaw_rate: float) -> tuple[float, float, float]:
-        """What the observer sees at t, given the vehicle's true signals at t."""
-        if t >= self._next - 1e-9:
-            self._next += self.period
+        """What the observer sees at t, given the vehicle's true signals at t. The bus samples
+        at the sample count times the period (a running sum of periods drifts from the host's
+        t = k h: by more than the tolerance at 2172.52 s, which shifted every later sample)."""
+        if t >= self._samples * self.period - 1e-9:
+            self._samples += 1
             noisy = (max(0.0, v_x + self.rng.normal(0.0, self.noise_v_x)) if v_x > 0.0 else 0.0,
                      a_y + self.rng.normal(0.0, self.noise_a_y), yaw_rate + self.rng.normal(0.0, self.noise_yaw_rate))
             self._queue.append((t + self.latency, noisy))

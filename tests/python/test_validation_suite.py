@@ -338,3 +338,26 @@ def test_the_ecus_damping_and_filters_are_the_documented_ones():
         ecu = EcuAssist()
         measured = steady_gain(ecu.compensate, f)
         assert abs(measured / analog(f) - 1) < 0.05, (f, measured, analog(f))
+
+
+def test_the_ecu_task_and_the_bus_sample_on_their_period_however_long_the_run():
+    # The host steps at t = k h. A running sum of the period drifts from those instants: the
+    # ECU's (1 ms) by more than its tolerance at 7.984 s, which skipped a sample there, the bus's
+    # (10 ms) at 2172.52 s. Run from 0 past both instants: one ECU sample per step, one bus
+    # sample per ten steps.
+    from blocks import VehicleBus
+    h = 1e-3
+    ecu, bus = EcuAssist(), VehicleBus()
+    calls = []
+    ecu.command = lambda t_sen, omega_ro, speed: calls.append(t_sen) or 0.0
+    for k in range(8100):
+        ecu(k * h, float(k), 0.0, 0.0)
+    assert calls == [float(k) for k in range(8100)]
+    bus.rng = type("Quiet", (), {"normal": lambda self, mean, sd: 0.0})()  # the noise's draws: most of a call's time
+    taken = 0
+    for k in range(2173000):
+        before = bus._samples
+        bus(k * h, 0.0, 1.0, 0.1)
+        taken += bus._samples - before
+        assert bus._samples - before == (k % 10 == 0), k
+    assert taken == 217300
