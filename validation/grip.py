@@ -37,7 +37,7 @@ import sources as SOURCES
 ROOT = Path(__file__).resolve().parent.parent
 DEG = math.pi / 180.0
 TYRE = "magic_formula"
-GRIP_OUTPUTS = ["grip_utilisation", "mu_est", "grip_confidence", "F_yf_est", "trail_est", "trail_scale"]
+GRIP_OUTPUTS = ["grip_utilisation", "mu_est", "grip_confidence", "F_yf_est", "trail_est", "trail_scale", "trail_peak"]
 WARNING = 0.8           # the utilisation that warns
 OBSERVED_FROM = 0.5     # mu_est is scored where the front axle uses more than this
 LEAD_TARGET = 0.15      # s: the warning at least this long before the force peak
@@ -128,6 +128,9 @@ SHORT = ("grip_ramp_mu06", "grip_moderate_step_80")
 # What the observer's grip constants were chosen on (validation/grip.py's history, issue 28); the
 # other scenarios and the whole population were held out of every choice.
 TUNING = ("grip_ramp_mu06", "grip_mu_jump", "grip_dwell_mu05", "grip_moderate_ramp_80", "grip_moderate_step_80")
+# The starts of the population's runs: nothing known, after the learning drive, and after the
+# learning drive and a first time at the limit (LIMIT).
+STARTS = ("cold", "warm", "limit")
 # The population's samples looked at while the constants were chosen; the rest are held out.
 TUNING_SAMPLES = 10
 # The population study's scenarios (every grip scenario and the two hardest moderate ones).
@@ -136,6 +139,11 @@ POPULATION = ("grip_ramp_mu10", "grip_ramp_mu06", "grip_ramp_mu03", "grip_dwell_
 # The learning drive of a warm run: the country road on the same car (the grip scenarios' tyre).
 WARMUP = S.Scenario("warmup_car_mf", "Learning drive: country road at 80 km/h, multi-sine, 60 s, Magic Formula tyre",
                     60.0, 6.0, lambda d: S.CarRig(80.0, S.multisine_angle, tyre=TYRE))
+# The first time the car is at its front axle's limit, after the learning drive: a ramp steer on
+# a wet road at 60 km/h (no scored scenario's road or speed), where the axle's force peaks while
+# the driver steers further in and the tyre's trail at its peak is learned.
+LIMIT = S.Scenario("limit_car_mf", "Limit drive: ramp steer at 60 km/h on mu 0.45, 20 deg/s to 200 deg, Magic Formula tyre",
+                   12.0, 12.0, lambda d: S.CarRig(60.0, ramp(20.0, 200.0), mu=0.45, tyre=TYRE))
 
 
 # ----------------------------------------------------------------------------------------------
@@ -151,12 +159,18 @@ def scored_errors(g: GripScenario, rec: dict) -> np.ndarray:
     return np.abs(rec["mu_est"] - rec["mu"])[seen]
 
 
-def warm_start(duration: float | None = None, **kw) -> dict:
-    """What the observer learned on the learning drive, as start values."""
+def warm_start(duration: float | None = None, drive: S.Scenario = WARMUP, **kw) -> dict:
+    """What the observer learned on the learning drive (or `drive`), as start values."""
     final = {}
-    for _ in S.steps(WARMUP, duration=duration or WARMUP.duration, final=final, **kw):
+    for _ in S.steps(drive, duration=duration or drive.duration, final=final, **kw):
         pass
     return {S.LEARNED[name]: value for name, value in final[""].items()}
+
+
+def limit_start(warm: dict, **kw) -> dict:
+    """What the observer knows after the learning drive and the limit drive after it (the start
+    of a car that has once been at its limit): the warm values, the limit drive's learned on."""
+    return dict(warm_start(drive=LIMIT, observer_start=warm, **kw))
 
 
 def run(g: GripScenario, duration: float | None = None, observer_start: dict | None = None, **kw) -> dict:
@@ -303,7 +317,8 @@ def population_sample(index: int, seed: int = 1) -> dict:
     out = {"sample": index, "runs": {}}
     try:
         extra = json.loads(os.environ.get("GRIP_OBSERVER", "{}"))  # an exploration's parameters
-        starts = {"cold": dict(extra), "warm": dict(warm_start(observer_start=extra, **kw), **extra)}
+        warm = dict(warm_start(observer_start=extra, **kw), **extra)
+        starts = {"cold": dict(extra), "warm": warm, "limit": dict(limit_start(warm, **kw), **extra)}
         for name in POPULATION:
             g = GRIP_SCENARIOS[name]
             for label, start in starts.items():
@@ -332,7 +347,7 @@ def population_rows(results: list[dict]) -> dict:
     rows = {}
     for name in POPULATION:
         g = GRIP_SCENARIOS[name]
-        for label in ("cold", "warm"):
+        for label in STARTS:
             runs = [r["runs"][(name, label)] for r in results if "failed" not in r]
             errors = np.concatenate([x["errors"] for x in runs]) if runs else np.zeros(0)
             held = [r["runs"][(name, label)]["errors"] for r in results
@@ -406,8 +421,9 @@ def main(argv=None) -> int:
     wall = time.perf_counter()
     starts = {"cold": {}}
     if not args.short:
-        print("learning drive (60 s, country road) ...", flush=True)
+        print("learning drive (60 s, country road) and limit drive ...", flush=True)
         starts["warm"] = warm_start()
+        starts["limit"] = limit_start(starts["warm"])
     rows = []
     for name in names:
         g = GRIP_SCENARIOS[name]
@@ -445,12 +461,13 @@ def main(argv=None) -> int:
 
 
 # The plots on docs/grip.md.
-PAGE_PLOTS = ("grip_ramp_mu06_warm", "grip_dwell_mu05_warm", "grip_mu_jump_warm")
+PAGE_PLOTS = ("grip_ramp_mu06_warm", "grip_dwell_mu05_warm", "grip_mu_jump_warm", "grip_mu_jump_limit")
 
 
 def readme_table(rows, pop_rows, samples) -> str:
-    head = ("| scenario | warning before the force peak (s), nominal car cold / warm | mu_est error P95, nominal car "
-            "cold / warm | population P95 cold / warm | population runs with a warning, cold / warm |")
+    head = ("| scenario | warning before the force peak (s), nominal car cold / warm / limit | mu_est error P95, nominal "
+            "car cold / warm / limit | population P95 cold / warm / limit | population runs with a warning, cold / warm / "
+            "limit |")
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
     by = {}
     for g, label, fig in rows:
@@ -459,20 +476,22 @@ def readme_table(rows, pop_rows, samples) -> str:
         g, runs = GRIP_SCENARIOS[name], by[name]
         if g.kind == "moderate":
             continue
-        lead = " / ".join(fmt(runs[k]["lead"]) for k in ("cold", "warm")) if g.kind == "ramp" else "-"
-        mu = " / ".join(fmt(runs[k]["mu_p95"], 3) for k in ("cold", "warm"))
-        pop = " / ".join(fmt(pop_rows[(name, k)]["mu_p95"], 3) for k in ("cold", "warm"))
+        lead = " / ".join(fmt(runs[k]["lead"]) for k in STARTS) if g.kind == "ramp" else "-"
+        mu = " / ".join(fmt(runs[k]["mu_p95"], 3) for k in STARTS)
+        pop = " / ".join(fmt(pop_rows[(name, k)]["mu_p95"], 3) for k in STARTS)
         lines.append(f"| {g.title} | {lead} | {mu} | {pop} | - |")
     # The moderate manoeuvres in one row: warnings in the population's runs.
     moderate = [n for n in POPULATION if GRIP_SCENARIOS[n].kind == "moderate"]
     warned = " / ".join(f"{sum(pop_rows[(n, k)]['warned'] for n in moderate)} of "
-                        f"{sum(pop_rows[(n, k)]['runs'] for n in moderate)}" for k in ("cold", "warm"))
-    a_y = max(pop_rows[(n, k)]["max_a_y"] for n in moderate for k in ("cold", "warm"))
+                        f"{sum(pop_rows[(n, k)]['runs'] for n in moderate)}" for k in STARTS)
+    a_y = max(pop_rows[(n, k)]["max_a_y"] for n in moderate for k in STARTS)
     titles = " and ".join(GRIP_SCENARIOS[n].title.split(": ", 1)[1].split(", mu 1.0")[0] for n in moderate)
     lines.append(f"| Moderate at mu 1.0: {titles} (a_y up to {a_y:.1f} m/s^2) | - | - | - | {warned} |")
     lines.append("")
     lines.append(f"mu_est error: \\|mu_est - mu\\| where the front axle uses more than half its grip; warm: after a 60 s "
-                 f"country-road drive on the same car (its trail level carried over). Population: {samples} samples of "
+                 f"country-road drive on the same car (its trail level carried over); limit: after that and a first "
+                 f"time at the front axle's limit (a ramp steer on a wet road, mu 0.45: the tyre's trail at its peak "
+                 f"carried over too). Population: {samples} samples of "
                  "`validation/tolerances.toml` (gear, car, tyre). The car's tyre is a Magic Formula tyre, the "
                  "observer's model a brush tyre. Every figure, the plots and the targets: [grip](docs/grip.md).")
     return "\n".join(lines)

@@ -315,6 +315,8 @@ LEARNED = {"friction_scale": "friction_scale_start", "inertia_scale": "inertia_s
            # the grip estimate's trail level (issue 28): the car's, kept; mu is the road's and
            # each run starts from mu_start's default (a dry road)
            "trail_scale": "trail_scale_start",
+           # and the tyre's trail at its force's peak, learned the first time the axle saturates
+           "trail_peak": "trail_peak_start",
            # the notch's frequency: the gear's own mode, kept like the learned values
            "mode_frequency": "mode_frequency_start",
            # the ball screw's and belt's stiffness that mode says: the next run is designed for it

@@ -17,7 +17,13 @@
 //! * the brush model's trail over utilisation (Fiala's tyre): with theta = C tan(alpha) / (3 mu F_z)
 //!   and u = 1 - theta, F_y / (mu F_z) = 1 - u^3 and n_p / n_p0 = 3 u^3 / (1 + u + u^2)
 //!   ([`trail_ratio`]); so the utilisation is eta = 1 - u^3 from the trail alone
-//!   ([`utilisation_from_trail`]), and mu = |y| / eta where eta and |y| are large enough to tell.
+//!   ([`utilisation_from_trail`]), and mu = |y| / eta where eta and |y| are large enough to tell;
+//! * the tyre's own trail at its force's peak, rho_peak: the brush's trail is 0 there, a real
+//!   tyre's passes 0 before or after its peak. The trail ratio read is rho_peak + (1 - rho_peak)
+//!   times the brush's ([`utilisation`]); rho_peak starts from `trail_peak_start` (0, the brush)
+//!   and is learned where the axle's force falls while the driver steers further in, the one
+//!   place its utilisation is known to be 1 ([`PeakTracker`]). On any road: the trail's ratio
+//!   over utilisation is the tyre's, not the road's.
 //!
 //! Straight ahead or slowly (|y| < 0.05, v_x < 5 m/s), or while the force changes fast, the trail
 //! is not read: the utilisation is |y| / mu_est, and mu_est holds (it starts from `mu_start`).
@@ -62,6 +68,20 @@ pub const MU_READ_Y: [Real; 2] = [0.12, 0.2];
 pub const TRAIL_PRIOR_SAMPLES: Real = 2000.0;
 /// The range of the trail scale.
 pub const TRAIL_SCALE_RANGE: [Real; 2] = [0.5, 2.0];
+/// The range of the trail ratio at the force's peak (a Magic Formula tyre's: -0.1 to 0.13 over
+/// the validation's tolerances).
+pub const TRAIL_PEAK_RANGE: [Real; 2] = [-0.2, 0.2];
+/// The share of the force's peak the axle's force must fall by, with the driver steering further
+/// in, for the peak to count (the bus's noise in |F_yf| / F_zf is about 0.002).
+pub const PEAK_FALL: Real = 0.03;
+/// m/s: the rack speed from which the driver steers in (a ramp steer of 20 deg/s at the wheel
+/// moves the rack about 3 mm/s).
+pub const PEAK_STEER_SPEED: Real = 1e-3;
+/// |F_yf| / F_zf from which a peak is taken (below, a trail that low is more likely the
+/// estimate's error than the tyre's).
+pub const PEAK_Y_MIN: Real = 0.2;
+/// The weight of a new peak in the learned trail ratio at the peak.
+pub const PEAK_GAIN: Real = 0.5;
 
 /// The design: the car's nominal geometry and the filters, from [`crate::GripParams`].
 #[derive(Clone, Copy, Debug, Default)]
@@ -92,9 +112,12 @@ pub struct Grip {
     pub trail_rate: Real,
     pub mu_start: Real,
     pub trail_scale_start: Real,
+    /// the tyre's trail ratio at its force's peak to start from, and whether it is learned
+    pub trail_peak_start: Real,
+    pub learn_peak: bool,
 }
 
-precision!(crate::grip::Grip => Grip { on, mass, yaw_inertia, l_f, l_r, n_c, n_p0, k_w, turn_damping, i_li0, i_li2, omega, ts, slots, stride, trail_rate, mu_start, trail_scale_start });
+precision!(crate::grip::Grip => Grip { on, mass, yaw_inertia, l_f, l_r, n_c, n_p0, k_w, turn_damping, i_li0, i_li2, omega, ts, slots, stride, trail_rate, mu_start, trail_scale_start, trail_peak_start, learn_peak });
 
 /// A critically damped second-order low-pass (corner omega) with its rate: what the filter of
 /// a bus signal delivers, the signal and its derivative.
@@ -139,6 +162,9 @@ pub struct GripState {
     pub moment: LowPass,
     pub mu: Real,
     pub trail_scale: Real,
+    /// The tyre's trail ratio at its force's peak, and the search for the next peak.
+    pub trail_peak: Real,
+    pub peak: PeakTracker,
     /// The trail level's least squares, m = a y + b y |y| (m = M / F_zf): the sums
     /// [y^2, y^2 |y|, y^4, m y, m y |y|] with forgetting, the prior's included.
     pub fit: [Real; 5],
@@ -160,6 +186,8 @@ impl Default for GripState {
             moment: LowPass::default(),
             mu: 1.0,
             trail_scale: 1.0,
+            trail_peak: 0.0,
+            peak: PeakTracker::default(),
             fit: [0.0; 5],
             utilisation: 0.0,
             confidence: 0.0,
@@ -170,7 +198,7 @@ impl Default for GripState {
 }
 
 /// Words of [`GripState::save`].
-pub const WORDS: usize = DELAY_MAX + 19;
+pub const WORDS: usize = DELAY_MAX + 29;
 
 impl GripState {
     /// The state of a run that starts from the design's carried-over values.
@@ -188,7 +216,13 @@ impl GripState {
                 *sum += w * x;
             }
         }
-        GripState { mu: g.mu_start, trail_scale: g.trail_scale_start, fit, ..GripState::default() }
+        GripState {
+            mu: g.mu_start,
+            trail_scale: g.trail_scale_start,
+            trail_peak: g.trail_peak_start,
+            fit,
+            ..GripState::default()
+        }
     }
 
     pub fn save(&self, out: &mut impl Extend<Real>) {
@@ -209,7 +243,9 @@ impl GripState {
             self.trail,
         ]);
         out.extend(self.fit);
-        out.extend([self.phase as Real]);
+        out.extend([self.phase as Real, self.trail_peak, self.peak.y_max, self.peak.readings, self.peak.phase]);
+        out.extend(self.peak.mu_sums);
+        out.extend([self.peak.passed]);
     }
 
     /// The state of [`GripState::save`]'s words, or None for the wrong number of words or
@@ -235,6 +271,19 @@ impl GripState {
             return None;
         }
         s.phase = phase as usize;
+        let [trail_peak, y_max, readings, peak_phase, passed] = [w[19], w[20], w[21], w[22], w[28]];
+        if !((TRAIL_PEAK_RANGE[0]..=TRAIL_PEAK_RANGE[1]).contains(&trail_peak)
+            && y_max >= 0.0
+            && readings >= 0.0
+            && peak_phase >= 0.0
+            && (passed == 0.0 || passed == 1.0))
+        {
+            return None;
+        }
+        s.trail_peak = trail_peak;
+        let mut mu_sums = [0.0; 5];
+        mu_sums.copy_from_slice(&w[23..28]);
+        s.peak = PeakTracker { y_max, mu_sums, readings, phase: peak_phase, passed };
         Some(s)
     }
 }
@@ -287,6 +336,99 @@ pub fn utilisation_from_trail(rho: Real) -> Real {
     }
     let u = if u > 0.0 { u } else { 0.0 };
     1.0 - u * u * u
+}
+
+/// The utilisation at the trail ratio rho of a tyre whose trail ratio at its force's peak is
+/// `peak`: the brush's at (rho - peak) / (1 - peak), so that rho = 1 reads 0 and rho = peak 1.
+pub fn utilisation(rho: Real, peak: Real) -> Real {
+    utilisation_from_trail((rho - peak) / (1.0 - peak))
+}
+
+/// The trail ratios at the force's peak that a corner's readings are weighed against.
+pub const PEAK_GRID: [Real; 5] = [-0.2, -0.1, 0.0, 0.1, 0.2];
+/// The brush utilisations (at trail_peak 0) of the readings a corner weighs: from where mu is
+/// observable to short of the peak, where the trail says least of the tyre's shape.
+pub const PEAK_ETA: [Real; 2] = [0.5, 0.95];
+/// Readings a corner needs before its peak counts (0.2 s of them at 1 kHz).
+pub const PEAK_READINGS: Real = 10.0;
+/// Every how many samples a corner's reading is weighed (the trail changes over tenths of a
+/// second; a reading costs five utilisations).
+pub const PEAK_EVERY: usize = 20;
+/// The grid's brush value (trail ratio 0 at the peak), whose utilisation bounds the readings.
+const BRUSH: usize = 2;
+const _: () = assert!(PEAK_GRID[BRUSH] == 0.0);
+
+/// A corner's evidence of the tyre's trail at its peak. While the driver steers in, each reading
+/// of the trail (utilisation `PEAK_ETA`) gives mu = y / eta for each trail ratio at the peak of
+/// `PEAK_GRID`; when the axle's force has fallen `PEAK_FALL` below its largest while the driver
+/// still steers in, that largest was the tyre's peak, mu itself, and the trail ratio at the peak
+/// is the one whose readings' mean mu is it (interpolated on the grid). The force is the lateral
+/// acceleration's part m l_r a_y / l alone: the yaw acceleration's part rises and falls with
+/// every steer's onset, and its fall is no tyre's.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PeakTracker {
+    pub y_max: Real,
+    /// the readings' sums of mu per grid value, their count and the samples since the last
+    pub mu_sums: [Real; 5],
+    pub readings: Real,
+    pub phase: Real,
+    /// 1 once this corner's peak has passed: the force falls on as the driver steers further in,
+    /// no second peak, until the driver stops steering in
+    pub passed: Real,
+}
+
+impl PeakTracker {
+    /// One sample at |F_yf| / F_zf `y` (for the peak: `y_lateral`, its lateral acceleration's
+    /// part) and trail ratio `rho` (`read`: the trail is read), the driver steering in or not;
+    /// returns the trail ratio at the peak of a corner whose peak has just passed.
+    pub fn step(&mut self, y: Real, y_lateral: Real, rho: Real, read: bool, steering_in: bool) -> Option<Real> {
+        if !steering_in {
+            // Holding the wheel (a steady corner, a jump to a slippery road) or steering back:
+            // a fall of the force there is no peak of the tyre's.
+            *self = PeakTracker::default();
+            return None;
+        }
+        if self.passed != 0.0 {
+            return None;
+        }
+        if y_lateral > self.y_max {
+            self.y_max = y_lateral;
+        }
+        self.phase += 1.0;
+        if read && self.phase >= PEAK_EVERY as Real {
+            self.phase = 0.0;
+            let etas = PEAK_GRID.map(|peak| utilisation(rho, peak));
+            if (PEAK_ETA[0]..=PEAK_ETA[1]).contains(&etas[BRUSH]) && etas.iter().all(|eta| *eta > 0.0) {
+                for (sum, eta) in self.mu_sums.iter_mut().zip(etas) {
+                    *sum += y / eta;
+                }
+                self.readings += 1.0;
+            }
+        }
+        if !(self.y_max >= PEAK_Y_MIN && y_lateral < (1.0 - PEAK_FALL) * self.y_max) {
+            return None;
+        }
+        let (mu, readings, sums) = (self.y_max, self.readings, self.mu_sums);
+        *self = PeakTracker { passed: 1.0, ..PeakTracker::default() };
+        if readings < PEAK_READINGS {
+            return None;
+        }
+        // The readings' mean mu falls with the trail ratio at the peak (a larger one reads each
+        // trail as more of the grip used): the crossing with the peak's mu, held to the grid.
+        let mean = |k: usize| sums[k] / readings;
+        let last = PEAK_GRID.len() - 1;
+        if mu >= mean(0) {
+            return Some(PEAK_GRID[0]);
+        }
+        for k in 0..last {
+            let (a, b) = (mean(k), mean(k + 1));
+            if mu >= b {
+                let w = if a > b { (a - mu) / (a - b) } else { 0.0 };
+                return Some(PEAK_GRID[k] + w * (PEAK_GRID[k + 1] - PEAK_GRID[k]));
+            }
+        }
+        Some(PEAK_GRID[last])
+    }
 }
 
 fn clamp01(x: Real) -> Real {
@@ -371,7 +513,14 @@ pub fn step(g: &Grip, s: &mut GripState, u: &GripInputs) {
     let trail = if learnable > 0.0 || seen > 0.0 { s.moment.x / f_yf } else { g.n_c + g.n_p0 };
     s.trail = trail;
     let rho = (trail / s.trail_scale - g.n_c) / g.n_p0;
-    let eta_trail = utilisation_from_trail(rho);
+    let steering_in = u.x_r * u.v_r > 0.0 && u.v_r.abs() > PEAK_STEER_SPEED;
+    let y_lateral = if moving { (g.mass * g.l_r * s.a_y.x / l / f_zf).abs() } else { 0.0 };
+    if let Some(at_peak) = s.peak.step(y, y_lateral, rho, seen > 0.0 && moving, steering_in && moving) {
+        if g.learn_peak {
+            s.trail_peak = clamp(s.trail_peak + PEAK_GAIN * (at_peak - s.trail_peak), TRAIL_PEAK_RANGE);
+        }
+    }
+    let eta_trail = utilisation(rho, s.trail_peak);
     let observable = seen
         * unloaded
         * clamp01((y - MU_READ_Y[0]) / (MU_READ_Y[1] - MU_READ_Y[0]))
@@ -540,6 +689,120 @@ mod tests {
             let seen = first.unwrap() - 3;
             assert!(seen.abs_diff(delay) <= g.stride, "{ts}: seen after {seen} samples, delay {delay}");
         }
+    }
+
+    /// A ramp steer past the force's peak on a tyre whose trail ratio at utilisation eta is
+    /// `peak` + (1 - `peak`) times the brush's: eta = sin(1.3 atan(s)) / 1 over the slip measure s,
+    /// which grows with the rack's travel (the force peaks at s = tan(pi / 2.6), then falls), the
+    /// trail after the peak falling on below `peak`. The bus's a_y is `grip_delay` late, as in a
+    /// car. Returns the state after `seconds` and mu_est's worst error in a steady corner at
+    /// 75 % on the same tyre afterwards.
+    fn ramp_past_the_peak(
+        g: &Grip,
+        start: GripState,
+        peak: f64,
+        mu: f64,
+        seconds: f64,
+        turn_in: bool,
+    ) -> (GripState, f64) {
+        let (_, fz) = front_axle(g, 0.0, 0.0);
+        let v_x = 20.0;
+        let s_peak = (core::f64::consts::PI / 2.6).tan();
+        let eta_at = |s: f64| (1.3 * s.atan()).sin();
+        let rho_at = |s: f64| {
+            if s <= s_peak {
+                let u = (1.0 - eta_at(s)).max(0.0).cbrt();
+                peak + (1.0 - peak) * trail_ratio(u)
+            } else {
+                peak - 0.5 * (s - s_peak)
+            }
+        };
+        // The rack at 2 mm/s steering in: s = x_r / 4 mm (the peak at x_r = 11 mm, 3.5 % below it
+        // at 25 mm).
+        let v_r = if turn_in { 2e-3 } else { 0.0 };
+        let x_at = |t: f64| 1e-3 + v_r * t;
+        let slip = |t: f64| if turn_in { x_at(t) / 4e-3 } else { 1.0 };
+        let inputs = |t: f64| {
+            let x_r = x_at(t);
+            let (s_now, s_bus) = (slip(t), slip((t - 0.025).max(0.0)));
+            let f_yf = eta_at(s_now) * mu * fz;
+            let i_li = g.i_li0 + g.i_li2 * x_r * x_r;
+            let steer_rate = (g.i_li0 + 3.0 * g.i_li2 * x_r * x_r) * v_r;
+            let moment =
+                (g.n_c + g.n_p0 * rho_at(s_now)) * f_yf + g.k_w * i_li * x_r + g.turn_damping * steer_rate / v_x;
+            let a_y = eta_at(s_bus) * mu * fz * (g.l_f + g.l_r) / (g.mass * g.l_r);
+            // The yaw rate held: its rate would add to F_yf_est what the tyre does not carry here.
+            GripInputs { f_r: moment * i_li, x_r, v_r, valid: true, v_x, a_y, omega_z: 0.3 }
+        };
+        let mut st = start;
+        // Straight ahead before the ramp (the wheel back at the centre: the corner before is over).
+        let ahead = GripInputs { f_r: 0.0, x_r: 0.0, v_r: 0.0, valid: true, v_x, a_y: 0.0, omega_z: 0.0 };
+        for _ in 0..500 {
+            step(g, &mut st, &ahead);
+        }
+        for k in 0..(seconds * 1e3) as usize {
+            step(g, &mut st, &inputs(k as f64 * 1e-3));
+        }
+        // A steady corner at 75 % on the same tyre.
+        let s75 = ((0.75f64).asin() / 1.3).tan();
+        let (f_yf, x_r) = (0.75 * mu * fz, 4e-3 * s75);
+        let i_li = g.i_li0 + g.i_li2 * x_r * x_r;
+        let moment = (g.n_c + g.n_p0 * rho_at(s75)) * f_yf + g.k_w * i_li * x_r;
+        let a_y = f_yf * (g.l_f + g.l_r) / (g.mass * g.l_r);
+        let corner = GripInputs { f_r: moment * i_li, x_r, v_r: 0.0, valid: true, v_x, a_y, omega_z: 0.3 };
+        let mut c = st;
+        let mut worst: f64 = 0.0;
+        for k in 0..3000 {
+            step(g, &mut c, &corner);
+            if k >= 1000 {
+                worst = worst.max((c.mu - mu).abs());
+            }
+        }
+        (st, worst)
+    }
+
+    #[test]
+    fn the_trail_at_the_force_peak_is_learned_past_the_peak_and_then_reads_mu_right() {
+        // A tyre whose trail is 0.1 of its level at the force's peak (or -0.1): the brush's curve
+        // (0 there) reads mu in a steady corner at 75 % about 0.05 off on mu 0.8; after one ramp
+        // past the peak (on another road, mu 0.5) the learned trail ratio is the tyre's and mu
+        // reads right. The trail's level is known (not learned: this tyre's trail is no brush's at
+        // low utilisation either, and the level's fit would take some of that).
+        let g = crate::design::grip(&crate::GripParams { trail_memory: 0.0, ..crate::GripParams::NOMINAL }, 1e-3, 8.6)
+            .unwrap();
+        for peak in [0.1, -0.1] {
+            let (_, before) = ramp_past_the_peak(&g, GripState::new(&g), peak, 0.8, 0.0, true);
+            assert!(before > 0.04, "{peak}: the brush's curve reads mu {before} off");
+            let (learned, _) = ramp_past_the_peak(&g, GripState::new(&g), peak, 0.5, 12.0, true);
+            assert!(
+                (learned.trail_peak - peak / 2.0).abs() < 0.015,
+                "{peak}: one peak moves the start half way: {}",
+                learned.trail_peak
+            );
+            let mut known = learned;
+            for _ in 0..4 {
+                known = ramp_past_the_peak(&g, known, peak, 0.5, 12.0, true).0;
+            }
+            let (_, after) = ramp_past_the_peak(&g, known, peak, 0.8, 0.0, true);
+            assert!((known.trail_peak - peak).abs() < 0.03, "{peak}: {}", known.trail_peak);
+            assert!(after < 0.025 && after < before / 2.0, "{peak}: mu {after} off after learning ({before} before)");
+        }
+        // Not learned where learn_trail_peak is off.
+        let off =
+            crate::design::grip(&crate::GripParams { learn_trail_peak: 0.0, ..crate::GripParams::NOMINAL }, 1e-3, 8.6)
+                .unwrap();
+        let (kept, _) = ramp_past_the_peak(&off, GripState::new(&off), 0.1, 0.5, 12.0, true);
+        assert_eq!(kept.trail_peak, 0.0);
+    }
+
+    #[test]
+    fn a_force_that_falls_while_the_wheel_is_held_is_no_peak() {
+        // Holding the wheel in a corner past the force's peak (the slip held beyond it, as after
+        // a jump to a slippery road): the force falls, the driver does not steer in, nothing is
+        // learned.
+        let g = design();
+        let (held, _) = ramp_past_the_peak(&g, GripState::new(&g), 0.1, 0.5, 12.0, false);
+        assert_eq!(held.trail_peak, 0.0);
     }
 
     #[test]

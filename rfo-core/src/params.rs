@@ -183,6 +183,9 @@ params! {
     trail_scale_start = 1.0, "1";
     // The tyres' torsional damping while rolling (grip.rs, issue 28)
     turn_damping = 1800.0, "N.m2/rad";
+    // The tyre's trail ratio at its force's peak: learned, and where it starts (grip.rs)
+    learn_trail_peak = 1.0, "";
+    trail_peak_start = 0.0, "1";
 }
 
 impl Params {

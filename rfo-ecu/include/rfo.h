@@ -151,6 +151,8 @@ typedef struct rfo_grip_params {
     double mu_start; /* 1 */
     double trail_scale_start; /* 1 */
     double turn_damping; /* N.m2/rad */
+    double learn_trail_peak; /* 0 or 1 */
+    double trail_peak_start; /* 1 */
 } rfo_grip_params;
 
 typedef struct rfo_inputs {
@@ -224,6 +226,7 @@ typedef struct rfo_grip_outputs {
     double f_yf_est; /* N: the front axle's lateral force */
     double trail_est; /* m: the total trail read */
     double trail_scale; /* 1: the trail level learned */
+    double trail_peak; /* 1: the tyre's trail ratio at its force's peak */
 } rfo_grip_outputs;
 
 /* An observer's storage, owned by the caller (static RAM on an ECU). */

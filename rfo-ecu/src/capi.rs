@@ -100,6 +100,7 @@ pub struct RfoGripOutputs {
     pub f_yf_est: f64,
     pub trail_est: f64,
     pub trail_scale: f64,
+    pub trail_peak: f64,
 }
 
 /// Marks an `rfo_tables` (and its layout's version).
@@ -700,6 +701,7 @@ pub unsafe extern "C" fn rfo_grip_step(
         f_yf_est: s.f_yf,
         trail_est: s.trail,
         trail_scale: s.trail_scale,
+        trail_peak: s.trail_peak,
     };
     RFO_OK
 }
@@ -920,6 +922,7 @@ pub mod header {
                 ("f_yf_est", offset_of!(RfoGripOutputs, f_yf_est), "N: the front axle's lateral force"),
                 ("trail_est", offset_of!(RfoGripOutputs, trail_est), "m: the total trail read"),
                 ("trail_scale", offset_of!(RfoGripOutputs, trail_scale), "1: the trail level learned"),
+                ("trail_peak", offset_of!(RfoGripOutputs, trail_peak), "1: the tyre's trail ratio at its force's peak"),
             ],
             &[],
         );
@@ -1051,6 +1054,7 @@ mod tests {
             assert_eq!(out.grip_utilisation.to_bits(), core_state.utilisation.to_bits(), "sample {k}");
             assert_eq!(out.mu_est.to_bits(), core_state.mu.to_bits(), "sample {k}");
             assert_eq!(out.trail_scale.to_bits(), core_state.trail_scale.to_bits(), "sample {k}");
+            assert_eq!(out.trail_peak.to_bits(), core_state.trail_peak.to_bits(), "sample {k}");
         }
         assert!(out.grip_utilisation > 0.1 && out.f_yf_est > 1000.0, "{out:?}");
     }

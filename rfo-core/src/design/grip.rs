@@ -2,7 +2,7 @@
 //! names its parameter) and the filter's and the delay line's sample counts.
 
 use crate::error::{Error, Kind, Rule};
-use crate::grip::{Grip, DELAY_MAX, MU_RANGE, TRAIL_SCALE_RANGE};
+use crate::grip::{Grip, DELAY_MAX, MU_RANGE, TRAIL_PEAK_RANGE, TRAIL_SCALE_RANGE};
 use crate::params::{GripParams, G};
 
 fn check(v: &GripParams, ps: &[G], rule: Rule) -> Result<(), Error> {
@@ -54,6 +54,9 @@ pub fn grip(v: &GripParams, ts: f64, i_li0: f64) -> Result<Grip, Error> {
     if !(v.trail_scale_start >= TRAIL_SCALE_RANGE[0] && v.trail_scale_start <= TRAIL_SCALE_RANGE[1]) {
         return Err("parameter trail_scale_start must lie in [0.5, 2]".into());
     }
+    if !(v.trail_peak_start >= TRAIL_PEAK_RANGE[0] && v.trail_peak_start <= TRAIL_PEAK_RANGE[1]) {
+        return Err("parameter trail_peak_start must lie in [-0.2, 0.2]".into());
+    }
     Ok(Grip {
         on: v.grip_estimation != 0.0,
         mass: v.m_veh,
@@ -73,5 +76,7 @@ pub fn grip(v: &GripParams, ts: f64, i_li0: f64) -> Result<Grip, Error> {
         trail_rate: if v.trail_memory > 0.0 { ts / v.trail_memory } else { 0.0 },
         mu_start: v.mu_start,
         trail_scale_start: v.trail_scale_start,
+        trail_peak_start: v.trail_peak_start,
+        learn_peak: v.learn_trail_peak != 0.0,
     })
 }

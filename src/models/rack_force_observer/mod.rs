@@ -158,6 +158,7 @@ impl RackForceObserver {
         v.set(V::F_yf_est, g.f_yf);
         v.set(V::trail_est, g.trail);
         v.set(V::trail_scale, g.trail_scale);
+        v.set(V::trail_peak, g.trail_peak);
         v.set(V::estimate_valid, o.estimate_valid as u8 as f64);
         v.set(V::fault_code, o.fault_code as f64);
         v.set(V::nis, o.nis);
@@ -224,9 +225,9 @@ impl Model for RackForceObserver {
 
     /// Processes every sample instant t0 + k T_s in [t, t + h) with the inputs held over the
     /// step, t0 the first step's time and the instants counted from the steps' sizes (the phase
-    /// `lead`), not from the host's clock; the outputs hold the latest estimate (predicted to the next sample instant). The
-    /// monitor checks each new set of inputs and every sample's innovations; while it is not
-    /// valid the filter holds (see [`monitor`]).
+    /// `lead`), not from the host's clock; the outputs hold the latest estimate (predicted to the
+    /// next sample instant). The monitor checks each new set of inputs and every sample's
+    /// innovations; while it is not valid the filter holds (see [`monitor`]).
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64) -> Result<(), String> {
         let d = self.design.as_ref().ok_or("not initialised")?;
         let est = &mut self.est;
