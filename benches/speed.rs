@@ -6,7 +6,8 @@
 //! * EpsPlant accuracy per cost: 4-mass, a multi-sine of all three inputs, each solver and
 //!   tolerance against a RODAS4 run at 1e-11, with a 1.5 ms and the nominal 1 ms dead time.
 //! * RackForceObserver: cost of one 1 ms step, with and without the sensor fault checks
-//!   (`BENCH_ONLY=observer cargo bench --bench speed` runs these lines alone;
+//!   (`BENCH_ONLY=observer cargo bench --bench speed` runs these lines alone, `BENCH_ONLY=grip`
+//!   the grip line alone;
 //!   `BENCH_ONLY=default` the default, learning observer alone for 2 M steps, for a profiler:
 //!   `perf record --call-graph dwarf` on the bench binary).
 //!
@@ -333,6 +334,11 @@ fn main() {
     }
     if std::env::var("BENCH_ONLY").as_deref() == Ok("observer") {
         observer_lines(&mut out);
+        return;
+    }
+    // BENCH_ONLY=grip: the grip line alone (for an A/B against another build).
+    if std::env::var("BENCH_ONLY").as_deref() == Ok("grip") {
+        grip_line(&mut out);
         return;
     }
     let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);

@@ -306,14 +306,20 @@ def plot(path: Path, g: GripScenario, start: str, rec: dict, fig: dict):
 # ----------------------------------------------------------------------------------------------
 # The population: the gear's and the car's tolerances (validation/tolerances.toml, the tyre's too).
 
-def population_sample(index: int, seed: int = 1) -> dict:
-    """Sample `index` of the population: every POPULATION scenario cold and warm (after the
-    learning drive on the same gear and car). Per run: the scored mu errors and the figures."""
+def population_car(index: int, seed: int = 1) -> dict:
+    """The gear and the car (with its tyre) of sample `index`: the keywords of `run`."""
     import spread
     factors = spread.load_tolerances()
     draw = spread.draw(index, seed, factors)
     nominal = spread.nominal_values({p for f in factors if f.model == "plant" for p in f.parameters})
-    kw = {"plant_start": spread.plant_start(draw, factors, nominal), "vehicle": spread.vehicle_values(draw, factors)}
+    return {"plant_start": spread.plant_start(draw, factors, nominal), "vehicle": spread.vehicle_values(draw, factors)}
+
+
+def population_sample(index: int, seed: int = 1) -> dict:
+    """Sample `index` of the population: every POPULATION scenario from each of STARTS (cold;
+    warm, after the learning drive on the same gear and car; limit, after that and the limit
+    drive). Per run: the scored mu errors and the figures."""
+    kw = population_car(index, seed)
     out = {"sample": index, "runs": {}}
     try:
         extra = json.loads(os.environ.get("GRIP_OBSERVER", "{}"))  # an exploration's parameters

@@ -74,9 +74,13 @@ pub const TRAIL_PEAK_RANGE: [Real; 2] = [-0.2, 0.2];
 /// The share of the force's peak the axle's force must fall by, with the driver steering further
 /// in, for the peak to count (the bus's noise in |F_yf| / F_zf is about 0.002).
 pub const PEAK_FALL: Real = 0.03;
-/// m/s: the rack speed from which the driver steers in (a ramp steer of 20 deg/s at the wheel
-/// moves the rack about 3 mm/s).
+/// m/s: the rack's speed outwards from which the driver steers in (a ramp steer of 20 deg/s at
+/// the wheel moves the rack about 3 mm/s), and the time constant (s) of its low-pass: past the
+/// force's peak the estimated rack speed dips to a fifth of its mean for a few samples at a
+/// time (measured on the population's limit drive, sample 18: 2.8 mm/s mean, 0.6 mm/s least), and
+/// each dip ended the corner's search.
 pub const PEAK_STEER_SPEED: Real = 1e-3;
+pub const PEAK_STEER_TIME: Real = 0.1;
 /// |F_yf| / F_zf from which a peak is taken (below, a trail that low is more likely the
 /// estimate's error than the tyre's).
 pub const PEAK_Y_MIN: Real = 0.2;
@@ -198,7 +202,7 @@ impl Default for GripState {
 }
 
 /// Words of [`GripState::save`].
-pub const WORDS: usize = DELAY_MAX + 29;
+pub const WORDS: usize = DELAY_MAX + 30;
 
 impl GripState {
     /// The state of a run that starts from the design's carried-over values.
@@ -245,7 +249,7 @@ impl GripState {
         out.extend(self.fit);
         out.extend([self.phase as Real, self.trail_peak, self.peak.y_max, self.peak.readings, self.peak.phase]);
         out.extend(self.peak.mu_sums);
-        out.extend([self.peak.passed]);
+        out.extend([self.peak.passed, self.peak.outwards]);
     }
 
     /// The state of [`GripState::save`]'s words, or None for the wrong number of words or
@@ -283,7 +287,7 @@ impl GripState {
         s.trail_peak = trail_peak;
         let mut mu_sums = [0.0; 5];
         mu_sums.copy_from_slice(&w[23..28]);
-        s.peak = PeakTracker { y_max, mu_sums, readings, phase: peak_phase, passed };
+        s.peak = PeakTracker { y_max, mu_sums, readings, phase: peak_phase, passed, outwards: w[29] };
         Some(s)
     }
 }
@@ -375,6 +379,8 @@ pub struct PeakTracker {
     /// 1 once this corner's peak has passed: the force falls on as the driver steers further in,
     /// no second peak, until the driver stops steering in
     pub passed: Real,
+    /// m/s: the rack's speed outwards (sign(x_r) v_r) through the low-pass `PEAK_STEER_TIME`
+    pub outwards: Real,
 }
 
 impl PeakTracker {
@@ -385,7 +391,7 @@ impl PeakTracker {
         if !steering_in {
             // Holding the wheel (a steady corner, a jump to a slippery road) or steering back:
             // a fall of the force there is no peak of the tyre's.
-            *self = PeakTracker::default();
+            *self = PeakTracker { outwards: self.outwards, ..PeakTracker::default() };
             return None;
         }
         if self.passed != 0.0 {
@@ -409,7 +415,7 @@ impl PeakTracker {
             return None;
         }
         let (mu, readings, sums) = (self.y_max, self.readings, self.mu_sums);
-        *self = PeakTracker { passed: 1.0, ..PeakTracker::default() };
+        *self = PeakTracker { passed: 1.0, outwards: self.outwards, ..PeakTracker::default() };
         if readings < PEAK_READINGS {
             return None;
         }
@@ -513,7 +519,9 @@ pub fn step(g: &Grip, s: &mut GripState, u: &GripInputs) {
     let trail = if learnable > 0.0 || seen > 0.0 { s.moment.x / f_yf } else { g.n_c + g.n_p0 };
     s.trail = trail;
     let rho = (trail / s.trail_scale - g.n_c) / g.n_p0;
-    let steering_in = u.x_r * u.v_r > 0.0 && u.v_r.abs() > PEAK_STEER_SPEED;
+    let outwards = if u.x_r < 0.0 { -u.v_r } else { u.v_r };
+    s.peak.outwards += (g.ts / PEAK_STEER_TIME) * (outwards - s.peak.outwards);
+    let steering_in = s.peak.outwards > PEAK_STEER_SPEED;
     let y_lateral = if moving { (g.mass * g.l_r * s.a_y.x / l / f_zf).abs() } else { 0.0 };
     if let Some(at_peak) = s.peak.step(y, y_lateral, rho, seen > 0.0 && moving, steering_in && moving) {
         if g.learn_peak {
@@ -695,13 +703,14 @@ mod tests {
     /// `peak` + (1 - `peak`) times the brush's: eta = sin(1.3 atan(s)) / 1 over the slip measure s,
     /// which grows with the rack's travel (the force peaks at s = tan(pi / 2.6), then falls), the
     /// trail after the peak falling on below `peak`. The bus's a_y is `grip_delay` late, as in a
-    /// car. Returns the state after `seconds` and mu_est's worst error in a steady corner at
-    /// 75 % on the same tyre afterwards.
+    /// car. Without `turn_in` the wheel is held at a slip short of the peak (utilisation 0.85)
+    /// while mu falls from `mu` to `mu_end`. Returns the state after `seconds` and mu_est's worst
+    /// error in a steady corner at 75 % on the same tyre afterwards (on `mu`).
     fn ramp_past_the_peak(
         g: &Grip,
         start: GripState,
         peak: f64,
-        mu: f64,
+        (mu, mu_end): (f64, f64),
         seconds: f64,
         turn_in: bool,
     ) -> (GripState, f64) {
@@ -725,12 +734,13 @@ mod tests {
         let inputs = |t: f64| {
             let x_r = x_at(t);
             let (s_now, s_bus) = (slip(t), slip((t - 0.025).max(0.0)));
-            let f_yf = eta_at(s_now) * mu * fz;
+            let mu_at = |t: f64| if seconds > 0.0 { mu + (mu_end - mu) * t / seconds } else { mu };
+            let f_yf = eta_at(s_now) * mu_at(t) * fz;
             let i_li = g.i_li0 + g.i_li2 * x_r * x_r;
             let steer_rate = (g.i_li0 + 3.0 * g.i_li2 * x_r * x_r) * v_r;
             let moment =
                 (g.n_c + g.n_p0 * rho_at(s_now)) * f_yf + g.k_w * i_li * x_r + g.turn_damping * steer_rate / v_x;
-            let a_y = eta_at(s_bus) * mu * fz * (g.l_f + g.l_r) / (g.mass * g.l_r);
+            let a_y = eta_at(s_bus) * mu_at((t - 0.025).max(0.0)) * fz * (g.l_f + g.l_r) / (g.mass * g.l_r);
             // The yaw rate held: its rate would add to F_yf_est what the tyre does not carry here.
             GripInputs { f_r: moment * i_li, x_r, v_r, valid: true, v_x, a_y, omega_z: 0.3 }
         };
@@ -771,9 +781,9 @@ mod tests {
         let g = crate::design::grip(&crate::GripParams { trail_memory: 0.0, ..crate::GripParams::NOMINAL }, 1e-3, 8.6)
             .unwrap();
         for peak in [0.1, -0.1] {
-            let (_, before) = ramp_past_the_peak(&g, GripState::new(&g), peak, 0.8, 0.0, true);
+            let (_, before) = ramp_past_the_peak(&g, GripState::new(&g), peak, (0.8, 0.8), 0.0, true);
             assert!(before > 0.04, "{peak}: the brush's curve reads mu {before} off");
-            let (learned, _) = ramp_past_the_peak(&g, GripState::new(&g), peak, 0.5, 12.0, true);
+            let (learned, _) = ramp_past_the_peak(&g, GripState::new(&g), peak, (0.5, 0.5), 12.0, true);
             assert!(
                 (learned.trail_peak - peak / 2.0).abs() < 0.015,
                 "{peak}: one peak moves the start half way: {}",
@@ -781,9 +791,9 @@ mod tests {
             );
             let mut known = learned;
             for _ in 0..4 {
-                known = ramp_past_the_peak(&g, known, peak, 0.5, 12.0, true).0;
+                known = ramp_past_the_peak(&g, known, peak, (0.5, 0.5), 12.0, true).0;
             }
-            let (_, after) = ramp_past_the_peak(&g, known, peak, 0.8, 0.0, true);
+            let (_, after) = ramp_past_the_peak(&g, known, peak, (0.8, 0.8), 0.0, true);
             assert!((known.trail_peak - peak).abs() < 0.03, "{peak}: {}", known.trail_peak);
             assert!(after < 0.025 && after < before / 2.0, "{peak}: mu {after} off after learning ({before} before)");
         }
@@ -791,17 +801,17 @@ mod tests {
         let off =
             crate::design::grip(&crate::GripParams { learn_trail_peak: 0.0, ..crate::GripParams::NOMINAL }, 1e-3, 8.6)
                 .unwrap();
-        let (kept, _) = ramp_past_the_peak(&off, GripState::new(&off), 0.1, 0.5, 12.0, true);
+        let (kept, _) = ramp_past_the_peak(&off, GripState::new(&off), 0.1, (0.5, 0.5), 12.0, true);
         assert_eq!(kept.trail_peak, 0.0);
     }
 
     #[test]
     fn a_force_that_falls_while_the_wheel_is_held_is_no_peak() {
-        // Holding the wheel in a corner past the force's peak (the slip held beyond it, as after
-        // a jump to a slippery road): the force falls, the driver does not steer in, nothing is
-        // learned.
+        // Holding the wheel in a corner at 85 % while the road gets slippery (mu 0.8 -> 0.4, as
+        // in the mu jump): the force falls by half, the trail is read all along, but the driver
+        // does not steer in: nothing is learned.
         let g = design();
-        let (held, _) = ramp_past_the_peak(&g, GripState::new(&g), 0.1, 0.5, 12.0, false);
+        let (held, _) = ramp_past_the_peak(&g, GripState::new(&g), 0.1, (0.8, 0.4), 12.0, false);
         assert_eq!(held.trail_peak, 0.0);
     }
 

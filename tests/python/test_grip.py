@@ -136,3 +136,22 @@ def test_a_bad_grip_parameter_is_refused_by_name_and_another_instance_carries_on
         assert good.get("mu_est")[0] == 1.0
     finally:
         good.free()
+
+
+def test_a_car_that_has_been_at_its_limit_reads_mu_in_a_corner_for_a_tyre_the_brush_misreads():
+    # Population sample 18's tyre (shape C 1.37, its trail's zero late: B_t 1.94) reads mu 1.18
+    # through the brush's trail curve at 72 % utilisation on mu 1.0 (computed from the two tyre
+    # laws). Warm (the learning drive: the trail level known) the mu jump's corner before the
+    # jump is read that far off (measured P95 0.23); after the limit drive (a ramp steer past the
+    # force's peak on mu 0.45) the tyre's trail at its peak is learned (0.09: half way to the
+    # 0.19 that one peak says) and the same corner reads nearly twice as close (0.12).
+    kw = G.population_car(18)
+    warm = G.warm_start(**kw)
+    limit = G.limit_start(warm, **kw)
+    assert warm["trail_peak_start"] == 0.0 and limit["trail_peak_start"] > 0.05, limit
+    g = G.GRIP_SCENARIOS["grip_mu_jump"]
+    before = {}
+    for label, start in (("warm", warm), ("limit", limit)):
+        rec = G.run(g, duration=g.jump_time, observer_start=start, **kw)
+        before[label] = float(np.percentile(G.scored_errors(g, rec), 95))
+    assert before["warm"] > 1.5 * G.MU_TOLERANCE and before["limit"] < 0.6 * before["warm"], before
