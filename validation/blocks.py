@@ -122,6 +122,23 @@ class LeadFilter:
 
 
 @dataclass
+class SampleClock:
+    """The instants of a task sampled every `period` on a host that steps at t = k h: each the
+    sample count times the period, not a running sum of periods. A sum drifts from the host's
+    t by more than the tolerance: the ECU task's (1 ms) at 7.984 s, which skipped a sample, the
+    bus's (10 ms) at 2172.52 s, which shifted every later one."""
+    period: float
+    samples: int = 0
+
+    def due(self, t: float) -> bool:
+        """Whether a sample is due at t (and counts it: each instant once)."""
+        if t >= self.samples * self.period - 1e-9 * self.period:
+            self.samples += 1
+            return True
+        return False
+
+
+@dataclass
 class EcuAssist:
     """The EPS ECU's assist task, discrete at its own sample period like an ECU task: every
     `ts` it reads T_sen and the rotor speed and holds its torque command until the next sample.
@@ -163,7 +180,7 @@ class EcuAssist:
     ts: float = 1e-3               # s, the ECU task period
     linear_speed_gain: bool = False  # the first release's gain: linear in speed to 120 km/h
     # state
-    _samples: int = field(default=0, repr=False)
+    _clock: SampleClock | None = field(default=None, repr=False)
     _out: float = field(default=0.0, repr=False)
     _lead: LeadFilter | None = field(default=None, repr=False)
     _split: float | None = field(default=None, repr=False)
@@ -228,12 +245,12 @@ class EcuAssist:
         return max(-self.t_max, min(self.t_max, torque))
 
     def __call__(self, t: float, t_sen: float, omega_ro: float, speed_kmh: float) -> float:
-        """The command in force at time t: a new sample at each multiple of ts, held between.
-        The instants are the sample count times ts, not a running sum of ts: a sum drifts from
-        the host's t = k h (at t = 7.984 s by more than the tolerance, which skipped a sample)."""
-        if t >= self._samples * self.ts - 1e-9 * self.ts:
+        """The command in force at time t: a new sample at each multiple of ts (SampleClock),
+        held between."""
+        if self._clock is None:
+            self._clock = SampleClock(self.ts)
+        if self._clock.due(t):
             self._out = self.command(t_sen, omega_ro, speed_kmh)
-            self._samples += 1
         return self._out
 
     @classmethod
@@ -377,17 +394,16 @@ class VehicleBus:
     rng: np.random.Generator = field(init=False)
     _queue: list = field(default_factory=list)
     _held: tuple = (0.0, 0.0, 0.0)
-    _samples: int = 0
+    clock: SampleClock = field(init=False)
 
     def __post_init__(self):
         self.rng = np.random.default_rng(self.seed)
+        self.clock = SampleClock(self.period)
 
     def __call__(self, t: float, v_x: float, a_y: float, yaw_rate: float) -> tuple[float, float, float]:
-        """What the observer sees at t, given the vehicle's true signals at t. The bus samples
-        at the sample count times the period (a running sum of periods drifts from the host's
-        t = k h: by more than the tolerance at 2172.52 s, which shifted every later sample)."""
-        if t >= self._samples * self.period - 1e-9:
-            self._samples += 1
+        """What the observer sees at t, given the vehicle's true signals at t; the bus samples
+        on its SampleClock."""
+        if self.clock.due(t):
             noisy = (max(0.0, v_x + self.rng.normal(0.0, self.noise_v_x)) if v_x > 0.0 else 0.0,
                      a_y + self.rng.normal(0.0, self.noise_a_y), yaw_rate + self.rng.normal(0.0, self.noise_yaw_rate))
             self._queue.append((t + self.latency, noisy))

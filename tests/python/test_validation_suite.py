@@ -356,8 +356,8 @@ def test_the_ecu_task_and_the_bus_sample_on_their_period_however_long_the_run():
     bus.rng = type("Quiet", (), {"normal": lambda self, mean, sd: 0.0})()  # the noise's draws: most of a call's time
     taken = 0
     for k in range(2173000):
-        before = bus._samples
+        before = bus.clock.samples
         bus(k * h, 0.0, 1.0, 0.1)
-        taken += bus._samples - before
-        assert bus._samples - before == (k % 10 == 0), k
+        taken += bus.clock.samples - before
+        assert bus.clock.samples - before == (k % 10 == 0), k
     assert taken == 217300
