@@ -50,8 +50,8 @@
 //! the friction before) but used only where `learn_inertia` says the load has no dynamics of its
 //! own (a test bench): a car's tyres put their relaxation into the rack's acceleration too.
 //!
-//! With vehicle signals the load model's force is a third measurement of F_r where the rack
-//! sticks once the fit is good (its confidence, 1 - residual / power, at least
+//! With vehicle signals, or on a test bench, the load model's force is a third measurement of
+//! F_r where the rack sticks once the fit is good (its confidence, 1 - residual / power, at least
 //! `min_confidence`; [`super::two_mass`] tabulates the gains): there the steering signals cannot
 //! tell F_r from friction and the estimate rests on it (`load_share`).
 
@@ -439,6 +439,15 @@ impl Learning {
         } else {
             0.0
         }
+    }
+
+    /// Whether the load model is a model of the rack force, so that its force can be a
+    /// measurement of F_r where the rack sticks: with vehicle signals, or on a test bench
+    /// (`learn_inertia` on: the load is static, a spring and a damper of x and v, which the load
+    /// model's x, x^3 and v terms are). A car without its bus is neither: x and v alone are no
+    /// model of its rack force.
+    pub fn load_is_a_model(&self, vehicle: &Vehicle) -> bool {
+        present(vehicle) || self.learn_inertia != 0.0
     }
 
     /// The yaw acceleration of the regression filter (rad/s^2): the derivative of its yaw rate.

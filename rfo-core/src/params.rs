@@ -162,6 +162,8 @@ params! {
     stiffness_scale_start = 1.0, "1";
     // How well an earlier run knew the friction scale it hands over (learn.rs, issue 23)
     friction_scale_sd_start = 0.0, "1";
+    // The load model's noise on a test bench (learn_inertia), where it is the bench's load (issue 23)
+    sigma_v_load_bench = 100.0, "N";
 }
 
 params! {

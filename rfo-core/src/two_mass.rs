@@ -46,8 +46,9 @@
 //! are cut short, give no measurement, and sliding alone never moves theta.
 //!
 //! Learning the gear (`learn_gear`, [`super::learn`], which replaces the adaptation when on):
-//! theta is the identified friction level, and with vehicle signals the identified load model's
-//! force is a third measurement of F_r (row e_F of C, noise sigma_v_load) at the table's entries
+//! theta is the identified friction level, and with vehicle signals or on a bench the identified
+//! load model's force is a third measurement of F_r (row e_F of C, noise sigma_v_load, on a bench
+//! sigma_v_load_bench) at the table's entries
 //! where the rack sticks (slope from `STICK_SLOPE` on); each entry also holds the share of a
 //! constant load measurement in the estimate, the DC gain [(I - A (I - L C))^-1 A L]_(F, load).
 //!
@@ -588,9 +589,9 @@ impl<T: Borrow<Tables>> TwoMass<T> {
                 // the predicted speed, four exponentials) is not read, so it is not computed.
                 let phi = learn::regressors(0.0, e.x[2] + origin, e.x[3], vehicle, yaw_acc, l.design.steer(&e.learned));
                 e.load = l.design.load(&e.learned, &phi);
-                // Only with vehicle signals: without them (the bench, parking, a car that gives
-                // none) the load model of x and v alone is no model of a car's rack force.
-                if learn::present(vehicle) && e.learned.confidence(&l.design) >= l.design.min_confidence {
+                // Only where the load model is a model (vehicle signals, or a bench's static
+                // load): a car without its bus, or parking, gives x and v alone.
+                if l.design.load_is_a_model(vehicle) && e.learned.confidence(&l.design) >= l.design.min_confidence {
                     // The load model's force as a third measurement of F_r.
                     let gain = self.t().load_gain[k] * (1.0 - w) + self.t().load_gain[k + 1] * w;
                     e.load_share = self.t().load_share[k] * (1.0 - w) + self.t().load_share[k + 1] * w;

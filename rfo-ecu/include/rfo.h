@@ -132,6 +132,7 @@ typedef struct rfo_params {
     double learn_stiffness; /* 0 or 1, or a count */
     double stiffness_scale_start; /* 1 */
     double friction_scale_sd_start; /* 1 */
+    double sigma_v_load_bench; /* N */
 } rfo_params;
 
 /* The grip estimate's parameters: the FMU's, same names, units and nominal values. */

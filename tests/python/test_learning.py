@@ -123,6 +123,23 @@ def test_on_the_bench_the_rotor_sides_inertia_is_learned_and_the_estimate_follow
     assert F.error_figures(rec)["rms_rel"] < 0.5 * F.error_figures(fixed)["rms_rel"]
 
 
+def test_on_the_bench_the_learned_load_carries_the_estimate_where_the_rack_sticks():
+    # The worn gear (twice the friction) on the bench, warm: where its rack sticks the steering
+    # signals cannot tell F_r from friction, and a bench's load is static (a spring and a damper
+    # of x and v), which the load model fits: its force is a measurement of F_r there, at the
+    # bench's noise (sigma_v_load_bench). Measured 2026-12-18: 2.83 % (issue 23's target 3 %),
+    # 10.4 % without the load path (the same run's observer given a noise of 1e6 N), 5.6 % at the
+    # car's 300 N.
+    sc = S.SCENARIOS["bench_torque_sweep"]
+    worn = plant("worn_gear")
+    warm = S.warm_start(sc, plant_start=worn)
+    rec = S.cosimulate(sc, plant_start=worn, observer_start=warm,
+                       also={"no load path": dict(warm, sigma_v_load_bench=1e6)})
+    with_load = F.error_figures(rec)["rms_rel"]
+    without = F.error_figures(dict(rec, F_r_est=rec["F_r_est no load path"]))["rms_rel"]
+    assert with_load < 0.035 and with_load < 0.5 * without, (with_load, without)
+
+
 def test_in_a_car_the_inertia_is_its_start_value():
     # learn_inertia off (the default): a car's fit takes the tyres' relaxation into the
     # acceleration too, so the bench's value (inertia_scale_start) is used as it is.

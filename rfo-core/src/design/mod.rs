@@ -277,6 +277,7 @@ fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Erro
             P::learn_memory,
             P::learn_residual,
             P::sigma_v_load,
+            P::sigma_v_load_bench,
             P::learn_filter,
             P::learn_balance_time,
             P::learn_speed,
@@ -350,7 +351,12 @@ fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Erro
             friction_sd_start: v.friction_scale_sd_start,
         };
         let start = learn::Coefficients::from(LEARNED_START.map(|p| v.get(p)));
-        (design, start, v.sigma_v_load)
+        // The load model's noise: on a bench its force is the bench's static load, which the
+        // fit describes better than a car's (measured 2026-12-18, worn gear, bench torque sweep
+        // warm: 5.6 % with 300 N, 2.8 % with 100 N, 2.4 % with 30 N; the force sweep, whose
+        // load no model describes, 16.2 / 16.9 / 17.4 %).
+        let load_noise = if v.learn_inertia != 0.0 { v.sigma_v_load_bench } else { v.sigma_v_load };
+        (design, start, load_noise)
     });
     // The 2-mass model's own mode (mode.rs): the rotor side against the rack side on c_s.
     let mode_hz =

@@ -135,8 +135,8 @@ model_variables! {
     learn_memory: Real Parameter Fixed = 1.0e5, "s", "Model 2 learning: memory of the friction level (temperature, wear): its random walk per learned sample is its prior variance times T_s / learn_memory; the load model keeps all it learned", min = 0.0;
     learn_settle: Real Parameter Fixed = 0.03, "s", "Model 2 learning: how long the rack must slide in one direction before a sample is learned from", min = 0.0;
     learn_residual: Real Parameter Fixed = 20.0, "N", "Model 2 learning: standard deviation of the identification's residual (the load model's misfit where the rack slides)", min = 0.0;
-    learn_confidence_min: Real Parameter Fixed = 0.9, "1", "Model 2 learning: with vehicle signals the load model serves as a third measurement of F_r where the rack sticks once learn_confidence reaches this", min = 0.0, max = 1.0;
-    sigma_v_load: Real Parameter Fixed = 300.0, "N", "Model 2 learning: measurement noise of the load model's force as a third measurement of F_r where the rack sticks (vehicle signals present)", min = 0.0;
+    learn_confidence_min: Real Parameter Fixed = 0.9, "1", "Model 2 learning: with vehicle signals, or on a bench (learn_inertia), the load model serves as a third measurement of F_r where the rack sticks once learn_confidence reaches this", min = 0.0, max = 1.0;
+    sigma_v_load: Real Parameter Fixed = 300.0, "N", "Model 2 learning: measurement noise of the load model's force as a third measurement of F_r where the rack sticks with vehicle signals (on a bench, learn_inertia on: sigma_v_load_bench)", min = 0.0;
     friction_scale_start: Real Parameter Fixed = 1.0, "1", "Model 2 learning: friction scale to start from (the friction_scale output of an earlier run to carry it over)", min = 0.3, max = 3.0;
     load_k_x_start: Real Parameter Fixed = 0.0, "N/m", "Model 2 learning: load model's rack-position coefficient to start from (load_k_x of an earlier run)";
     load_k_x3_start: Real Parameter Fixed = 0.0, "N/m3", "Model 2 learning: load model's cubic rack-position coefficient to start from (load_k_x3 of an earlier run)";
@@ -156,7 +156,7 @@ model_variables! {
     load_k_r: Real Output Continuous = 0.0, "N.s/rad", "Model 2 learning: identified load model, yaw-rate coefficient";
     learn_balance_time: Real Parameter Fixed = 5.0, "s", "Model 2 learning: a sample is learned from only if the rack slid in each direction at least 5 % of this recent time (one way only, friction and load cannot be told apart)", min = 0.0;
     learn_speed: Real Parameter Fixed = 0.0015, "m/s", "Model 2 learning: the rack speed beyond which it slides for the identification (slower, the friction is in its Stribeck range and the estimate's error is not the friction law's)", min = 0.0;
-    load_share: Real Output Continuous = 0.0, "1", "Model 2 learning: how far the estimate rests on the load model (vehicle path) rather than the steering signals, the DC gain from the load model's force to F_r_est at the present friction slope (0: not used)";
+    load_share: Real Output Continuous = 0.0, "1", "Model 2 learning: how far the estimate rests on the load model (the vehicle path, or a bench's load) rather than the steering signals, the DC gain from the load model's force to F_r_est at the present friction slope (0: not used)";
     // Grip from the rack force (rfo-core grip.rs, issue 28): appended, so earlier value references stay
     grip_utilisation: Real Output Continuous = 0.0, "1", "Front axle's friction utilisation |F_yf| / (mu F_zf), 0..1: from the trail (the aligning moment in F_r_est over F_yf_est, brush tyre model) where |F_yf| > 0.1 F_zf, else |F_yf| / (mu_est F_zf); 0 below v_x 5 m/s";
     mu_est: Real Output Continuous = 0.0, "1", "Road friction coefficient estimate: |F_yf| / (grip_utilisation F_zf) while observable (grip_confidence > 0), else held (starts at mu_start); never below the friction in use";
@@ -181,7 +181,7 @@ model_variables! {
     // The rotor side's inertia learned (issue 23): appended, so earlier value references stay
     inertia_scale: Real Output Continuous = 1.0, "1", "Model 2 learning: the rotor side's inertia (rotor, belt, ball nut) in use relative to J_ro and J_ba, learned from the acceleration where the rack slides both ways with learn_inertia (0.7-1.5; else and until known to 2 % inertia_scale_start)";
     inertia_scale_start: Real Parameter Fixed = 1.0, "1", "Model 2 learning: inertia scale to start from (the inertia_scale output of an earlier run to carry it over)", min = 0.7, max = 1.5;
-    learn_inertia: Boolean Parameter Fixed = 0.0, "", "Model 2 learning: use the learned inertia scale (on a test bench: in a car the tyres' relaxation is in the rack's acceleration too and biases it; there inertia_scale_start from the bench is used)";
+    learn_inertia: Boolean Parameter Fixed = 0.0, "", "Model 2 learning: on a test bench: use the learned inertia scale, and the load model (a static load of x and v) as a measurement of F_r where the rack sticks (in a car the tyres' relaxation is in the rack's acceleration too and biases it; there inertia_scale_start from the bench is used)";
     // The gear's own mode notched out of the estimate (issue 23): appended, so earlier value references stay
     mode_filter: Boolean Parameter Fixed = 1.0, "", "Model 2: notch F_r_est at the gear's own mode (the rotor side against the rack side on the ball screw and belt), which rings where the rack slides slowly on its falling friction; the notch follows the ring's frequency (mode_frequency), a lead keeps the phase below it";
     mode_frequency: Real Output Continuous = 0.0, "Hz", "Model 2: the frequency F_r_est is notched at: the gear's mode, from the 2-mass model (sqrt(c_s (1/M_m + 1/m_2)) / 2 pi) and then the ring's own (0.5-1.5 times the model's); 0 with mode_filter off or the paper's observer";
@@ -198,4 +198,6 @@ model_variables! {
     trail_peak: Real Output Continuous = 0.0, "1", "The tyre's pneumatic trail at its lateral force's peak relative to n_p0 (the brush tyre's 0; a real tyre's trail passes 0 before or after its peak): the trail ratio is read as trail_peak + (1 - trail_peak) times the brush tyre's; learned in a corner whose force falls 3 % from its peak while the driver steers further in, as the value whose readings of mu before the peak meet the peak's (-0.2..0.2); carry it over as trail_peak_start";
     learn_trail_peak: Boolean Parameter Fixed = 1.0, "", "Learn trail_peak at the axle force's peaks (else it stays trail_peak_start)";
     trail_peak_start: Real Parameter Fixed = 0.0, "1", "trail_peak to start from (the trail_peak output of an earlier run, on any road, to carry it over); 0: the brush tyre's", min = -0.2, max = 0.2;
+    // The load model as a measurement on a test bench (issue 23): appended
+    sigma_v_load_bench: Real Parameter Fixed = 100.0, "N", "Model 2 learning on a test bench (learn_inertia on): measurement noise of the load model's force as a third measurement of F_r where the rack sticks (the bench's load is static, a spring and damper of x and v that the load model fits; in a car sigma_v_load)", min = 0.0;
 }
