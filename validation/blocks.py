@@ -180,12 +180,15 @@ class EcuAssist:
     ts: float = 1e-3               # s, the ECU task period
     linear_speed_gain: bool = False  # the first release's gain: linear in speed to 120 km/h
     # state
-    _clock: SampleClock | None = field(default=None, repr=False)
+    _clock: SampleClock = field(init=False, repr=False)
     _out: float = field(default=0.0, repr=False)
     _lead: LeadFilter | None = field(default=None, repr=False)
     _split: float | None = field(default=None, repr=False)
     _omega_filtered: float | None = field(default=None, repr=False)
     last_compensated: float = field(default=0.0, repr=False)
+
+    def __post_init__(self):
+        self._clock = SampleClock(self.ts)
 
     def gain(self, speed_kmh: float) -> float:
         if self.linear_speed_gain:
@@ -247,8 +250,6 @@ class EcuAssist:
     def __call__(self, t: float, t_sen: float, omega_ro: float, speed_kmh: float) -> float:
         """The command in force at time t: a new sample at each multiple of ts (SampleClock),
         held between."""
-        if self._clock is None:
-            self._clock = SampleClock(self.ts)
         if self._clock.due(t):
             self._out = self.command(t_sen, omega_ro, speed_kmh)
         return self._out

@@ -384,6 +384,15 @@ pub struct PeakTracker {
 }
 
 impl PeakTracker {
+    /// Whether the driver steers in at rack position `x_r` and speed `v_r` (m, m/s): the rack's
+    /// speed outwards through the low-pass `PEAK_STEER_TIME` (one update per sample of `ts` s)
+    /// beyond `PEAK_STEER_SPEED`.
+    pub fn steering_in(&mut self, x_r: Real, v_r: Real, ts: Real) -> bool {
+        let outwards = if x_r < 0.0 { -v_r } else { v_r };
+        self.outwards += (ts / PEAK_STEER_TIME) * (outwards - self.outwards);
+        self.outwards > PEAK_STEER_SPEED
+    }
+
     /// One sample at |F_yf| / F_zf `y` (for the peak: `y_lateral`, its lateral acceleration's
     /// part) and trail ratio `rho` (`read`: the trail is read), the driver steering in or not;
     /// returns the trail ratio at the peak of a corner whose peak has just passed.
@@ -519,9 +528,7 @@ pub fn step(g: &Grip, s: &mut GripState, u: &GripInputs) {
     let trail = if learnable > 0.0 || seen > 0.0 { s.moment.x / f_yf } else { g.n_c + g.n_p0 };
     s.trail = trail;
     let rho = (trail / s.trail_scale - g.n_c) / g.n_p0;
-    let outwards = if u.x_r < 0.0 { -u.v_r } else { u.v_r };
-    s.peak.outwards += (g.ts / PEAK_STEER_TIME) * (outwards - s.peak.outwards);
-    let steering_in = s.peak.outwards > PEAK_STEER_SPEED;
+    let steering_in = s.peak.steering_in(u.x_r, u.v_r, g.ts);
     let y_lateral = if moving { (g.mass * g.l_r * s.a_y.x / l / f_zf).abs() } else { 0.0 };
     if let Some(at_peak) = s.peak.step(y, y_lateral, rho, seen > 0.0 && moving, steering_in && moving) {
         if g.learn_peak {

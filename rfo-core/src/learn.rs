@@ -339,7 +339,7 @@ impl Learned {
     /// bus's signals, 1.29 steering-only), so it is learned where the load has no dynamics of
     /// its own, on a test bench (the end of the line), and carried over.
     pub fn inertia(&self, d: &Learning, start: Real) -> Real {
-        let kappa = if d.learn_inertia == 0.0
+        let kappa = if !d.on_bench()
             || self.updates < d.min_updates
             || math::sqrt(self.variance(INERTIA)) > MAX_INERTIA_SD * d.inertia_unit()
             || self.confidence(d) < FRICTION_CONFIDENCE
@@ -434,11 +434,18 @@ impl Learning {
     /// where it only doubled the spring's x (measured: bench torque sweep cold 2.95 -> 4.33 %,
     /// warm 3.67 -> 4.11 on the population's worst, with it).
     pub fn steer(&self, s: &Learned) -> Real {
-        if self.learn_inertia == 0.0 {
+        if !self.on_bench() {
             s.steer
         } else {
             0.0
         }
+    }
+
+    /// Whether the observer runs on a test bench (`learn_inertia` on): a load without dynamics
+    /// of its own, where the rotor side's inertia is learned and used, a_y has no stand-in and
+    /// the load model is the bench's load.
+    pub fn on_bench(&self) -> bool {
+        self.learn_inertia != 0.0
     }
 
     /// Whether the load model is a model of the rack force, so that its force can be a
@@ -447,7 +454,7 @@ impl Learning {
     /// model's x, x^3 and v terms are). A car without its bus is neither: x and v alone are no
     /// model of its rack force.
     pub fn load_is_a_model(&self, vehicle: &Vehicle) -> bool {
-        present(vehicle) || self.learn_inertia != 0.0
+        present(vehicle) || self.on_bench()
     }
 
     /// The yaw acceleration of the regression filter (rad/s^2): the derivative of its yaw rate.

@@ -355,7 +355,7 @@ fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Erro
         // fit describes better than a car's (measured 2026-12-18, worn gear, bench torque sweep
         // warm: 5.6 % with 300 N, 2.8 % with 100 N, 2.4 % with 30 N; the force sweep, whose
         // load no model describes, 16.2 / 16.9 / 17.4 %).
-        let load_noise = if v.learn_inertia != 0.0 { v.sigma_v_load_bench } else { v.sigma_v_load };
+        let load_noise = if design.on_bench() { v.sigma_v_load_bench } else { v.sigma_v_load };
         (design, start, load_noise)
     });
     // The 2-mass model's own mode (mode.rs): the rotor side against the rack side on c_s.
