@@ -316,26 +316,42 @@ pub fn trail_ratio(u: Real) -> Real {
     3.0 * u * u * u / (1.0 + u + u * u)
 }
 
+/// Below this trail ratio the utilisation is 1 (its error rho / 3 at most).
+const RHO_TINY: Real = 1e-24;
+
+/// u / rho^(1/3) at the root of the brush's cubic, over s = rho^(1/3) in [0, 1]: a polynomial
+/// (least squares on a Chebyshev basis, degree 4) within 9.2e-6 of it, whose coefficients in s
+/// are these (from 3^(-1/3) at s = 0 to 1 at s = 1).
+const ROOT_OVER_CBRT: [Real; 5] = [0.693_355_525, 0.160_406_222, 0.110_170_886, 0.024_753_980, 0.011_322_579];
+
+/// The share by which the iteration's start is raised above the polynomial's value, so that it
+/// bounds the root from above: the polynomial's error and the cube root's (1e-6 after its Halley
+/// step) with room.
+const ROOT_START_MARGIN: Real = 3e-5;
+
 /// The brush model's utilisation 1 - u^3 at the trail ratio rho (clamped to [0, 1]): u solves
-/// 3 u^3 = rho (1 + u + u^2), by Newton's method from u = rho^(1/3), an upper bound (as
-/// 1 + u + u^2 <= 3) where the residual is convex and not negative, so that the iterates fall
-/// monotonically to the root (a fixed count: the same work, and bits, on every call).
+/// 3 u^3 = rho (1 + u + u^2). The start: s = rho^(1/3) (the bits' estimate and one Halley step),
+/// times [`ROOT_OVER_CBRT`] raised by [`ROOT_START_MARGIN`], an upper bound of u within 6e-5
+/// where the residual is convex and not negative, so that two Newton steps fall monotonically to
+/// the root (within 1e-15 of the utilisation over the whole range; a fixed count: the same work,
+/// and bits, on every call; three divisions).
 pub fn utilisation_from_trail(rho: Real) -> Real {
     let rho = if rho > 1.0 {
         1.0
-    } else if rho > 0.0 {
+    } else if rho > RHO_TINY {
         rho
     } else {
         // NaN too: no trail left.
-        0.0
+        return 1.0;
     };
-    let mut u: Real = math::cbrt(rho);
-    for _ in 0..5 {
+    let s = math::cbrt_estimate(rho);
+    let s3 = s * s * s;
+    let s = s * (s3 + 2.0 * rho) / (2.0 * s3 + rho);
+    let [c0, c1, c2, c3, c4] = ROOT_OVER_CBRT;
+    let mut u = s * (c0 + s * (c1 + s * (c2 + s * (c3 + s * c4)))) * (1.0 + ROOT_START_MARGIN);
+    for _ in 0..2 {
         let f = 3.0 * u * u * u - rho * (1.0 + u + u * u);
         let df = 9.0 * u * u - rho * (1.0 + 2.0 * u);
-        if !(df > 0.0) {
-            break;
-        }
         u -= f / df;
     }
     let u = if u > 0.0 { u } else { 0.0 };
@@ -513,15 +529,16 @@ pub fn step(g: &Grip, s: &mut GripState, u: &GripInputs) {
     let moving = bus && u.v_x >= SPEED_MIN && valid;
     let y = if moving { (f_yf / f_zf).abs() } else { 0.0 };
     // How far the trail can be read: nothing below Y_MIN, fully from twice that, and not while
-    // the force changes fast (its rate from a_y's: the yaw jerk is left out).
-    let l = g.l_f + g.l_r;
-    let y_rate = (g.mass * g.l_r * s.a_y.rate / l / f_zf).abs();
-    let steady = clamp01(2.0 - 2.0 * y_rate / (RATE_MAX * y));
+    // the force changes fast (its rate from a_y's: the yaw jerk is left out). The lateral
+    // acceleration's part of y is m l_r a_y / l over m g l_r / l: a_y / g.
+    let y_rate = (s.a_y.rate * (1.0 / GRAVITY)).abs();
+    let rate_share = y_rate / (RATE_MAX * y);
+    let steady = clamp01(2.0 - 2.0 * rate_share);
     // Unloading (|a_y| falling) mu is read from the trail only while the force changes
     // UNLOADING_RATE times slower: the aligning moment and F_yf_est part most there (measured on
     // the sine with dwell: mu_est fell to 0.30 on mu 0.5 through the force's reversal).
     let unloading = s.a_y.rate * s.a_y.x < 0.0;
-    let unloaded = if unloading { clamp01(2.0 - 2.0 * y_rate / (RATE_MAX * UNLOADING_RATE * y)) } else { 1.0 };
+    let unloaded = if unloading { clamp01(2.0 - 2.0 * rate_share * (1.0 / UNLOADING_RATE)) } else { 1.0 };
     let seen = if moving { clamp01((y - Y_MIN) / Y_MIN) * steady } else { 0.0 };
     let learnable =
         if moving && y < TRAIL_LEARN_Y[1] { clamp01((y - TRAIL_LEARN_Y[0]) / TRAIL_LEARN_Y[0]) * steady } else { 0.0 };
@@ -529,7 +546,7 @@ pub fn step(g: &Grip, s: &mut GripState, u: &GripInputs) {
     s.trail = trail;
     let rho = (trail / s.trail_scale - g.n_c) / g.n_p0;
     let steering_in = s.peak.steering_in(u.x_r, u.v_r, g.ts);
-    let y_lateral = if moving { (g.mass * g.l_r * s.a_y.x / l / f_zf).abs() } else { 0.0 };
+    let y_lateral = if moving { (s.a_y.x * (1.0 / GRAVITY)).abs() } else { 0.0 };
     if let Some(at_peak) = s.peak.step(y, y_lateral, rho, seen > 0.0 && moving, steering_in && moving) {
         if g.learn_peak {
             s.trail_peak = clamp(s.trail_peak + PEAK_GAIN * (at_peak - s.trail_peak), TRAIL_PEAK_RANGE);
@@ -578,6 +595,32 @@ mod tests {
         assert_eq!(utilisation_from_trail(f64::NAN), 1.0);
         assert_eq!(utilisation_from_trail(2.0), 0.0);
         assert_eq!(utilisation_from_trail(-1.0), 1.0);
+    }
+
+    #[test]
+    fn the_inversion_holds_over_every_decade_of_the_trail_ratio() {
+        // Against bisection on the brush's trail ratio (monotone in u): from 1e-24 (below it
+        // the utilisation is 1) to 1, within 1e-15 of the utilisation; the start of the Newton
+        // steps is an upper bound, or two steps would not get there from the polynomial's 1e-5.
+        for k in 0..=24_000 {
+            let rho = if k == 24_000 { 1.0 } else { 10f64.powf(-24.0 + k as f64 / 1000.0) };
+            let (mut lo, mut hi) = (0.0f64, 1.0f64);
+            for _ in 0..80 {
+                let mid = 0.5 * (lo + hi);
+                if trail_ratio(mid) > rho {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            let eta = 1.0 - lo * lo * lo;
+            assert!(
+                (utilisation_from_trail(rho) - eta).abs() < 1e-15,
+                "rho {rho:e}: {} against {eta}",
+                utilisation_from_trail(rho)
+            );
+        }
+        assert_eq!(utilisation_from_trail(1e-25), 1.0);
     }
 
     #[test]

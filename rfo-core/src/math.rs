@@ -57,9 +57,10 @@ pub fn atan2(y: Real, x: Real) -> Real {
     <Real as Elementary>::atan2(y, x)
 }
 
+/// A cube root within 3.2 % for a positive normal x ([`Elementary::cbrt_estimate`]).
 #[inline]
-pub fn cbrt(x: Real) -> Real {
-    <Real as Elementary>::cbrt(x)
+pub fn cbrt_estimate(x: Real) -> Real {
+    <Real as Elementary>::cbrt_estimate(x)
 }
 
 /// x^2 (what std's `powi(2)` computes: one product).

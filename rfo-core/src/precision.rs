@@ -21,11 +21,14 @@ pub trait Elementary: Copy {
     fn trunc(x: Self) -> Self;
     fn hypot(x: Self, y: Self) -> Self;
     fn atan2(y: Self, x: Self) -> Self;
-    fn cbrt(x: Self) -> Self;
+    /// A cube root within 3.2 % for a positive normal x, from the bits: the exponent (and the
+    /// mantissa with it) divided by three, less the bias that centres the error (the start of
+    /// [`crate::grip::utilisation_from_trail`]'s iteration, no libm call).
+    fn cbrt_estimate(x: Self) -> Self;
 }
 
 macro_rules! elementary {
-    ($t:ty: $exp:ident $exp_m1:ident $ln:ident $ln_1p:ident $sqrt:ident $pow:ident $round:ident $trunc:ident $hypot:ident $atan2:ident $cbrt:ident) => {
+    ($t:ty, $cbrt_bias:literal: $exp:ident $exp_m1:ident $ln:ident $ln_1p:ident $sqrt:ident $pow:ident $round:ident $trunc:ident $hypot:ident $atan2:ident) => {
         impl Elementary for $t {
             #[inline]
             fn exp(x: $t) -> $t {
@@ -68,15 +71,17 @@ macro_rules! elementary {
                 libm::$atan2(y, x)
             }
             #[inline]
-            fn cbrt(x: $t) -> $t {
-                libm::$cbrt(x)
+            fn cbrt_estimate(x: $t) -> $t {
+                <$t>::from_bits(x.to_bits() / 3 + $cbrt_bias)
             }
         }
     };
 }
 
-elementary!(f64: exp expm1 log log1p sqrt pow round trunc hypot atan2 cbrt);
-elementary!(f32: expf expm1f logf log1pf sqrtf powf roundf truncf hypotf atan2f cbrtf);
+// The cube root's bias: two thirds of 1.0's bits less the offset that makes the error's extremes
+// over a mantissa's range [1, 8) equal and opposite (+-3.16 %, found by a search over the offset).
+elementary!(f64, 0x2A9F_7625_273B_E817: exp expm1 log log1p sqrt pow round trunc hypot atan2);
+elementary!(f32, 0x2A51_067F: expf expm1f logf log1pf sqrtf powf roundf truncf hypotf atan2f);
 
 /// A designed value in the step's precision: the identity for f64, rounding to nearest for f32.
 /// Implemented for the numbers, arrays, matrices and options the designs hold, and for each
