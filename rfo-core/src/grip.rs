@@ -322,6 +322,8 @@ const RHO_TINY: Real = 1e-24;
 /// u / rho^(1/3) at the root of the brush's cubic, over s = rho^(1/3) in [0, 1]: a polynomial
 /// (least squares on a Chebyshev basis, degree 4) within 9.2e-6 of it, whose coefficients in s
 /// are these (from 3^(-1/3) at s = 0 to 1 at s = 1).
+// The digits are the f64 tree's; the f32 tree ([`crate::single`]) rounds them.
+#[allow(clippy::excessive_precision)]
 const ROOT_OVER_CBRT: [Real; 5] = [0.693_355_525, 0.160_406_222, 0.110_170_886, 0.024_753_980, 0.011_322_579];
 
 /// The share by which the iteration's start is raised above the polynomial's value, so that it
