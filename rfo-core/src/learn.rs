@@ -317,23 +317,29 @@ impl Learned {
     }
 
     /// The friction scale in use: the learned one once it has learned enough, its standard
-    /// deviation is below `MAX_SCALE_SD` and the fit explains the load (its confidence at least
+    /// deviation is below `MAX_SCALE_SD`, the fit explains the load (its confidence at least
     /// `FRICTION_CONFIDENCE`: where the load model cannot describe the rack force, as on a force
-    /// sweep, its misfit would pass for friction).
+    /// sweep, its misfit would pass for friction) and the fit is within the bounds
+    /// [`SCALE_MIN`, `SCALE_MAX`]: a gear's friction is not a tenth of its calibration nor ten
+    /// times it, a misfit can be (measured: the bench's force sweep, nominal gear, fitted 0.3 and
+    /// below with a confidence of 0.65-0.8 from its fifth second to its ninth, and the estimate
+    /// 200-270 N off while the clamped scale was used).
     pub fn scale(&self, d: &Learning, start: Real) -> Real {
+        let c = self.c[FRICTION];
         if self.updates < d.min_updates
             || math::sqrt(self.variance(FRICTION)) > MAX_SCALE_SD * d.friction_level
             || self.confidence(d) < FRICTION_CONFIDENCE
+            || !(SCALE_MIN..=SCALE_MAX).contains(&c)
         {
             start
         } else {
-            self.c[FRICTION].clamp(SCALE_MIN, SCALE_MAX)
+            c
         }
     }
 
     /// The rotor side's inertia scale in use: where the design learns it (`learn_inertia`), like
     /// [`Learned::scale`] the learned one once it is known to `MAX_INERTIA_SD` and the fit
-    /// explains the load; else the start. Always within its bounds. In a car the rack's
+    /// explains the load, and the fit within [`INERTIA_MIN`, `INERTIA_MAX`]; else the start (held to them). In a car the rack's
     /// acceleration is also the tyres' (their relaxation): the fit's coefficient takes that part
     /// too (measured: the nominal gear's inertia at 0.87 over the car's learning drive with the
     /// bus's signals, 1.29 steering-only), so it is learned where the load has no dynamics of
@@ -343,6 +349,7 @@ impl Learned {
             || self.updates < d.min_updates
             || math::sqrt(self.variance(INERTIA)) > MAX_INERTIA_SD * d.inertia_unit()
             || self.confidence(d) < FRICTION_CONFIDENCE
+            || !(INERTIA_MIN..=INERTIA_MAX).contains(&self.c[INERTIA])
         {
             start
         } else {
@@ -737,14 +744,20 @@ mod tests {
     }
 
     #[test]
-    fn a_learned_scale_is_used_only_when_it_is_known_and_then_within_its_bounds() {
+    fn a_learned_scale_is_used_only_when_it_is_known_and_within_its_bounds() {
         let d = design();
         let s = Learned::new(Coefficients::from([1.2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), &d);
         assert_eq!(s.scale(&d, 1.2), 1.2, "nothing learned yet: the start");
+        // A gear with twice the friction: the fit, within the bounds, is used.
         let mut s = s;
+        drive(&d, &mut s, 20_000, 0.01, 2.0, 1.0);
+        assert!((s.scale(&d, 1.2) - 2.0).abs() < 0.05, "{}", s.scale(&d, 1.2));
+        // Five times: the fit itself is not clamped, and beyond the bounds it is no gear's
+        // friction but a misfit; the start is used.
+        let mut s = Learned::new(Coefficients::from([1.2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), &d);
         drive(&d, &mut s, 20_000, 0.01, 5.0, 1.0);
         assert!(s.c[FRICTION] > SCALE_MAX, "the fit itself is not clamped: {}", s.c[FRICTION]);
-        assert_eq!(s.scale(&d, 1.0), SCALE_MAX);
+        assert_eq!(s.scale(&d, 1.2), 1.2);
     }
 
     #[test]
