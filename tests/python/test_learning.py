@@ -140,6 +140,20 @@ def test_on_the_bench_the_learned_load_carries_the_estimate_where_the_rack_stick
     assert with_load < 0.035 and with_load < 0.5 * without, (with_load, without)
 
 
+def test_a_fit_beyond_its_bounds_is_not_taken_for_the_gears_friction():
+    # The bench's force sweep on the nominal gear, its first 12 s: the force sweep's load is no
+    # model of x and v, yet the fit is confident (0.65-0.98) from its fifth second to its ninth
+    # and puts the friction at its lower bound 0.3 and below (the misfit traded for a negative
+    # viscous term). A gear's friction is not a third of its calibration: beyond the bounds the
+    # start is used. Measured 2026-12-18: the same as learning off (5.6 N RMS against 5.6 N);
+    # with the clamped fit used, 127 N.
+    sc = S.SCENARIOS["bench_force_sweep"]
+    rec = S.cosimulate(sc, duration=12.0, rig=sc.rig(sc.duration), also={"learning off": {"learn_gear": False}})
+    rms = lambda est: float(np.sqrt(np.mean((est[200:] - rec["F_r"][200:]) ** 2)))
+    learned, fixed = rms(rec["F_r_est"]), rms(rec["F_r_est learning off"])
+    assert learned < 1.2 * fixed + 1.0, (learned, fixed)
+
+
 def test_in_a_car_the_inertia_is_its_start_value():
     # learn_inertia off (the default): a car's fit takes the tyres' relaxation into the
     # acceleration too, so the bench's value (inertia_scale_start) is used as it is.
