@@ -38,8 +38,9 @@
 //! (its random walk `walk`: temperature, wear; a walk of the load's coefficients lets them
 //! wander along the directions the data hardly tell apart, and the friction with them); the
 //! covariance grows only while it learns and never beyond its prior. The fit is not clamped;
-//! the scale the filter uses is, to [`SCALE_MIN`, `SCALE_MAX`], and only once `min_updates`
-//! samples were learned and its standard deviation is below [`MAX_SCALE_SD`].
+//! the filter uses its scale only once `min_updates` samples were learned, its standard
+//! deviation is below [`MAX_SCALE_SD`] and it is within [`SCALE_MIN`, `SCALE_MAX`] (beyond, it
+//! is a misfit, not a gear's friction: the start is used).
 //!
 //! The rotor side's inertia (rotor, belt, ball nut: M_m at the rack, most of the gear's moving
 //! mass) is the eighth coefficient: with the model's mass inertia M_m where the gear's is
