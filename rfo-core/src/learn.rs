@@ -317,46 +317,47 @@ impl Learned {
         (1.0 - self.residual / self.power).clamp(0.0, 1.0)
     }
 
-    /// The friction scale in use: the learned one once it has learned enough, its standard
-    /// deviation is below `MAX_SCALE_SD`, the fit explains the load (its confidence at least
-    /// `FRICTION_CONFIDENCE`: where the load model cannot describe the rack force, as on a force
-    /// sweep, its misfit would pass for friction) and the fit is within the bounds
-    /// [`SCALE_MIN`, `SCALE_MAX`]: a gear's friction is not a tenth of its calibration nor ten
-    /// times it, a misfit can be (measured: the bench's force sweep, nominal gear, fitted 0.3 and
-    /// below with a confidence of 0.65-0.8 from its fifth second to its ninth, and the estimate
-    /// 200-270 N off while the clamped scale was used).
-    pub fn scale(&self, d: &Learning, start: Real) -> Real {
-        let c = self.c[FRICTION];
+    /// Coefficient `i` of the fit where it may be used: once `min_updates` samples were
+    /// learned, its standard deviation is at most `sd_max`, the fit explains the load (its
+    /// confidence at least `FRICTION_CONFIDENCE`: where the load model cannot describe the rack
+    /// force, as on a force sweep, its misfit would pass for friction) and it is within
+    /// `bounds`: a gear's friction is not a tenth of its calibration nor ten times it, a misfit
+    /// can be (measured: the bench's force sweep, nominal gear, fitted 0.3 and below with a
+    /// confidence of 0.65-0.8 from its fifth second to its ninth, and the estimate 200-270 N off
+    /// while the clamped scale was used). None otherwise.
+    fn known(&self, d: &Learning, i: usize, sd_max: Real, bounds: [Real; 2]) -> Option<Real> {
+        let c = self.c[i];
         if self.updates < d.min_updates
-            || math::sqrt(self.variance(FRICTION)) > MAX_SCALE_SD * d.friction_level
+            || math::sqrt(self.variance(i)) > sd_max
             || self.confidence(d) < FRICTION_CONFIDENCE
-            || !(SCALE_MIN..=SCALE_MAX).contains(&c)
+            || !(bounds[0]..=bounds[1]).contains(&c)
         {
-            start
+            None
         } else {
-            c
+            Some(c)
         }
     }
 
-    /// The rotor side's inertia scale in use: where the design learns it (`learn_inertia`), like
-    /// [`Learned::scale`] the learned one once it is known to `MAX_INERTIA_SD` and the fit
-    /// explains the load, and the fit within [`INERTIA_MIN`, `INERTIA_MAX`]; else the start (held to them). In a car the rack's
-    /// acceleration is also the tyres' (their relaxation): the fit's coefficient takes that part
-    /// too (measured: the nominal gear's inertia at 0.87 over the car's learning drive with the
+    /// The friction scale in use: the fit where it is known ([`Learned::known`]: its standard
+    /// deviation below `MAX_SCALE_SD`, within [`SCALE_MIN`, `SCALE_MAX`]), else the start.
+    pub fn scale(&self, d: &Learning, start: Real) -> Real {
+        self.known(d, FRICTION, MAX_SCALE_SD * d.friction_level, [SCALE_MIN, SCALE_MAX]).unwrap_or(start)
+    }
+
+    /// The rotor side's inertia scale in use: where the design learns it (`learn_inertia`), the
+    /// fit where it is known ([`Learned::known`]: to `MAX_INERTIA_SD`, within [`INERTIA_MIN`,
+    /// `INERTIA_MAX`]); else the start, held to those bounds. In a car the rack's acceleration
+    /// is also the tyres' (their relaxation): the fit's coefficient takes that part too
+    /// (measured: the nominal gear's inertia at 0.87 over the car's learning drive with the
     /// bus's signals, 1.29 steering-only), so it is learned where the load has no dynamics of
     /// its own, on a test bench (the end of the line), and carried over.
     pub fn inertia(&self, d: &Learning, start: Real) -> Real {
-        let kappa = if !d.on_bench()
-            || self.updates < d.min_updates
-            || math::sqrt(self.variance(INERTIA)) > MAX_INERTIA_SD * d.inertia_unit()
-            || self.confidence(d) < FRICTION_CONFIDENCE
-            || !(INERTIA_MIN..=INERTIA_MAX).contains(&self.c[INERTIA])
-        {
-            start
+        let known = if d.on_bench() {
+            self.known(d, INERTIA, MAX_INERTIA_SD * d.inertia_unit(), [INERTIA_MIN, INERTIA_MAX])
         } else {
-            self.c[INERTIA]
+            None
         };
-        kappa.clamp(INERTIA_MIN, INERTIA_MAX)
+        known.unwrap_or(start).clamp(INERTIA_MIN, INERTIA_MAX)
     }
 }
 

@@ -145,7 +145,7 @@ def test_a_fit_beyond_its_bounds_is_not_taken_for_the_gears_friction():
     # model of x and v, yet the fit is confident (0.65-0.98) from its fifth second to its ninth
     # and puts the friction at its lower bound 0.3 and below (the misfit traded for a negative
     # viscous term). A gear's friction is not a third of its calibration: beyond the bounds the
-    # start is used. Measured 2026-12-18: the same as learning off (5.6 N RMS against 5.6 N);
+    # start is used. Measured 2026-12-18: the same as learning off (5.8 N RMS against 5.8 N);
     # with the clamped fit used, 127 N.
     sc = S.SCENARIOS["bench_force_sweep"]
     rec = S.cosimulate(sc, duration=12.0, rig=sc.rig(sc.duration), also={"learning off": {"learn_gear": False}})
