@@ -35,7 +35,10 @@ impl fmt::LowerExp for Num {
     }
 }
 
-/// Four significant digits with integer formatting only.
+/// Four significant digits with integer formatting only, and 32-bit integers at that: u64's
+/// text pulls in a 64-bit division (about 1.1 kB of an ECU's flash) and libm's `pow` another
+/// 1.2 kB, so the digits come from f64 arithmetic (exact below 2^53) and the exponent from
+/// scaling by ten (a rounding error of at most 1e-13 after 324 steps, far below the fourth digit).
 #[cfg_attr(feature = "exact-float-text", allow(dead_code))]
 fn short(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
     if x.is_nan() {
@@ -51,18 +54,31 @@ fn short(x: f64, f: &mut fmt::Formatter<'_>) -> fmt::Result {
     }
     let a = x.abs();
     if a == libm::trunc(a) && a < 1e15 {
-        return write!(f, "{}", a as u64);
+        // Nine digits below, at most six above: both fit a u32. The quotient may round up by
+        // one; the remainder says so.
+        let mut high = libm::trunc(a / 1e9);
+        let mut low = a - high * 1e9;
+        if low < 0.0 {
+            high -= 1.0;
+            low += 1e9;
+        }
+        return if high > 0.0 { write!(f, "{}{:09}", high as u32, low as u32) } else { write!(f, "{}", low as u32) };
     }
-    let mut e = libm::floor(libm::log10(a)) as i32;
-    let mut m = libm::round(a / libm::pow(10.0, e as f64) * 1000.0) as u64;
-    if m >= 10000 {
-        m /= 10;
+    let (mut m, mut e) = (a, 0i32);
+    while m >= 10.0 {
+        m /= 10.0;
         e += 1;
-    } else if m < 1000 {
-        m *= 10;
+    }
+    while m < 1.0 {
+        m *= 10.0;
         e -= 1;
     }
-    write!(f, "{}.{:03}e{e}", m / 1000, m % 1000)
+    let mut digits = libm::round(m * 1000.0) as u32;
+    if digits >= 10000 {
+        digits /= 10;
+        e += 1;
+    }
+    write!(f, "{}.{:03}e{e}", digits / 1000, digits % 1000)
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -205,6 +221,13 @@ mod tests {
             (12.34567, "1.235e1"),
             (9.9996, "1.000e1"),
             (-3.2e7 + 0.5, "-3.200e7"),
+            (123_456_789_012.0, "123456789012"),
+            (999_999_999_999_999.0, "999999999999999"),
+            (1e9, "1000000000"),
+            (1e15, "1.000e15"),
+            (1.7976931348623157e308, "1.798e308"),
+            (5e-324, "4.941e-324"),
+            (2.5e-300, "2.500e-300"),
             (f64::NAN, "NaN"),
             (f64::NEG_INFINITY, "-inf"),
         ] {
