@@ -267,6 +267,18 @@ pub struct Instance {
     tolerance: Option<f64>,
     /// In initialization mode: a set happened since outputs were last computed.
     initial_unknowns_stale: bool,
+    /// Per value reference, its type and when it may be set (see [`Settable`]).
+    settable: Box<[Settable]>,
+}
+
+/// A variable's type and when fmi2Set*/fmi3Set* may write it: the check of a set that passes
+/// (every input of every step) without the lookup, the causality match and the messages that
+/// only a refusal needs. A set that fails this check takes the full one, which says why.
+#[derive(Clone, Copy)]
+struct Settable {
+    ty: VarType,
+    before_init: bool,
+    after_init: bool,
 }
 
 /// What [`Instance::me_read`] reads.
@@ -316,6 +328,15 @@ impl Instance {
             stop_time: None,
             tolerance: None,
             initial_unknowns_stale: true,
+            settable: info
+                .variables
+                .iter()
+                .map(|v| Settable {
+                    ty: v.ty,
+                    before_init: v.settable_before_init(),
+                    after_init: v.settable_after_init(),
+                })
+                .collect(),
         }
     }
 
@@ -638,11 +659,36 @@ impl Instance {
             return s;
         }
         let initialized = matches!(self.state, L::StepComplete | L::EventMode);
+        let allowed = |i: usize, vr: u32| {
+            self.settable.get(vr as usize).is_some_and(|s| {
+                let now = if initialized { s.after_init } else { s.before_init };
+                s.ty == ty && now && value(i).is_finite()
+            })
+        };
+        if !vrs.iter().enumerate().all(|(i, &vr)| allowed(i, vr)) {
+            if let Err(s) = self.check_set(function, ty, vrs, value, initialized) {
+                return s;
+            }
+        }
         for (i, &vr) in vrs.iter().enumerate() {
-            let var = match self.lookup(function, vr, ty) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
+            self.values.set(vr as usize, value(i));
+        }
+        self.initial_unknowns_stale = true;
+        self.me_stale = true;
+        Status::Ok
+    }
+
+    /// The full check of a set, with a message for the first value that may not be written.
+    fn check_set(
+        &self,
+        function: &str,
+        ty: VarType,
+        vrs: &[u32],
+        value: &dyn Fn(usize) -> f64,
+        initialized: bool,
+    ) -> Result<(), Status> {
+        for (i, &vr) in vrs.iter().enumerate() {
+            let var = self.lookup(function, vr, ty)?;
             let x = value(i);
             let what = match var.causality {
                 Causality::Output => Some("an output"),
@@ -656,18 +702,13 @@ impl Instance {
                 _ => None,
             };
             if let Some(what) = what {
-                return self.fail(function, &format!("{} (value reference {vr}) is {what}", var.name));
+                return Err(self.fail(function, &format!("{} (value reference {vr}) is {what}", var.name)));
             }
             if !x.is_finite() && !self.info.non_finite_inputs.contains(&vr) {
-                return self.fail(function, &format!("{} = {x} is not a finite number", var.name));
+                return Err(self.fail(function, &format!("{} = {x} is not a finite number", var.name)));
             }
         }
-        for (i, &vr) in vrs.iter().enumerate() {
-            self.values.set(vr as usize, value(i));
-        }
-        self.initial_unknowns_stale = true;
-        self.me_stale = true;
-        Status::Ok
+        Ok(())
     }
 
     /// fmi2DoStep and fmi3DoStep. The step's checks format their messages only when they fail,
