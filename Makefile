@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all examples docs grip planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo docs-check ecu test test-rust test-python bench error-budget tune model-descriptions memcheck memcheck-short mutants clean
+.PHONY: all examples docs grip planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo docs-check ecu steady-sine test test-rust test-python bench error-budget tune model-descriptions memcheck memcheck-short mutants clean
 
 all: demo
 
@@ -125,6 +125,11 @@ plant-family: fmus
 # Why the bench torque sweep misses 3 %: the observer's error budget (printed, results/error_budget.md).
 error-budget: fmus
 	$(PY) validation/error_budget.py
+
+# The learning observer on long runs of one steering frequency, a check held out of every tuning
+# (validation/steady_sine.py; about 1 min; STEADY_ARGS=--realism adds sensors and mismatch).
+steady-sine: fmus
+	$(PY) validation/steady_sine.py $(STEADY_ARGS)
 
 # The extended observer's weights by Nelder-Mead search on replays through the FMU (about 6 min;
 # see validation/tuning.py --help for the objectives and the parameters it can search).

@@ -101,16 +101,17 @@ def record(kind: str, duration: float, folder: Path) -> dict:
     missing = set(names) ^ (set(params) - grip_parameters())
     if missing:
         raise SystemExit(f"error: rfo.h's rfo_params and the FMU's parameters differ: {sorted(missing)}")
-    inputs, estimate = [], []
+    inputs, estimate, force = [], [], []
     for t, u, y, f_est, t_f, rig, _ in S.steps(sc, h=1e-3, duration=duration, realism=realism, observer_start=extra):
         inputs.append(rig.recorded["observer_inputs"])
         estimate.append(f_est)
+        force.append(u[2])
     folder.mkdir(parents=True, exist_ok=True)
     np.array([params[n] for n in names], "<f8").tofile(folder / "params.bin")
     with open(folder / "inputs.bin", "wb") as f:
         np.array([len(inputs)], "<f8").tofile(f)
         np.array(inputs, "<f8").tofile(f)
-    return {"fmu": np.array(estimate), "samples": len(inputs)}
+    return {"fmu": np.array(estimate), "F_r": np.array(force), "samples": len(inputs)}
 
 
 # How the observer gets its gain tables: designed on the target by rfo_init, or computed on the
@@ -152,8 +153,10 @@ def deviation(f32: np.ndarray, f64: np.ndarray) -> float:
 def hour(folder: Path) -> tuple[list[str], bool]:
     """One hour of the car (the sine sweep stretched over the hour) on linux64, f32 against f64,
     with the learning (the default) and without it: the worst deviation in each ten minutes (a
-    divergence would grow). Also whether the FMU's estimate over the hour (its host's clock a
-    sum of steps) is the f64 core's through its C API, bit for bit."""
+    divergence would grow), and each one's RMS error against the true rack force (what an
+    estimate whose learning rounds otherwise loses in accuracy). Also whether the FMU's
+    estimate over the hour (its host's clock a sum of steps) is the f64 core's through its C
+    API, bit for bit."""
     rec = record("car", 3600.0, folder)
     runs = {}
     names = [f for _, f, _ in struct_fields("rfo_params")]
@@ -171,15 +174,19 @@ def hour(folder: Path) -> tuple[list[str], bool]:
     print(f"one hour of the car: host core vs FMU: {fmu_diff} samples differ in F_r_est", flush=True)
     rms = float(np.sqrt(np.mean(runs["learning"][0] ** 2)))
     lines = ["| minutes | worst \\|F_r_est(f32) - F_r_est(f64)\\| (N) | % of the hour's RMS F_r | friction scale in use, "
-             "f64 / f32 (end) | without learning: worst (N) | % |", "|---|---|---|---|---|---|"]
+             "f64 / f32 (end) | RMS error against the true F_r, f64 / f32 / f64 without learning (%) | "
+             "without learning: worst (N) | % |", "|---|---|---|---|---|---|---|"]
+    truth = rec["F_r"]
     per = rec["samples"] // 6
     a64, a32, sc64, sc32 = runs["learning"]
     b64, b32 = runs["no learning"][:2]
     for k in range(6):
         s = slice(k * per, (k + 1) * per)
         worst, plain = float(np.max(np.abs(a32[s] - a64[s]))), float(np.max(np.abs(b32[s] - b64[s])))
+        error = [100 * float(np.sqrt(np.mean((a[s] - truth[s]) ** 2) / np.mean(truth[s] ** 2))) for a in (a64, a32, b64)]
         lines.append(f"| {10 * k}-{10 * (k + 1)} | {worst:.3f} | {100 * worst / rms:.4f} | "
-                     f"{sc64[s][-1]:.4f} / {sc32[s][-1]:.4f} | {plain:.3f} | {100 * plain / rms:.4f} |")
+                     f"{sc64[s][-1]:.4f} / {sc32[s][-1]:.4f} | {error[0]:.3f} / {error[1]:.3f} / {error[2]:.3f} | {plain:.3f} | "
+                     f"{100 * plain / rms:.4f} |")
     print(f"one hour of the car ({rec['samples']} samples, RMS F_r {rms:.0f} N), f32 against f64:", flush=True)
     print("\n".join(lines), flush=True)
     return lines, fmu_diff == 0
