@@ -19,7 +19,8 @@ with (1 is right).
     validation/steady_sine.py               the table (about 30 s on two cores)
     validation/steady_sine.py --realism     with the validation's sensors and parameter mismatch
                                             (its friction calibrated 10 % high: 0.91 is right)
-    validation/steady_sine.py --write-docs  both, into docs/observer.md (`make steady-sine`)
+    validation/steady_sine.py --worn        on the plant set `worn_gear` (twice the friction)
+    validation/steady_sine.py --write-docs  all three, into docs/observer.md (`make steady-sine`)
 """
 from __future__ import annotations
 
@@ -32,6 +33,7 @@ import numpy as np
 
 import cosim
 import figures as F
+import run as R
 import scenarios as S
 import sources
 
@@ -55,24 +57,31 @@ def scenario(frequency: float) -> S.Scenario:
                       DURATION, DURATION, lambda d: S.CarRig(SPEED_KMH, angle), operating_points=(1.0,))
 
 
-def observers(realism: bool) -> dict:
-    """OBSERVERS, the carried scale the right one: the mismatch's friction is calibrated 10 % high."""
-    right = 1.0 / S.MISMATCH["F_c_r"] if realism else 1.0
-    return dict(OBSERVERS, carried=dict(OBSERVERS["carried"], friction_scale_start=right))
+# The cases: the validation's sensor effects and mismatch or none, the plant's parameter set, and
+# the friction scale that is right there (the carried start): the mismatch calibrates the
+# observer's friction 10 % high, the worn gear has twice the nominal friction.
+CASES = {"nominal": (False, None, 1.0), "realism": (True, None, 1.0 / S.MISMATCH["F_c_r"]),
+         "worn": (False, "worn_gear", 2.0)}
+TITLES = {"nominal": "Nominal gear, no sensor effects (1 is the right scale)",
+          "realism": "With the validation's sensors and parameter mismatch (its friction calibrated 10 % high: "
+                     "0.91 is the right scale)",
+          "worn": "On the plant set `worn_gear` (twice the friction; `carried` starts from 2)"}
 
 
-def run(task: tuple[float, bool]) -> tuple[tuple[float, bool], dict]:
+def run(task: tuple[float, str]) -> tuple[tuple[float, str], dict]:
     """One frequency: every observer on the same plant run; RMS error (%) after SCORED_FROM and
     the friction scale in use at the end."""
-    frequency, realism = task
+    frequency, case = task
+    realism, plant_set, right = CASES[case]
+    plant = R.parameter_set(plant_set, cosim.variable_names("EpsPlant")) if plant_set else None
     sc = scenario(frequency)
-    starts = observers(realism)
+    starts = dict(OBSERVERS, carried=dict(OBSERVERS["carried"], friction_scale_start=right))
     first, *others = starts
     also = {label: starts[label] for label in others}
     estimates = {label: [] for label in OBSERVERS}
     force, time = [], []
     final: dict = {}
-    for t, u, _y, f_est, _t_f, rig, _ in S.steps(sc, realism=S.Realism() if realism else None,
+    for t, u, _y, f_est, _t_f, rig, _ in S.steps(sc, realism=S.Realism() if realism else None, plant_start=plant,
                                                   observer_start=starts[first], also=also, final=final):
         time.append(t)
         force.append(u[2])
@@ -88,16 +97,15 @@ def run(task: tuple[float, bool]) -> tuple[tuple[float, bool], dict]:
     return task, out
 
 
-def table(realism: bool) -> list[str]:
-    """The table of one mode, printed as its rows arrive."""
+def table(case: str) -> list[str]:
+    """The table of one case, printed as its rows arrive."""
     print(f"steady sine at {SPEED_KMH:g} km/h, {AMPLITUDE / S.DEG:g} deg, {DURATION:g} s; RMS error after "
-          f"{SCORED_FROM:g} s (%), friction scale at the end{' (sensors and mismatch)' if realism else ''}:",
-          flush=True)
+          f"{SCORED_FROM:g} s (%), friction scale at the end; {TITLES[case]}:", flush=True)
     lines = ["| frequency (Hz) | " + " | ".join(f"{label}: error (%)" + (" / scale" if label != "off" else "")
                                              for label in OBSERVERS) + " |",
              "|---|" + "---|" * len(OBSERVERS)]
     with ProcessPoolExecutor(2) as pool:
-        for (frequency, _), out in pool.map(run, [(f, realism) for f in FREQUENCIES_HZ]):
+        for (frequency, _), out in pool.map(run, [(f, case) for f in FREQUENCIES_HZ]):
             cells = " | ".join(f"{e:.2f} / {s:.4f}" if label != "off" else f"{e:.2f}" for label, (e, s) in out.items())
             lines.append(f"| {frequency:g} | {cells} |")
             print(lines[-1], flush=True)
@@ -107,14 +115,16 @@ def table(realism: bool) -> list[str]:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--realism", action="store_true", help="the validation's sensors and parameter mismatch")
-    parser.add_argument("--write-docs", action="store_true", help="both tables into docs/observer.md")
+    parser.add_argument("--worn", action="store_true", help="the plant set worn_gear")
+    parser.add_argument("--write-docs", action="store_true", help="every case's table into docs/observer.md")
     args = parser.parse_args(argv)
     if not args.write_docs:
-        print("\n".join(table(args.realism)))
+        print("\n".join(table("realism" if args.realism else "worn" if args.worn else "nominal")))
         return 0
-    text = ["Nominal gear, no sensor effects (1 is the right scale):", "", *table(False), "",
-            "With the validation's sensors and parameter mismatch (its friction calibrated 10 % high: 0.91 is "
-            "the right scale):", "", *table(True)]
+    text = []
+    for case in CASES:
+        text += [f"{TITLES[case]}:", "", *table(case), ""]
+    text.pop()
     ok = sources.block(sources.ROOT / "docs" / "observer.md", DOCS_BEGIN, DOCS_END, "\n".join(text), True,
                        "`make steady-sine` (validation/steady_sine.py --write-docs)")
     return 0 if ok else 1
