@@ -127,7 +127,8 @@ error-budget: fmus
 	$(PY) validation/error_budget.py
 
 # The learning observer on long runs of one steering frequency, a check held out of every tuning
-# (validation/steady_sine.py; about 1 min; STEADY_ARGS=--realism adds sensors and mismatch).
+# (validation/steady_sine.py; 30 s per case; STEADY_ARGS=--realism: sensors and mismatch, --worn: the
+# worn gear, --write-docs: all three into docs/observer.md).
 steady-sine: fmus
 	$(PY) validation/steady_sine.py $(STEADY_ARGS)
 
