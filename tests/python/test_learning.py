@@ -161,3 +161,21 @@ def test_in_a_car_the_inertia_is_its_start_value():
     assert not sc.observer_start
     _, learned = learned_after(sc, 6.0, plant_start={"J_ro": 1.65e-4}, observer_start={"inertia_scale_start": 1.06})
     assert learned["inertia_scale"] == 1.06
+
+
+def test_a_carried_certainty_holds_the_friction_through_steady_sine_steering():
+    # validation/steady_sine.py's case (held out of every tuning), 30 s at 1 Hz: learning from
+    # nominal takes the friction scale to 0.93 there (the fit's bias on one frequency, docs/
+    # observer.md "Steady sine steering"); started with a learning drive's certainty (its SD
+    # 0.0035) and the right scale the scale stays within 0.5 % and the estimate within 0.5 points
+    # of learning off's (measured 2026-12-18: 1.0001, 0.72 % against 0.53 %).
+    import steady_sine as SS
+    duration, scored = SS.DURATION, SS.SCORED_FROM
+    try:
+        SS.DURATION, SS.SCORED_FROM = 30.0, 10.0
+        _, out = SS.run((1.0, "nominal"))
+    finally:
+        SS.DURATION, SS.SCORED_FROM = duration, scored
+    (carried, scale), (off, _) = out["carried"], out["off"]
+    assert abs(scale - 1.0) < 0.005, out
+    assert off < 1.0 and carried < off + 0.5, out
