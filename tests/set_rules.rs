@@ -1,6 +1,6 @@
 //! fmi2Set* against the standard's rules, variable by variable: the FMI layer's quick check of a
-//! set (a table of types and settability per value reference) must accept exactly what the
-//! full check accepts. Each rule is written here from the standard (FMI 2.0 sec. 3.2.3 / 4.2.4:
+//! set (straight from the variable table, without the lookup and its messages) must accept
+//! exactly what the full check accepts. Each rule is written here from the standard (FMI 2.0 sec. 3.2.3 / 4.2.4:
 //! before initialisation ends parameters and inputs, after it inputs and tunable parameters;
 //! a value of the variable's own type; finite unless the model takes a non-finite input),
 //! not from the layer's helpers, for every variable of both models, before, during and after

@@ -29,7 +29,6 @@ import math
 import sys
 from concurrent.futures import ProcessPoolExecutor
 
-import numpy as np
 
 import cosim
 import figures as F
@@ -68,31 +67,24 @@ TITLES = {"nominal": "Nominal gear, no sensor effects (1 is the right scale)",
           "worn": "On the plant set `worn_gear` (twice the friction; `carried` starts from 2)"}
 
 
-def run(task: tuple[float, str]) -> tuple[tuple[float, str], dict]:
-    """One frequency: every observer on the same plant run; RMS error (%) after SCORED_FROM and
+def run(task: tuple[float, str], duration: float = DURATION,
+        scored_from: float = SCORED_FROM) -> tuple[tuple[float, str], dict]:
+    """One frequency: every observer on the same plant run; RMS error (%) after `scored_from` and
     the friction scale in use at the end."""
     frequency, case = task
     realism, plant_set, right = CASES[case]
     plant = R.parameter_set(plant_set, cosim.variable_names("EpsPlant")) if plant_set else None
-    sc = scenario(frequency)
     starts = dict(OBSERVERS, carried=dict(OBSERVERS["carried"], friction_scale_start=right))
     first, *others = starts
-    also = {label: starts[label] for label in others}
-    estimates = {label: [] for label in OBSERVERS}
-    force, time = [], []
     final: dict = {}
-    for t, u, _y, f_est, _t_f, rig, _ in S.steps(sc, realism=S.Realism() if realism else None, plant_start=plant,
-                                                  observer_start=starts[first], also=also, final=final):
-        time.append(t)
-        force.append(u[2])
-        estimates[first].append(f_est)
-        for label in others:
-            estimates[label].append(rig.recorded["F_r_est " + label])
+    rec = S.cosimulate(scenario(frequency), duration=duration, realism=S.Realism() if realism else None,
+                       plant_start=plant, observer_start=starts[first],
+                       also={label: starts[label] for label in others}, final=final)
     cosim.cleanup()
     out = {}
     for label in OBSERVERS:
-        rec = {"time": np.array(time), "F_r": np.array(force), "F_r_est": np.array(estimates[label])}
-        error = F.error_figures(rec, skip=SCORED_FROM)["rms_rel"]
+        estimate = rec["F_r_est"] if label == first else rec["F_r_est " + label]
+        error = F.error_figures(dict(rec, F_r_est=estimate), skip=scored_from)["rms_rel"]
         out[label] = (100.0 * error, final["" if label == first else label]["friction_scale"])
     return task, out
 

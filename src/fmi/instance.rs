@@ -267,18 +267,6 @@ pub struct Instance {
     tolerance: Option<f64>,
     /// In initialization mode: a set happened since outputs were last computed.
     initial_unknowns_stale: bool,
-    /// Per value reference, its type and when it may be set (see [`Settable`]).
-    settable: Box<[Settable]>,
-}
-
-/// A variable's type and when fmi2Set*/fmi3Set* may write it: the check of a set that passes
-/// (every input of every step) without the lookup, the causality match and the messages that
-/// only a refusal needs. A set that fails this check takes the full one, which says why.
-#[derive(Clone, Copy)]
-struct Settable {
-    ty: VarType,
-    before_init: bool,
-    after_init: bool,
 }
 
 /// What [`Instance::me_read`] reads.
@@ -328,15 +316,6 @@ impl Instance {
             stop_time: None,
             tolerance: None,
             initial_unknowns_stale: true,
-            settable: info
-                .variables
-                .iter()
-                .map(|v| Settable {
-                    ty: v.ty,
-                    before_init: v.settable_before_init(),
-                    after_init: v.settable_after_init(),
-                })
-                .collect(),
         }
     }
 
@@ -659,10 +638,13 @@ impl Instance {
             return s;
         }
         let initialized = matches!(self.state, L::StepComplete | L::EventMode);
+        // The check of a set that passes (every input of every step), straight from the table:
+        // the lookup, the causality match and the messages only for a refusal, which the full
+        // check explains.
         let allowed = |i: usize, vr: u32| {
-            self.settable.get(vr as usize).is_some_and(|s| {
-                let now = if initialized { s.after_init } else { s.before_init };
-                s.ty == ty && now && value(i).is_finite()
+            self.info.variables.get(vr as usize).is_some_and(|v| {
+                let now = if initialized { v.settable_after_init() } else { v.settable_before_init() };
+                v.ty == ty && now && value(i).is_finite()
             })
         };
         if !vrs.iter().enumerate().all(|(i, &vr)| allowed(i, vr)) {

@@ -170,12 +170,7 @@ def test_a_carried_certainty_holds_the_friction_through_steady_sine_steering():
     # 0.0035) and the right scale the scale stays within 0.5 % and the estimate within 0.5 points
     # of learning off's (measured 2026-12-18: 1.0001, 0.72 % against 0.53 %).
     import steady_sine as SS
-    duration, scored = SS.DURATION, SS.SCORED_FROM
-    try:
-        SS.DURATION, SS.SCORED_FROM = 30.0, 10.0
-        _, out = SS.run((1.0, "nominal"))
-    finally:
-        SS.DURATION, SS.SCORED_FROM = duration, scored
+    _, out = SS.run((1.0, "nominal"), duration=30.0, scored_from=10.0)
     (carried, scale), (off, _) = out["carried"], out["off"]
     assert abs(scale - 1.0) < 0.005, out
     assert off < 1.0 and carried < off + 0.5, out
