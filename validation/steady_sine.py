@@ -21,6 +21,16 @@ with (1 is right).
                                             (its friction calibrated 10 % high: 0.91 is right)
     validation/steady_sine.py --worn        on the plant set `worn_gear` (twice the friction)
     validation/steady_sine.py --write-docs  all three, into docs/observer.md (`make steady-sine`)
+    validation/steady_sine.py --fit-bias [--worn]
+                                            where the friction fit's bias comes from (about
+                                            3 min; docs/observer.md, "Two causes, told apart")
+
+`--fit-bias` refits the learning's regression offline on a recorded 1 Hz run, with the same
+filter, regressors and choice of samples, but ordinary least squares over the whole run and y
+made three ways: from the true F_r (y = F_r + theta_true F_nom: what is left is the load model's
+misfit), from the estimate of learning off and from the learning's own estimate. On the worn
+gear it also refits runs whose observer friction is held at fixed multiples of nominal
+(learning off): a fit that moved with them would be a loop through the scale in use.
 """
 from __future__ import annotations
 
@@ -29,6 +39,10 @@ import math
 import sys
 from concurrent.futures import ProcessPoolExecutor
 
+
+import numpy as np
+from fmpy import read_model_description
+from scipy.signal import lfilter
 
 import cosim
 import figures as F
@@ -89,6 +103,113 @@ def run(task: tuple[float, str], duration: float = DURATION,
     return task, out
 
 
+# --fit-bias: the learning's regression refitted offline (see the module's doc).
+FIT_FREQUENCY_HZ = 1.0
+FIT_DURATION = {"nominal": 180.0, "worn": 90.0}
+HELD_SCALES = (0.6, 1.45, 2.0)
+FRICTION_LEVELS = ("F_c_r", "F_s_r", "T_c_ba", "T_s_ba", "T_c_ro", "T_s_ro")
+RECORD = ("v_r_est", "x_r_est")
+
+
+def observer_parameters() -> dict:
+    """The observer's parameters' start values (the nominal ones the observer runs on)."""
+    md = read_model_description(str(cosim.fmu_path("RackForceObserver")))
+    return {v.name: float(v.start) for v in md.modelVariables
+            if v.causality == "parameter" and v.type == "Real" and v.start is not None}
+
+
+def nominal_friction(p: dict, v: np.ndarray) -> np.ndarray:
+    """The learning's friction regressor F_nom (N): the dry friction of rack, rotor and ball nut
+    at rack speed v, unscaled, at the rack (rfo-core two_mass::Physical::nominal_friction)."""
+    def dry(w, c, s, w_s, w_96):
+        return (c + (s - c) * np.exp(-np.abs(w) / w_s)) * np.tanh(2.0 * w / w_96)
+    i_apa = p["i_sc"] * p["i_be"]
+    omega = v * i_apa
+    rotor = dry(omega, p["T_c_ro"], p["T_s_ro"], p["omega_s_ro"], p["omega_96_ro"])
+    nut = dry(omega / p["i_be"], p["T_c_ba"], p["T_s_ba"], p["omega_s_ba"], p["omega_96_ba"]) / p["i_be"]
+    return dry(v, p["F_c_r"], p["F_s_r"], p["v_s_r"], p["v_96_r"]) + (rotor + nut) * i_apa
+
+
+def plant_start(case: str) -> dict | None:
+    """The plant's start values of a case: its parameter set, or None for the nominal plant."""
+    plant_set = CASES[case][1]
+    return R.parameter_set(plant_set, cosim.variable_names("EpsPlant")) if plant_set else None
+
+
+def realism(case: str) -> S.Realism | None:
+    return S.Realism() if CASES[case][0] else None
+
+
+def record_fit_run(case: str, observer_start: dict, duration: float) -> dict:
+    """A 1 Hz run of one observer started from `observer_start`: the true F_r, its estimate, its
+    rack speed and position and the bus's signals as it reads them."""
+    rows = []
+    for _, u, _, f_est, _, rig, _ in S.steps(scenario(FIT_FREQUENCY_HZ), 1e-3, duration, realism=realism(case),
+                                             plant_start=plant_start(case), observer_start=observer_start,
+                                             record=list(RECORD)):
+        seen = rig.recorded["observed"]
+        rows.append((u[2], f_est, seen["v_r_est"], seen["x_r_est"], *rig.recorded["observer_inputs"][5:7]))
+    cosim.cleanup()
+    return dict(zip(("F_r", "F_r_est", "v", "x", "a_y", "omega_z"), np.asarray(rows).T))
+
+
+def refit(rec: dict, y: np.ndarray, p: dict) -> float:
+    """The friction scale of an ordinary least-squares fit of y on the learning's regressors
+    (F_nom, x, x^3, a_y, omega_z', v, omega_z), everything through the learning's critically
+    damped filter, over the samples it learns from (sliding faster than learn_speed for
+    learn_settle in one direction)."""
+    ts = 1e-3
+    a = 1.0 - math.exp(-ts / p["learn_filter"])
+    def smooth(u):
+        once = lfilter([a], [1.0, a - 1.0], u, zi=[(1.0 - a) * u[0]])[0]
+        return lfilter([a], [1.0, a - 1.0], once, zi=[(1.0 - a) * u[0]])[0]
+    v, x = rec["v"], rec["x"]
+    f_nom = nominal_friction(p, v)
+    yaw = smooth(rec["omega_z"])
+    X = np.column_stack([smooth(f_nom), smooth(x), smooth(x ** 3), smooth(rec["a_y"]), np.gradient(yaw, ts),
+                         smooth(v), yaw])
+    sliding = np.abs(v) > p["learn_speed"]
+    run = np.zeros(len(v))
+    for k in range(1, len(v)):
+        same = sliding[k] and np.sign(v[k]) * run[k - 1] >= 0.0
+        run[k] = run[k - 1] + np.sign(v[k]) if same else (np.sign(v[k]) if sliding[k] else 0.0)
+    learned = np.abs(run) > p["learn_settle"] / ts
+    learned[:2000] = False
+    c, *_ = np.linalg.lstsq(X[learned], smooth(y)[learned], rcond=None)
+    return float(c[0])
+
+
+def fit_bias(case: str) -> list[str]:
+    """The refits of one case and the FMU with and without its load path (module doc)."""
+    p = observer_parameters()
+    right = CASES[case][2]
+    duration = FIT_DURATION[case]
+    lines = [f"{TITLES[case]}; {FIT_FREQUENCY_HZ:g} Hz, {duration:g} s, friction scale of the offline fit:"]
+    rec = record_fit_run(case, {"learn_gear": False}, duration)
+    f_nom = nominal_friction(p, rec["v"])
+    lines.append(f"  y from the true F_r (the right scale {right:g}): {refit(rec, rec['F_r'] + right * f_nom, p):.4f}")
+    lines.append(f"  y from the estimate of learning off: {refit(rec, rec['F_r_est'] + f_nom, p):.4f}")
+    for scale in HELD_SCALES if case == "worn" else ():
+        held = dict({"learn_gear": False}, **{k: scale * p[k] for k in FRICTION_LEVELS})
+        r = record_fit_run(case, held, duration)
+        lines.append(f"  the observer's friction held at {scale:g} x nominal: "
+                     f"{refit(r, r['F_r_est'] + scale * nominal_friction(p, r['v']), p):.4f}")
+    # The FMU itself, learning from nominal, with its load path and without it (the load model
+    # never a measurement: learn_confidence_min above 1), over the table's run.
+    final: dict = {}
+    rec = S.cosimulate(scenario(FIT_FREQUENCY_HZ), realism=realism(case), plant_start=plant_start(case),
+                       observer_start={}, also={"no load path": {"learn_confidence_min": 1.01}}, final=final)
+    cosim.cleanup()
+    for label, key in (("with its load path", ""), ("load path never used", "no load path")):
+        estimate = rec["F_r_est " + key] if key else rec["F_r_est"]
+        error = 100.0 * F.error_figures(dict(rec, F_r_est=estimate), skip=SCORED_FROM)["rms_rel"]
+        lines.append(f"  the FMU learning from nominal, {label}: scale {final[key]['friction_scale']:.4f} at the end, "
+                     f"RMS error after {SCORED_FROM:g} s {error:.2f} %")
+    for line in lines:
+        print(line, flush=True)
+    return lines
+
+
 def table(case: str) -> list[str]:
     """The table of one case, printed as its rows arrive."""
     print(f"steady sine at {SPEED_KMH:g} km/h, {AMPLITUDE / S.DEG:g} deg, {DURATION:g} s; RMS error after "
@@ -109,7 +230,11 @@ def main(argv=None) -> int:
     parser.add_argument("--realism", action="store_true", help="the validation's sensors and parameter mismatch")
     parser.add_argument("--worn", action="store_true", help="the plant set worn_gear")
     parser.add_argument("--write-docs", action="store_true", help="every case's table into docs/observer.md")
+    parser.add_argument("--fit-bias", action="store_true", help="where the friction fit's bias comes from")
     args = parser.parse_args(argv)
+    if args.fit_bias:
+        fit_bias("worn" if args.worn else "nominal")
+        return 0
     if not args.write_docs:
         print("\n".join(table("realism" if args.realism else "worn" if args.worn else "nominal")))
         return 0
