@@ -45,6 +45,7 @@ from fmpy import read_model_description
 from scipy.signal import lfilter
 
 import cosim
+import error_budget as EB
 import figures as F
 import run as R
 import scenarios as S
@@ -81,18 +82,27 @@ TITLES = {"nominal": "Nominal gear, no sensor effects (1 is the right scale)",
           "worn": "On the plant set `worn_gear` (twice the friction; `carried` starts from 2)"}
 
 
+def plant_start(case: str) -> dict | None:
+    """The plant's start values of a case: its parameter set, or None for the nominal plant."""
+    plant_set = CASES[case][1]
+    return R.parameter_set(plant_set, cosim.variable_names("EpsPlant")) if plant_set else None
+
+
+def realism(case: str) -> S.Realism | None:
+    return S.Realism() if CASES[case][0] else None
+
+
 def run(task: tuple[float, str], duration: float = DURATION,
         scored_from: float = SCORED_FROM) -> tuple[tuple[float, str], dict]:
     """One frequency: every observer on the same plant run; RMS error (%) after `scored_from` and
     the friction scale in use at the end."""
     frequency, case = task
-    realism, plant_set, right = CASES[case]
-    plant = R.parameter_set(plant_set, cosim.variable_names("EpsPlant")) if plant_set else None
+    right = CASES[case][2]
     starts = dict(OBSERVERS, carried=dict(OBSERVERS["carried"], friction_scale_start=right))
     first, *others = starts
     final: dict = {}
-    rec = S.cosimulate(scenario(frequency), duration=duration, realism=S.Realism() if realism else None,
-                       plant_start=plant, observer_start=starts[first],
+    rec = S.cosimulate(scenario(frequency), duration=duration, realism=realism(case),
+                       plant_start=plant_start(case), observer_start=starts[first],
                        also={label: starts[label] for label in others}, final=final)
     cosim.cleanup()
     out = {}
@@ -121,23 +131,11 @@ def observer_parameters() -> dict:
 def nominal_friction(p: dict, v: np.ndarray) -> np.ndarray:
     """The learning's friction regressor F_nom (N): the dry friction of rack, rotor and ball nut
     at rack speed v, unscaled, at the rack (rfo-core two_mass::Physical::nominal_friction)."""
-    def dry(w, c, s, w_s, w_96):
-        return (c + (s - c) * np.exp(-np.abs(w) / w_s)) * np.tanh(2.0 * w / w_96)
+    def dry(body, w):
+        return EB.dry_friction(w, *(p[name] for name in EB.PLANT_FRICTION[body]))
     i_apa = p["i_sc"] * p["i_be"]
     omega = v * i_apa
-    rotor = dry(omega, p["T_c_ro"], p["T_s_ro"], p["omega_s_ro"], p["omega_96_ro"])
-    nut = dry(omega / p["i_be"], p["T_c_ba"], p["T_s_ba"], p["omega_s_ba"], p["omega_96_ba"]) / p["i_be"]
-    return dry(v, p["F_c_r"], p["F_s_r"], p["v_s_r"], p["v_96_r"]) + (rotor + nut) * i_apa
-
-
-def plant_start(case: str) -> dict | None:
-    """The plant's start values of a case: its parameter set, or None for the nominal plant."""
-    plant_set = CASES[case][1]
-    return R.parameter_set(plant_set, cosim.variable_names("EpsPlant")) if plant_set else None
-
-
-def realism(case: str) -> S.Realism | None:
-    return S.Realism() if CASES[case][0] else None
+    return dry("rack", v) + (dry("rotor", omega) + dry("nut", omega / p["i_be"]) / p["i_be"]) * i_apa
 
 
 def record_fit_run(case: str, observer_start: dict, duration: float) -> dict:
