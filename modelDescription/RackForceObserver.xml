@@ -580,11 +580,11 @@
       <Real unit="N.s/m"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="F_r_load" valueReference="134" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: the load model's rack force at the present state and vehicle signals">
+    <ScalarVariable name="F_r_load" valueReference="134" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: the load model's rack force at the present state and vehicle signals (until 500 samples are learned in the run, the start load model's, which learn_confidence checks)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="learn_confidence" valueReference="135" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: 1 - misfit / power of the load model and friction on the unfiltered samples learned from (smoothed over 10 s of them; 0 until 500 samples); the learned friction is used from 0.6 on">
+    <ScalarVariable name="learn_confidence" valueReference="135" causality="output" variability="continuous" initial="calculated" description="Model 2 learning: 1 - misfit / power of the load model and friction on the unfiltered samples learned from (smoothed over 10 s of them); before 500 samples are learned in the run, the start load model (the carried load_k_*_start) checked against the estimate on the sliding samples (from 200 of them), 0 unless it explains the load to 0.998; the learned friction is used from 0.6 on">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 137 -->

@@ -588,7 +588,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
                 // The load model has no friction term: its regressor (the nominal friction at
                 // the predicted speed, four exponentials) is not read, so it is not computed.
                 let phi = learn::regressors(0.0, e.x[2] + origin, e.x[3], vehicle, yaw_acc, l.design.steer(&e.learned));
-                e.load = l.design.load(&e.learned, &phi);
+                e.load = l.design.load(&e.learned, &l.start, &phi);
                 // Only where the load model is a model (vehicle signals, or a bench's static
                 // load): a car without its bus, or parking, gives x and v alone.
                 if l.design.load_is_a_model(vehicle) && e.learned.confidence(&l.design) >= l.design.min_confidence {
@@ -628,7 +628,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
             (Some(l), _) => {
                 let nominal = self.phys.nominal_friction_at(&shape);
                 let phi = learn::regressors(nominal, xf[2] + origin, xf[3], vehicle, 0.0, l.design.steer(&e.learned));
-                l.design.sample(&mut e.learned, &phi, xf[4], xf[3], e.scale, kappa, learn);
+                l.design.sample(&mut e.learned, &phi, xf[4], xf[3], e.scale, kappa, &l.start, learn);
                 e.scale = e.learned.scale(&l.design, l.start[learn::FRICTION]);
             }
             (None, Some(a)) if learn => self.adapt_at_reversal(e, a, &xf, self.phys.nominal_friction_at(&shape)),
