@@ -19,8 +19,12 @@ $(VENV)/.installed: requirements.txt | system-deps
 setup: system-deps $(VENV)/.installed
 
 # Builds the shared library in release mode and writes target/fmu/*.fmu.
-fmus: setup
-	$(CARGO) run --release --quiet -p packaging
+# The Python environment installs (mostly downloads) while cargo compiles: about half a minute
+# of a cold `make test`. The venv is there when this target is done.
+fmus: system-deps
+	$(MAKE) --no-print-directory $(VENV)/.installed & venv=$$!; \
+	$(CARGO) run --release --quiet -p packaging; built=$$?; \
+	wait $$venv && exit $$built
 
 # The replay host (tests/replay-host, a crate of its own that knows the FMUs through the C ABI alone) for each platform the FMUs carry, which the platform
 # tests run natively, under Wine and under qemu-aarch64.
