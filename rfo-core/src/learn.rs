@@ -87,6 +87,11 @@ pub const INERTIA: usize = 7;
 /// The load model's coefficients.
 const LOAD: core::ops::Range<usize> = STIFFNESS..INERTIA;
 
+/// The load model's force (N) at coefficients `c` and regressors `phi`.
+fn load_model(c: &Coefficients, phi: &Coefficients) -> Real {
+    LOAD.map(|i| c[i] * phi[i]).sum()
+}
+
 /// Bounds of the friction scale.
 pub const SCALE_MIN: Real = 0.3;
 pub const SCALE_MAX: Real = 3.0;
@@ -333,12 +338,17 @@ impl Learned {
         v
     }
 
+    /// True until the run's own fit has `min_updates` samples: before, it has not spoken.
+    fn before_fit(&self, d: &Learning) -> bool {
+        self.updates < d.min_updates
+    }
+
     /// 1 - residual / power of the fit over the memory. Before `min_updates` the run's fit has
     /// not spoken yet: then it is the start's load model checked against the estimate on the
     /// run's sliding samples (at least [`CHECK_SAMPLES`] of them), where it explains the load
     /// to [`CHECK_CONFIDENCE`], else 0 ([`Learning::load`] gives the start's model then).
     pub fn confidence(&self, d: &Learning) -> Real {
-        if self.updates < d.min_updates {
+        if self.before_fit(d) {
             if self.check_count >= CHECK_SAMPLES && self.check_power > 0.0 {
                 let checked = 1.0 - self.check_residual / self.check_power;
                 return if checked >= CHECK_CONFIDENCE { checked } else { 0.0 };
@@ -361,7 +371,7 @@ impl Learned {
     /// while the clamped scale was used). None otherwise.
     fn known(&self, d: &Learning, i: usize, sd_max: Real, bounds: [Real; 2]) -> Option<Real> {
         let c = self.c[i];
-        if self.updates < d.min_updates
+        if self.before_fit(d)
             || math::sqrt(self.variance(i)) > sd_max
             || self.confidence(d) < FRICTION_CONFIDENCE
             || !(bounds[0]..=bounds[1]).contains(&c)
@@ -528,8 +538,7 @@ impl Learning {
     /// ones, which [`Learned::confidence`] checks): the run's first updates, from the prior's
     /// covariance, move the coefficients far before they settle.
     pub fn load(&self, s: &Learned, start: &Coefficients, phi: &Coefficients) -> Real {
-        let c = if s.updates < self.min_updates { start } else { &s.c };
-        LOAD.map(|i| c[i] * phi[i]).sum()
+        load_model(if s.before_fit(self) { start } else { &s.c }, phi)
     }
 
     /// One sample of the rack at the filtered state: filters y = F_r_est + theta F_nom and the
@@ -581,12 +590,12 @@ impl Learning {
         let balanced = s.sliding.iter().all(|share| *share >= MIN_BALANCE);
         let bounded =
             (y - s.c[FRICTION] * phi[FRICTION] - s.c[INERTIA] * phi[INERTIA]).abs() < FORCE_RATIO * self.friction_level;
-        if learn && s.run.abs() > self.settle && bounded && s.updates < self.min_updates {
+        if learn && s.run.abs() > self.settle && bounded && s.before_fit(self) {
             // The start's load model against the estimate (y less the friction and the inertia
             // in use), on every sliding sample: a ramp or a lane change slides one way or too
             // briefly for the run's own fit, not for this check.
             let load = raw_y - scale * raw[FRICTION] - inertia * raw[INERTIA];
-            let misfit = load - LOAD.map(|i| start[i] * raw[i]).sum::<Real>();
+            let misfit = load - load_model(start, &raw);
             s.check_residual += self.smoothing * (misfit * misfit - s.check_residual);
             s.check_power += self.smoothing * (load * load - s.check_power);
             s.check_count += 1.0;
