@@ -37,6 +37,7 @@ pub mod motor;
 pub mod observer;
 pub mod params;
 pub mod poles;
+pub mod smooth;
 pub mod two_mass;
 
 /// The f32 step on the f64 design (see [`precision`]); not in the unit tests, whose expected

@@ -222,7 +222,8 @@ impl<T: Borrow<Tables>> Design<T> {
             est.nis = nis(est, &mut prediction);
             code |= self.monitor.innovation(&mut est.mon, est.nis);
         }
-        let estimate = if self.extended().is_some() { est.two.mode.out } else { est.x[2] };
+        // The estimate the observer told (held through a fault from there on).
+        let estimate = if self.extended().is_some() { est.two.smooth.out } else { est.x[2] };
         let verdict = self.monitor.step(&mut est.mon, code, estimate);
         let learn = match verdict.filter {
             Filter::Hold => None,
@@ -286,8 +287,9 @@ impl<T: Borrow<Tables>> Design<T> {
             let e = &est.two;
             o.phi_ro_est = (e.x[0] + e.x[2]) * i_apa + est.origin;
             o.omega_ro_est = (e.x[1] + e.x[3]) * i_apa;
-            // The estimate notched at the gear's own mode (the filter's F_r with mode_filter off).
-            o.f_r_est = e.mode.out;
+            // The estimate notched at the gear's own mode (the filter's F_r with mode_filter off),
+            // smoothed where the rack stick-slips in a car.
+            o.f_r_est = e.smooth.out;
             o.mode_frequency = t.mode.frequency(&e.mode);
             o.stiffness_scale = t.stiffness_scale(e);
             o.t_f_est = e.rotor_friction + e.rack_friction / i_apa;

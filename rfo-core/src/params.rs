@@ -164,6 +164,8 @@ params! {
     friction_scale_sd_start = 0.0, "1";
     // The load model's noise on a test bench (learn_inertia), where it is the bench's load (issue 23)
     sigma_v_load_bench = 100.0, "N";
+    // The estimate smoothed where the rack stick-slips in a car (smooth.rs, issue 23)
+    stick_smoothing = 1.0, "";
 }
 
 params! {

@@ -28,6 +28,8 @@ pub mod monitor;
 pub mod motor;
 #[path = "observer.rs"]
 pub mod observer;
+#[path = "smooth.rs"]
+pub mod smooth;
 #[path = "two_mass.rs"]
 pub mod two_mass;
 

@@ -62,6 +62,7 @@ use nalgebra::{SMatrix, SVector};
 use super::friction::{Friction, Shape};
 use super::learn::{self, Coefficients, Learned, Learning, Vehicle};
 use super::mode;
+use super::smooth;
 use crate::error::{Error, Kind};
 
 pub const N: usize = 6;
@@ -187,6 +188,8 @@ pub struct Spec {
     pub mode: mode::Design,
     pub learn_stiffness: bool,
     pub stiffness_start: Real,
+    /// The estimate smoothed where the rack stick-slips in a car ([`smooth`]).
+    pub smooth: smooth::Design,
 }
 
 /// The tabulated design: the tables (owned, or a reference to a constant in an ECU's flash) and
@@ -204,6 +207,8 @@ pub struct TwoMass<T = Tables> {
     pub learn_stiffness: bool,
     /// The design's stiffness relative to `c_sc` and `c_be` (`stiffness_scale_start`).
     pub stiffness_start: Real,
+    /// The estimate smoothed where the rack stick-slips in a car ([`smooth`]).
+    pub smooth: smooth::Design,
     pub tables: T,
 }
 
@@ -258,8 +263,11 @@ pub struct Estimate {
     pub learned: Learned,
     pub load: Real,
     pub load_share: Real,
-    /// The notch at the gear's mode; its output is the estimate the observer tells.
+    /// The notch at the gear's mode; its output is the estimate the grip estimate reads.
     pub mode: mode::State,
+    /// The notched estimate smoothed where the rack stick-slips in a car: the estimate the
+    /// observer tells.
+    pub smooth: smooth::State,
 }
 
 impl Default for Estimate {
@@ -275,6 +283,7 @@ impl Default for Estimate {
             load: 0.0,
             load_share: 0.0,
             mode: mode::State::default(),
+            smooth: smooth::State::default(),
         }
     }
 }
@@ -415,6 +424,7 @@ impl<T> TwoMass<T> {
             mode: mode::Design::default(),
             learn_stiffness: false,
             stiffness_start: 1.0,
+            smooth: smooth::Design::default(),
             tables,
         }
     }
@@ -429,6 +439,7 @@ impl<T> TwoMass<T> {
         self.mode = spec.mode;
         self.learn_stiffness = spec.learn_stiffness;
         self.stiffness_start = spec.stiffness_start;
+        self.smooth = spec.smooth;
     }
 
     pub fn initial(&self, phi: Real, omega: Real) -> Estimate {
@@ -445,6 +456,7 @@ impl<T> TwoMass<T> {
             None => Estimate { x, scale: 1.0, ..Default::default() },
         };
         self.mode.rest(&mut e.mode, 0.0, None);
+        self.smooth.rest(&mut e.smooth, 0.0);
         e
     }
 }
@@ -634,7 +646,8 @@ impl<T: Borrow<Tables>> TwoMass<T> {
             (None, Some(a)) if learn => self.adapt_at_reversal(e, a, &xf, self.phys.nominal_friction_at(&shape)),
             _ => {}
         }
-        self.mode.step(&mut e.mode, e.x[4]);
+        let notched = self.mode.step(&mut e.mode, e.x[4]);
+        self.smooth.step(&mut e.smooth, notched, e.x[3], vehicle.v_x);
         xf
     }
 
@@ -649,6 +662,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
         *e = self.initial(phi, omega);
         e.x[4] = force;
         self.mode.rest(&mut e.mode, force, Some(kept));
+        self.smooth.rest(&mut e.smooth, force);
         e.scale = scale;
         e.reversals = reversals;
         e.learned = Learned { run: 0.0, started: 0.0, ..learned };
@@ -739,7 +753,7 @@ impl<T: Borrow<Tables>> TwoMass<T> {
 }
 
 impl Estimate {
-    pub const WORDS: usize = N + 4 + Reversal::WORDS + Learned::WORDS + 2 + mode::State::WORDS;
+    pub const WORDS: usize = N + 4 + Reversal::WORDS + Learned::WORDS + 2 + mode::State::WORDS + smooth::State::WORDS;
 
     pub fn save(&self, out: &mut impl Extend<Real>) {
         out.extend(self.x.iter().copied());
@@ -751,6 +765,7 @@ impl Estimate {
         self.learned.save(out);
         out.extend([self.load, self.load_share]);
         self.mode.save(out);
+        self.smooth.save(out);
     }
 
     /// The state of `words` for the mode filter `d` (its coefficients are derived from its
@@ -770,9 +785,12 @@ impl Estimate {
         let (scalars, rest) = rest.split_at(6);
         let (sums, rest) = rest.split_at(SUMS);
         let (learned, rest) = rest.split_at(Learned::WORDS);
-        let (load, modes) = rest.split_at(2);
+        let (load, rest) = rest.split_at(2);
+        let (modes, smoothing) = rest.split_at(mode::State::WORDS);
         let mode =
             mode::State::load(d, modes).ok_or("2-mass observer state: the mode filter's period is out of its range")?;
+        let smooth = smooth::State::load(smoothing)
+            .ok_or("2-mass observer state: the smoothing's power or speed is negative")?;
         let mut watch = Reversal::default();
         for (slot, pair) in watch.ring.iter_mut().zip(ring.chunks_exact(2)) {
             *slot = [pair[0], pair[1]];
@@ -795,6 +813,7 @@ impl Estimate {
             load: load[0],
             load_share: load[1],
             mode,
+            smooth,
         })
     }
 }
@@ -832,6 +851,7 @@ impl<T> TwoMass<T> {
         self.mode = d.mode.to_precision();
         self.learn_stiffness = d.learn_stiffness;
         self.stiffness_start = d.stiffness_start.to_precision();
+        self.smooth = d.smooth.to_precision();
     }
 }
 
@@ -893,6 +913,7 @@ mod tests {
                 mode: mode::Design::default(),
                 learn_stiffness: false,
                 stiffness_start: 1.0,
+                smooth: smooth::Design::default(),
             },
             1e-3,
         )

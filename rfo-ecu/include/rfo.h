@@ -133,6 +133,7 @@ typedef struct rfo_params {
     double stiffness_scale_start; /* 1 */
     double friction_scale_sd_start; /* 1 */
     double sigma_v_load_bench; /* N */
+    double stick_smoothing; /* 0 or 1, or a count */
 } rfo_params;
 
 /* The grip estimate's parameters: the FMU's, same names, units and nominal values. */

@@ -22,6 +22,7 @@ use crate::monitor::{self, Limits, Monitor};
 use crate::motor::{MotorPath, MAX_DELAY_SAMPLES};
 use crate::observer::{Design, Estimate, Observer, LEARNED_START};
 use crate::params::{Params, P};
+use crate::smooth;
 use crate::two_mass::{self, Tables, TwoMass};
 
 /// Refuses the first of `ps` that breaks `rule` (NaN breaks both), with its name.
@@ -364,7 +365,18 @@ fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Erro
     let mode = mode::Design::new(v.mode_filter != 0.0, mode_hz, ts).starting_at(v.mode_frequency_start);
     let learn_stiffness = v.learn_stiffness != 0.0 && learning.is_some();
     let stiffness_start = v.stiffness_scale_start;
-    Ok(two_mass::Spec { phys, weights, adapt, learning, mode, learn_stiffness, stiffness_start })
+    // The smoothing's first-order factors, in f64 here for every target (smooth.rs).
+    let rate = |hz: f64| -math::exp_m1(-2.0 * core::f64::consts::PI * hz * ts);
+    let smooth = smooth::Design::new(
+        v.stick_smoothing != 0.0,
+        [
+            rate(smooth::CUTOFF),
+            rate(smooth::RATTLE_CORNER),
+            -math::exp_m1(-ts / smooth::SPEED_TIME),
+            -math::exp_m1(-ts / smooth::RATTLE_TIME),
+        ],
+    );
+    Ok(two_mass::Spec { phys, weights, adapt, learning, mode, learn_stiffness, stiffness_start, smooth })
 }
 
 impl Observer {

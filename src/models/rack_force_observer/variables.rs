@@ -200,4 +200,6 @@ model_variables! {
     trail_peak_start: Real Parameter Fixed = 0.0, "1", "trail_peak to start from (the trail_peak output of an earlier run, on any road, to carry it over); 0: the brush tyre's", min = -0.2, max = 0.2;
     // The load model as a measurement on a test bench (issue 23): appended
     sigma_v_load_bench: Real Parameter Fixed = 100.0, "N", "Model 2 learning on a test bench (learn_inertia on): measurement noise of the load model's force as a third measurement of F_r where the rack sticks (the bench's load is static, a spring and damper of x and v that the load model fits; in a car sigma_v_load)", min = 0.0;
+    // The estimate smoothed where the rack stick-slips in a car (issue 23): appended
+    stick_smoothing: Boolean Parameter Fixed = 1.0, "", "Model 2: in a car (v_x at least 5 m/s), where the rack is slow (the 10 ms mean of |v_r_est| below 4 mm/s, fully; none from 8 mm/s) and the estimate rattles (its part above 20 Hz, second-order high-pass, above 6 N RMS over 20 ms, fully from 12 N), F_r_est is low-passed at 10 Hz: a stick-slipping rack's friction switches faster than the friction the filter removes, a rolling car's rack force has next to nothing above 20 Hz; off, or outside those conditions, F_r_est is the notched estimate bit for bit (the grip estimate reads that one always)";
 }
