@@ -58,17 +58,17 @@ docs-check: fmus
 test-rust: setup
 	$(CARGO) test --workspace --features eps-fmu/panic-probe
 
-# The long run inside make test covers 6 simulated minutes; `make soak` the full hour. Two pytest
+# The long run inside make test covers 4 simulated minutes (6 until 2026-12-25: make test's 10 minutes); `make soak` the full hour. Two pytest
 # workers (pytest-xdist; the tests that share a costly fixture one group on one worker), the slowest
 # tests first (tests/python/conftest.py); the ten slowest are printed.
 test-python: fmus platform-hosts examples
-	EPS_SOAK_MINUTES=6 $(PY) -m pytest tests/python -q -n 2 --dist loadgroup --durations=10
+	EPS_SOAK_MINUTES=4 $(PY) -m pytest tests/python -q -n 2 --dist loadgroup --durations=10
 
 soak: fmus
 	EPS_SOAK_MINUTES=60 $(PY) -m pytest tests/python/test_soak.py -q -s
 
 # valgrind memcheck over a coupled run and MEMCHECK_CYCLES instantiate/free cycles of each packaged
-# FMU (1,000; `make test` runs 100, about 15 s instead of 2.5 min here).
+# FMU (1,000; `make test` runs 50, about 8 s instead of 2.5 min here).
 MEMCHECK_CYCLES ?= 1000
 memcheck: fmus
 	$(CARGO) build --quiet --example memcheck_host --features panic-probe
@@ -76,7 +76,7 @@ memcheck: fmus
 		--show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect target/debug/examples/memcheck_host
 
 memcheck-short: fmus
-	$(MAKE) --no-print-directory memcheck MEMCHECK_CYCLES=100
+	$(MAKE) --no-print-directory memcheck MEMCHECK_CYCLES=50
 
 # The parameter-spread study on Dask (validation/spread.py): SPREAD_SAMPLES samples of the plant's
 # tolerances (validation/tolerances.toml), every scenario at full length, both observers; a

@@ -1,7 +1,7 @@
 //! A C-ABI host for valgrind (`make memcheck`): a coupled plant-observer run on the bench
 //! spring, then instantiate/initialise/step/state/free cycles of each FMU, FMI 2.0 and FMI 3.0
 //! (with Event Mode), and of EpsPlant as Model Exchange: `MEMCHECK_CYCLES` of each (default
-//! 1,000; `make test` runs 100, where a leak of one cycle shows as well). valgrind memcheck must
+//! 1,000; `make test` runs 50, where a leak of one cycle shows as well). valgrind memcheck must
 //! find no error and no leak.
 
 #[path = "../tests/host/mod.rs"]

@@ -1,8 +1,8 @@
 """Long run: the ISO 13674-1 weave at 100 km/h, 1 ms steps, plant and observer coupled, for
-EPS_SOAK_MINUTES simulated minutes (default 60, `make soak`; `make test` runs 6): no NaN, the
+EPS_SOAK_MINUTES simulated minutes (default 60, `make soak`; `make test` runs 4): no NaN, the
 energy balance closes at the end as it does after a minute, the estimate stays bounded, no
-plausibility check fires, and the process's peak memory stays flat over the last two thirds of
-the run (from the 20th minute on in the hour, from the 2nd in make test's six)."""
+plausibility check fires, and the process's peak memory stays flat from a third into the run
+on, rounded to a whole minute (from the 20th minute in the hour, from the 1st in make test's four)."""
 import math
 import os
 import resource
