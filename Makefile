@@ -18,18 +18,24 @@ $(VENV)/.installed: requirements.txt | system-deps
 
 setup: system-deps $(VENV)/.installed
 
+# The packaging tool, in the tools profile (Cargo.toml) with the Rust tests' features: the tests,
+# the memcheck host and this tool then share one build of the library crate and its dependencies
+# (the test-only panic probe it carries is never packaged: each FMU's library is built on its own).
+PACKAGING := $(CARGO) run --profile tools --quiet -p packaging --features eps-fmu/panic-probe
+TEST_FEATURES := --profile tools --features eps-fmu/panic-probe
+
 # Builds the shared library in release mode and writes target/fmu/*.fmu.
 # The Python environment installs (mostly downloads) while cargo compiles: about half a minute
 # of a cold `make test`. The venv is there when this target is done.
 fmus: system-deps
 	$(MAKE) --no-print-directory $(VENV)/.installed & venv=$$!; \
-	$(CARGO) run --release --quiet -p packaging; built=$$?; \
+	$(PACKAGING); built=$$?; \
 	wait $$venv && exit $$built
 
 # The replay host (tests/replay-host, a crate of its own that knows the FMUs through the C ABI alone) for each platform the FMUs carry, which the platform
 # tests run natively, under Wine and under qemu-aarch64.
 platform-hosts: fmus
-	$(CARGO) run --release --quiet -p packaging -- --platform-hosts
+	$(PACKAGING) -- --platform-hosts
 
 # The coupled validation: every scenario, its table and plots under results/, then the grip runs.
 demo: fmus
@@ -54,9 +60,10 @@ docs-check: fmus
 
 # The Rust tests build the library with the test-only model that panics on purpose (feature
 # panic-probe, never packaged), so the panic guard's tests load the library cargo built beside
-# them; the memcheck host is built with the same features and reuses that build.
+# them; the packaging tool and the memcheck host are built with the same profile and features and
+# reuse that build.
 test-rust: setup
-	$(CARGO) test --workspace --features eps-fmu/panic-probe
+	$(CARGO) test --workspace $(TEST_FEATURES)
 
 # The long run inside make test covers 4 simulated minutes (6 until 2026-12-25: make test's 10 minutes); `make soak` the full hour. Two pytest
 # workers (pytest-xdist; the tests that share a costly fixture one group on one worker), the slowest
@@ -71,9 +78,9 @@ soak: fmus
 # FMU (1,000; `make test` runs 50, about 8 s instead of 2.5 min here).
 MEMCHECK_CYCLES ?= 1000
 memcheck: fmus
-	$(CARGO) build --quiet --example memcheck_host --features panic-probe
+	$(CARGO) build --quiet --example memcheck_host $(TEST_FEATURES)
 	MEMCHECK_CYCLES=$(MEMCHECK_CYCLES) valgrind --quiet --error-exitcode=3 --leak-check=full \
-		--show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect target/debug/examples/memcheck_host
+		--show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect target/tools/examples/memcheck_host
 
 memcheck-short: fmus
 	$(MAKE) --no-print-directory memcheck MEMCHECK_CYCLES=50
@@ -111,7 +118,7 @@ target/examples/realtime_host: benches/realtime_host.c examples/c/fmi2_host.h
 
 # The variable tables of README.md and docs/ from the models' tables (a test holds them to it).
 docs: setup
-	$(CARGO) run --release --quiet -p packaging -- --write-docs
+	$(PACKAGING) -- --write-docs
 
 # Speed figures (printed; nothing is asserted on time): the Rust bench, then the real-time mode in
 # a plain C host (validation/realtime_bench.py). BENCH_DOCS=1 writes both into docs/plant.md.
@@ -169,7 +176,7 @@ mutants: setup
 
 # Rewrites modelDescription/*.xml from the variable tables (packaging checks they agree).
 model-descriptions: setup
-	$(CARGO) run --release --quiet -p packaging -- --write-model-descriptions
+	$(PACKAGING) -- --write-model-descriptions
 
 clean:
 	rm -rf target results $(VENV)

@@ -1,4 +1,5 @@
-//! Builds the shared library and packages the FMUs: `cargo run --release -p packaging`.
+//! Builds the shared library and packages the FMUs: `cargo run --release -p packaging` (`make fmus`
+//! runs it in the tools profile, which the Rust tests share).
 //!
 //! * checks that `modelDescription/<Model>.xml` (FMI 2.0) and `modelDescription/fmi3/<Model>.xml`
 //!   equal what the variable table generates (`--write-model-descriptions` rewrites them instead);
@@ -106,46 +107,52 @@ fn feature(info: &ModelInfo) -> &'static str {
     }
 }
 
-/// `cargo build <args>` for `platform` (its target triple and toolchain environment) in
-/// `target_dir`, with `env` besides; `what` names the product in the error.
+/// `cargo build <args>` for `platforms` (their target triples and toolchain environments, one
+/// `--target` each) in `target_dir`; `what` names the product in the error. With `targets` false
+/// the host is built without `--target` (into the folder of the workspace's own builds, whose
+/// dependencies the tests share); a cross platform always gets its `--target`.
 fn cargo_build(
-    platform: &Platform,
+    platforms: &[&Platform],
+    targets: bool,
     args: &[&str],
     target_dir: &Path,
-    env: &[(&str, &str)],
     what: &str,
 ) -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut command = Command::new(cargo);
     command.arg("build").args(args);
-    if let Some(triple) = platform.triple {
-        command.args(["--target", triple]);
+    if targets || platforms.len() > 1 || platforms.iter().any(|p| p.cross) {
+        for platform in platforms {
+            command.args(["--target", platform.triple]);
+        }
     }
-    command.envs(platform.cargo_env(&root()));
-    command.env("CARGO_TARGET_DIR", target_dir).envs(env.iter().copied());
+    platforms::write_linkers(platforms, &root(), &linkers_dir())?;
+    command.envs(platforms::merged_env(platforms, &linkers_dir()));
+    command.env("CARGO_TARGET_DIR", target_dir);
     let status = command.current_dir(root()).status().map_err(|e| format!("cannot run cargo: {e}"))?;
+    let folders: Vec<&str> = platforms.iter().map(|p| p.folder).collect();
     if status.success() {
         Ok(())
     } else {
-        Err(format!("cargo build of {what} for {} failed", platform.folder))
+        Err(format!("cargo build of {what} for {} failed", folders.join(", ")))
     }
 }
 
-/// The folder of the FMU libraries' builds and of their cache (`cache/`), and the target folder of
-/// one platform's builds (`<platform>/`). It is not the workspace's: each library is built with one
-/// model's and one ABI's features, and cargo writes every feature set of a cdylib to the same file
-/// name, so in the workspace's folder each of these builds made cargo rebuild the default-feature
-/// library that this program and the tests link (about 20 s each time). One target folder per
-/// platform lets the platforms build at once (cargo locks a target folder while it builds).
+/// The folder of the FMU libraries' builds: their cache (`cache/`) and cargo's target folder
+/// (`cargo/`). It is not the workspace's: each library is built with one model's and one ABI's
+/// features, and cargo writes every feature set of a cdylib to the same file name, so in the
+/// workspace's folder each of these builds made cargo rebuild the default-feature library that
+/// this program and the tests link (about 20 s each time). Every platform builds in the same
+/// folder, by one invocation per library (`build_library`).
 fn library_build_dir() -> PathBuf {
     target_dir().join("fmu-build")
 }
 
-/// What a library build reads, hashed: the crate's and rfo-core's sources, manifests, lock file and build script,
-/// the linker wrapper, the features, the platform's toolchain environment, the compiler's version
-/// and the environment variables that change how cargo compiles. A library whose fingerprint is
-/// in the cache is taken from there instead of being built again (`make fmus` with nothing changed
-/// builds nothing; after a change every library is built again).
+/// The cross platforms' linker scripts (`platforms::write_linkers`).
+fn linkers_dir() -> PathBuf {
+    library_build_dir().join("linkers")
+}
+
 /// The files a library build reads: the crate's sources and those of each path dependency it is
 /// built from (the observers' core), the manifests, the lock file, the build script, the linker
 /// wrapper.
@@ -171,6 +178,12 @@ fn build_inputs(root: &Path) -> Result<Vec<PathBuf>, String> {
     Ok(inputs)
 }
 
+/// What a library build reads, hashed: the crate's and rfo-core's sources, manifests, lock file
+/// and build script, the linker wrapper, the features, the platform's C compiler and toolchain
+/// environment, the compiler's version
+/// and the environment variables that change how cargo compiles. A library whose fingerprint is
+/// in the cache is taken from there instead of being built again (`make fmus` with nothing changed
+/// builds nothing; after a change every library is built again).
 fn fingerprint(features: &str, platform: &Platform) -> Result<String, String> {
     use std::hash::{Hash, Hasher};
     let root = root();
@@ -180,7 +193,7 @@ fn fingerprint(features: &str, platform: &Platform) -> Result<String, String> {
         path.strip_prefix(&root).unwrap_or(path).hash(&mut hasher);
         fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?.hash(&mut hasher);
     }
-    (features, platform.folder, platform.cargo_env(&root)).hash(&mut hasher);
+    (features, platform.folder, platform.cc, platform.cargo_env(&linkers_dir())).hash(&mut hasher);
     let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
     let version = Command::new(&rustc).arg("-vV").output().map_err(|e| format!("cannot run {rustc}: {e}"))?;
     version.stdout.hash(&mut hasher);
@@ -194,21 +207,29 @@ fn fingerprint(features: &str, platform: &Platform) -> Result<String, String> {
 }
 
 /// Builds the shared library with `info`'s model and `fmi`'s ABI alone (their cargo features, no
-/// default features) for `platform`, so the FMU carries neither the other model's code nor its
-/// variable names nor the other version's functions, and strips it (`--strip-unneeded` keeps the exports: the dynamic symbol table of an ELF
-/// library, the export table of a DLL). Returns the stripped copy,
-/// `target/fmu/lib/<fmi>/<folder>/<Model>.<ext>`.
-fn build_library(info: &ModelInfo, fmi: Fmi, platform: &Platform) -> Result<PathBuf, String> {
+/// default features) for each of `platforms`, so the FMU carries neither the other model's code
+/// nor its variable names nor the other version's functions, and strips it (`--strip-unneeded`
+/// keeps the exports: the dynamic symbol table of an ELF library, the export table of a DLL).
+/// The platforms whose library is not in the cache are built by one cargo invocation (one
+/// `--target` each: cargo builds them side by side and compiles the build scripts' dependencies
+/// once). Returns the stripped copies, `target/fmu/lib/<fmi>/<folder>/<Model>.<ext>`, in the
+/// order of `platforms`.
+fn build_library(info: &ModelInfo, fmi: Fmi, platforms: &[&Platform]) -> Result<Vec<PathBuf>, String> {
     let features = format!("{},{}", feature(info), fmi.feature());
-    let dir = out_dir().join("fmu").join("lib").join(fmi.feature()).join(platform.folder);
-    fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-    let name = format!("{}.{}", info.model_identifier, platform.extension);
-    let lib = dir.join(&name);
-    let cached = library_build_dir().join("cache").join(fingerprint(&features, platform)?).join(&name);
     let what = format!("the {} {} library", fmi.name(), info.model_identifier);
-    if cached.is_file() {
-        println!("{what} for {}: up to date", platform.folder);
-    } else {
+    let mut cached = Vec::new();
+    let mut missing = Vec::new();
+    for platform in platforms {
+        let name = format!("{}.{}", info.model_identifier, platform.extension);
+        let path = library_build_dir().join("cache").join(fingerprint(&features, platform)?).join(&name);
+        if path.is_file() {
+            println!("{what} for {}: up to date", platform.folder);
+        } else {
+            missing.push((*platform, path.clone()));
+        }
+        cached.push(path);
+    }
+    if !missing.is_empty() {
         let started = std::time::Instant::now();
         // The fmu-lib profile (Cargo.toml): fat LTO, one codegen unit, no debug info (the library is
         // stripped anyway).
@@ -223,26 +244,38 @@ fn build_library(info: &ModelInfo, fmi: Fmi, platform: &Platform) -> Result<Path
             "--features",
             &features,
         ];
-        let target = library_build_dir().join(platform.folder);
-        cargo_build(platform, &args, &target, &[], &what)?;
-        let built = platform.built_path(&target);
-        let staging = cached.with_extension("partial");
-        fs::create_dir_all(cached.parent().unwrap()).map_err(|e| e.to_string())?;
-        fs::copy(&built, &staging).map_err(|e| format!("{}: {e}", built.display()))?;
-        let status = Command::new(platform.strip)
-            .arg("--strip-unneeded")
-            .arg(&staging)
-            .status()
-            .map_err(|e| format!("cannot run {} (binutils): {e}", platform.strip))?;
-        if !status.success() {
-            return Err(format!("{} {} failed", platform.strip, staging.display()));
+        let target = library_build_dir().join("cargo");
+        let to_build: Vec<&Platform> = missing.iter().map(|(p, _)| *p).collect();
+        // Every platform gets its own --target, the host's too (its folder beside the others).
+        cargo_build(&to_build, true, &args, &target, &what)?;
+        for (platform, path) in &missing {
+            let built = platform.built_path(&target);
+            let staging = path.with_extension("partial");
+            fs::create_dir_all(path.parent().unwrap()).map_err(|e| e.to_string())?;
+            fs::copy(&built, &staging).map_err(|e| format!("{}: {e}", built.display()))?;
+            let status = Command::new(platform.strip)
+                .arg("--strip-unneeded")
+                .arg(&staging)
+                .status()
+                .map_err(|e| format!("cannot run {} (binutils): {e}", platform.strip))?;
+            if !status.success() {
+                return Err(format!("{} {} failed", platform.strip, staging.display()));
+            }
+            // Renamed into place once complete, so that an interrupted build leaves no cache entry.
+            fs::rename(&staging, path).map_err(|e| e.to_string())?;
         }
-        // Renamed into place once complete, so that an interrupted build leaves no cache entry.
-        fs::rename(&staging, &cached).map_err(|e| e.to_string())?;
-        println!("{what} for {}: built in {:.0} s", platform.folder, started.elapsed().as_secs_f64());
+        let folders: Vec<&str> = to_build.iter().map(|p| p.folder).collect();
+        println!("{what} for {}: built in {:.0} s", folders.join(", "), started.elapsed().as_secs_f64());
     }
-    fs::copy(&cached, &lib).map_err(|e| format!("{}: {e}", cached.display()))?;
-    Ok(lib)
+    let mut libraries = Vec::new();
+    for (platform, path) in platforms.iter().zip(&cached) {
+        let dir = out_dir().join("fmu").join("lib").join(fmi.feature()).join(platform.folder);
+        fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+        let lib = dir.join(path.file_name().unwrap());
+        fs::copy(path, &lib).map_err(|e| format!("{}: {e}", path.display()))?;
+        libraries.push(lib);
+    }
+    Ok(libraries)
 }
 
 fn check_model_description(info: &ModelInfo, fmi: Fmi, write: bool) -> Result<String, String> {
@@ -325,11 +358,11 @@ fn build_platform_hosts() -> Result<(), String> {
             println!("skipped the {} host: {why}", platform.folder);
             continue;
         }
-        cargo_build(platform, &["--quiet", "-p", "replay-host"], &target_dir(), &[], "the replay host")?;
-        let dir = match platform.triple {
-            Some(triple) => target_dir().join(triple).join("debug"),
-            None => target_dir().join("debug"),
-        };
+        // The tools profile (Cargo.toml): on linux64 it shares its dependencies with the Rust tests.
+        let args = ["--quiet", "--profile", "tools", "-p", "replay-host"];
+        cargo_build(&[platform], false, &args, &target_dir(), "the replay host")?;
+        let dir =
+            if platform.cross { target_dir().join(platform.triple).join("tools") } else { target_dir().join("tools") };
         if platform.folder == "win64" {
             build_wine_prng(&dir)?;
         }
@@ -387,26 +420,16 @@ fn run() -> Result<(), String> {
             Err(why) => println!("skipped {}: {why} (`make setup` installs it on Debian)", platform.folder),
         }
     }
-    // Each platform's libraries in a thread of its own: a library's build is mostly one link with
-    // fat LTO on one core, so the platforms build side by side (cold on 2 cores: about half the time).
-    let built: Vec<Result<Vec<PathBuf>, String>> = std::thread::scope(|scope| {
-        let handles: Vec<_> = platforms
-            .iter()
-            .map(|platform| {
-                let xmls = &xmls;
-                scope.spawn(move || xmls.iter().map(|(fmi, info, _)| build_library(info, *fmi, platform)).collect())
-            })
-            .collect();
-        handles.into_iter().map(|h| h.join().unwrap_or_else(|_| Err("a build thread panicked".into()))).collect()
-    });
-    let mut per_platform = Vec::new();
-    for result in built {
-        per_platform.push(result?);
+    // One cargo invocation per library for all platforms (`build_library`): cargo builds the
+    // platforms side by side (a library's build is mostly one link with fat LTO on one core).
+    let mut libraries_of = Vec::new();
+    for (fmi, info, _) in &xmls {
+        libraries_of.push(build_library(info, *fmi, &platforms)?);
     }
     let mut fmus = Vec::new();
     for (k, (fmi, info, xml)) in xmls.iter().enumerate() {
         let libraries: Vec<(&Platform, PathBuf)> =
-            platforms.iter().zip(&per_platform).map(|(platform, libs)| (*platform, libs[k].clone())).collect();
+            platforms.iter().zip(&libraries_of[k]).map(|(platform, lib)| (*platform, lib.clone())).collect();
         let path = write_fmu(info, *fmi, xml, &libraries)?;
         println!("packaged {}", path.display());
         fmus.push((*info, path));

@@ -6,8 +6,16 @@
 //!   packages through `tools/link-fmi-only`, which drops every export but `fmi2*`/`fmi3*` from the list
 //!   rustc hands the linker (a `.def` file on Windows, where a version script has no effect).
 //! * `aarch64-linux`: `aarch64-unknown-linux-gnu` through rustup, linked by Debian's
-//!   `aarch64-linux-gnu-gcc` through the same wrapper. FMI 2.0 names only x86 platforms; since
-//!   2.0.4 it says to use FMI 3.0's platform tuples for any other, hence `aarch64-linux`.
+//!   `aarch64-linux-gnu-gcc` through the same wrapper (GNU ld refuses rustc's version script
+//!   beside `build.rs`'s; rust-lld, the host's linker, takes both). FMI 2.0 names only x86
+//!   platforms; since 2.0.4 it says to use FMI 3.0's platform tuples for any other, hence
+//!   `aarch64-linux`.
+//!
+//! The libraries of all platforms are built by one cargo invocation per feature set
+//! (`cargo build --target A --target B ...`), so the build scripts' own dependencies (bindgen,
+//! through fmi-sys) are compiled once for all of them; hence each platform's toolchain
+//! environment is made of per-target variables (`Platform::cargo_env`), and each cross target's
+//! linker is a script of its own that runs the wrapper with its C compiler (`write_linkers`).
 //!
 //! A platform whose toolchain is missing is skipped with the reason (`make fmus` on a machine
 //! without the cross toolchains still builds the host's binary); the platform tests fail then.
@@ -20,8 +28,10 @@ pub struct Platform {
     pub folder: &'static str,
     /// The folder under `binaries/` in an FMI 3.0 FMU (the standard's platform tuple).
     pub folder3: &'static str,
-    /// The rust target triple; `None` for the host.
-    pub triple: Option<&'static str>,
+    /// The rust target triple.
+    pub triple: &'static str,
+    /// Built by a cross toolchain (rustup's target, a cross linker), not the host's.
+    pub cross: bool,
     /// What the build writes under `target/<triple>/fmu-lib/` (the fmu-lib profile's folder).
     pub built: &'static str,
     /// The binary's extension inside the FMU.
@@ -35,7 +45,8 @@ pub const PLATFORMS: [Platform; 3] = [
     Platform {
         folder: "linux64",
         folder3: "x86_64-linux",
-        triple: None,
+        triple: "x86_64-unknown-linux-gnu",
+        cross: false,
         built: "libeps_fmu.so",
         extension: "so",
         cc: "cc",
@@ -44,7 +55,8 @@ pub const PLATFORMS: [Platform; 3] = [
     Platform {
         folder: "win64",
         folder3: "x86_64-windows",
-        triple: Some("x86_64-pc-windows-gnu"),
+        triple: "x86_64-pc-windows-gnu",
+        cross: true,
         built: "eps_fmu.dll",
         extension: "dll",
         cc: "x86_64-w64-mingw32-gcc",
@@ -53,7 +65,8 @@ pub const PLATFORMS: [Platform; 3] = [
     Platform {
         folder: "aarch64-linux",
         folder3: "aarch64-linux",
-        triple: Some("aarch64-unknown-linux-gnu"),
+        triple: "aarch64-unknown-linux-gnu",
+        cross: true,
         built: "libeps_fmu.so",
         extension: "so",
         cc: "aarch64-linux-gnu-gcc",
@@ -78,7 +91,10 @@ fn has_rust_target(triple: &str) -> bool {
 impl Platform {
     /// `Err(reason)` when this machine cannot build the platform.
     pub fn available(&self) -> Result<(), String> {
-        let Some(triple) = self.triple else { return Ok(()) };
+        if !self.cross {
+            return Ok(());
+        }
+        let triple = self.triple;
         let mut missing = Vec::new();
         if !has_rust_target(triple) {
             missing.push(format!("the rust target (rustup target add {triple})"));
@@ -95,15 +111,19 @@ impl Platform {
         }
     }
 
-    /// Environment for `cargo build --target <triple>`: the linker wrapper, and for Windows the
-    /// MinGW GCC include folder that bindgen (through fmi-sys) needs for `mm_malloc.h`.
-    pub fn cargo_env(&self, root: &Path) -> Vec<(String, String)> {
-        let Some(triple) = self.triple else { return Vec::new() };
+    /// Environment for `cargo build --target <triple>`: the linker (this target's script in
+    /// `linkers`, see `write_linkers`), the C compiler of fmi-sys's logger, and for Windows the
+    /// MinGW GCC include folder that bindgen (through fmi-sys) needs for `mm_malloc.h`. Every
+    /// name is the target's own, so that one invocation can build several targets.
+    pub fn cargo_env(&self, linkers: &Path) -> Vec<(String, String)> {
+        if !self.cross {
+            return Vec::new();
+        }
+        let triple = self.triple;
         let upper = triple.to_uppercase().replace('-', "_");
         let underscored = triple.replace('-', "_");
         let mut env = vec![
-            (format!("CARGO_TARGET_{upper}_LINKER"), root.join("tools/link-fmi-only").display().to_string()),
-            ("FMI_LINK_CC".into(), self.cc.into()),
+            (format!("CARGO_TARGET_{upper}_LINKER"), linkers.join(triple).display().to_string()),
             (format!("CC_{underscored}"), self.cc.into()),
         ];
         if self.folder == "win64" {
@@ -114,15 +134,39 @@ impl Platform {
         env
     }
 
-    /// Where cargo writes the library for this platform.
+    /// Where cargo writes the library for this platform (built with `--target`).
     pub fn built_path(&self, target_dir: &Path) -> PathBuf {
-        match self.triple {
-            Some(triple) => target_dir.join(triple).join("fmu-lib").join(self.built),
-            None => target_dir.join("fmu-lib").join(self.built),
-        }
+        target_dir.join(self.triple).join("fmu-lib").join(self.built)
     }
 }
 
+/// The linker of each cross platform in `linkers/<triple>`: a shell script that runs
+/// `tools/link-fmi-only` with the platform's C compiler driver in `FMI_LINK_CC` (cargo takes a
+/// linker as a program without arguments). Rewritten only when its text changes.
+pub fn write_linkers(platforms: &[&Platform], root: &Path, linkers: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(linkers).map_err(|e| format!("{}: {e}", linkers.display()))?;
+    for platform in platforms.iter().filter(|p| p.cross) {
+        let path = linkers.join(platform.triple);
+        let text = format!(
+            "#!/bin/sh\n# Written by packaging (platforms.rs): the linker of {}.\nFMI_LINK_CC={} exec '{}' \"$@\"\n",
+            platform.folder,
+            platform.cc,
+            root.join("tools/link-fmi-only").display()
+        );
+        if std::fs::read_to_string(&path).ok().as_deref() != Some(text.as_str()) {
+            std::fs::write(&path, &text).map_err(|e| format!("{}: {e}", path.display()))?;
+            use std::os::unix::fs::PermissionsExt;
+            std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o755))
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+        }
+    }
+    Ok(())
+}
+
+/// The environment of one cargo invocation for `platforms`: the union of their `cargo_env`.
+pub fn merged_env(platforms: &[&Platform], linkers: &Path) -> Vec<(String, String)> {
+    platforms.iter().flat_map(|p| p.cargo_env(linkers)).collect()
+}
 /// `<gcc lib dir>/include` of the MinGW GCC, asked from the compiler itself.
 fn mingw_gcc_include() -> Option<PathBuf> {
     let out = Command::new("x86_64-w64-mingw32-gcc").arg("-print-libgcc-file-name").output().ok()?;

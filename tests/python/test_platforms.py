@@ -28,19 +28,19 @@ FOLDER3 = {"linux64": "x86_64-linux", "win64": "x86_64-windows", "aarch64-linux"
 
 PLATFORMS = {
     "linux64": {
-        "host": ROOT / "target" / "debug" / "replay_host",
+        "host": ROOT / "target" / "tools" / "replay_host",
         "runner": [],
         "built": "cargo, host toolchain (rust-lld)",
         "tested": "natively",
     },
     "win64": {
-        "host": ROOT / "target" / "x86_64-pc-windows-gnu" / "debug" / "replay_host.exe",
+        "host": ROOT / "target" / "x86_64-pc-windows-gnu" / "tools" / "replay_host.exe",
         "runner": ["wine"],
         "built": "rustup target x86_64-pc-windows-gnu, MinGW-w64 GCC 12 (Debian)",
         "tested": "Wine 8 (Debian), with a test-only bcryptprimitives.dll",
     },
     "aarch64-linux": {
-        "host": ROOT / "target" / "aarch64-unknown-linux-gnu" / "debug" / "replay_host",
+        "host": ROOT / "target" / "aarch64-unknown-linux-gnu" / "tools" / "replay_host",
         "runner": ["qemu-aarch64", "-L", "/usr/aarch64-linux-gnu"],
         "built": "rustup target aarch64-unknown-linux-gnu, aarch64-linux-gnu-gcc 12 (Debian)",
         "tested": "qemu-aarch64 user mode (Debian)",
@@ -205,7 +205,8 @@ def test_packaging_without_cross_toolchains_builds_the_host_binary_and_names_wha
     cargo_bin = Path(shutil.which("cargo")).parent
     assert not any((cargo_bin / p).exists() for p in ["x86_64-w64-mingw32-gcc", "aarch64-linux-gnu-gcc"])
     env = dict(os.environ, PATH=f"{bin_dir}:{cargo_bin}", EPS_FMU_OUT=str(tmp_path / "out"))
-    out = subprocess.run(["cargo", "run", "--release", "--quiet", "-p", "packaging"], cwd=ROOT, env=env,
+    out = subprocess.run(["cargo", "run", "--profile", "tools", "--quiet", "-p", "packaging", "--features",
+                          "eps-fmu/panic-probe"], cwd=ROOT, env=env,
                          capture_output=True, text=True, timeout=900)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text
