@@ -353,14 +353,23 @@ fn write_ssp(fmus: &[(&'static ModelInfo, PathBuf); 2]) -> Result<PathBuf, Strin
 /// `--platform-hosts`: builds the replay host (`tests/replay-host`) for every platform this machine can build
 /// (the tests run each under its platform: natively, Wine, qemu-aarch64) and prints where.
 fn build_platform_hosts() -> Result<(), String> {
+    let mut available = Vec::new();
     for platform in &PLATFORMS {
-        if let Err(why) = platform.available() {
-            println!("skipped the {} host: {why}", platform.folder);
-            continue;
+        match platform.available() {
+            Ok(()) => available.push(platform),
+            Err(why) => println!("skipped the {} host: {why}", platform.folder),
         }
-        // The tools profile (Cargo.toml): on linux64 it shares its dependencies with the Rust tests.
-        let args = ["--quiet", "--profile", "tools", "-p", "replay-host"];
-        cargo_build(&[platform], false, &args, &target_dir(), "the replay host")?;
+    }
+    // The tools profile (Cargo.toml): on linux64 it shares its dependencies with the Rust tests;
+    // the cross platforms' hosts by one invocation, side by side.
+    let args = ["--quiet", "--profile", "tools", "-p", "replay-host"];
+    let (cross, host): (Vec<&Platform>, Vec<&Platform>) = available.iter().partition(|p| p.cross);
+    for group in [host, cross] {
+        if !group.is_empty() {
+            cargo_build(&group, false, &args, &target_dir(), "the replay host")?;
+        }
+    }
+    for platform in available {
         let dir =
             if platform.cross { target_dir().join(platform.triple).join("tools") } else { target_dir().join("tools") };
         if platform.folder == "win64" {
