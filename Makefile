@@ -13,7 +13,7 @@ system-deps:
 
 $(VENV)/.installed: requirements.txt | system-deps
 	python3 -m venv $(VENV)
-	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements.txt
+	$(PY) -m pip install --quiet --no-compile --disable-pip-version-check -r requirements.txt
 	touch $@
 
 setup: system-deps $(VENV)/.installed

@@ -17,6 +17,7 @@ is compared bit for bit with the same f32 code on linux64 and, as a deviation, w
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import shutil
 import subprocess
@@ -126,19 +127,37 @@ def build(cpu: str, tables: Path | None = None, f32: bool = False):
                    check=True)
 
 
+# rfo-ecu's host examples (replay, tables) as `make test`'s Rust tests build them: the tools
+# profile and the workspace's features (the Makefile's TEST_FEATURES), so that after the tests this
+# compiles nothing. The core is the same source either way; the features a workspace build adds
+# (std for nalgebra, rfo-core's exact number text in messages) change no bit of its arithmetic,
+# which the comparisons below hold to the FMU and to the target.
+HOST_BUILD = ["cargo", "build", "--quiet", "--profile", "tools", "--workspace", "--examples",
+              "--features", "eps-fmu/panic-probe"]
+_host_built = False
+
+
+def host_example(name: str, *args: str) -> None:
+    """Runs rfo-ecu's example `name` on linux64 (built once per process)."""
+    global _host_built
+    if not _host_built:
+        subprocess.run(HOST_BUILD, check=True, cwd=ROOT)
+        _host_built = True
+    target = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+    subprocess.run([str(target / "tools" / "examples" / name), *args], check=True, cwd=ROOT)
+
+
 def host_tables(folder: Path, f32: bool = False) -> Path:
     """The gain tables of the record's parameters as a C constant (folder/rfo_tables.c, or
     rfo_tables_f32.c rounded to float)."""
     out = folder / ("rfo_tables_f32.c" if f32 else "rfo_tables.c")
-    subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "rfo-ecu", "--example", "tables", "--",
-                    *(["--f32"] if f32 else []), str(folder / "params.bin"), str(out)], check=True, cwd=ROOT)
+    host_example("tables", *(["--f32"] if f32 else []), str(folder / "params.bin"), str(out))
     return out
 
 
 def host_replay(folder: Path, f32: bool = False) -> np.ndarray:
     """The record through the C API on linux64: rfo_outputs (f64), or rfo_outputs_f32."""
-    subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "rfo-ecu", "--example", "replay", "--",
-                    *(["--f32"] if f32 else []), str(folder)], check=True, cwd=ROOT)
+    host_example("replay", *(["--f32"] if f32 else []), str(folder))
     if f32:
         return np.fromfile(folder / "outputs-f32.bin", dtype("rfo_outputs_f32"))
     return np.fromfile(folder / "outputs.bin", dtype("rfo_outputs"))

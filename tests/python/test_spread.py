@@ -68,12 +68,18 @@ def test_samples_are_drawn_within_their_tolerances_and_independently_of_order():
 
 @pytest.mark.xdist_group("spread_both")
 def test_a_killed_worker_s_tasks_are_rerun_and_the_table_stays_the_same(both, tmp_path):
-    # One of the two worker processes is killed (SIGKILL) after three tasks are done; its nanny
-    # restarts it and Dask re-runs what it held.
+    # One of the two worker processes is killed (SIGKILL) after two of five tasks (a sample each)
+    # are done, while each worker runs one; its nanny restarts it and Dask re-runs what it held.
+    # The table: the serial study's rows of the same samples (a sample's draw depends on its index
+    # alone), the refused one's included.
     (_, out_serial), _ = both
-    spread.study(8, 3, SCENARIOS, True, "dask", workers=2, out=tmp_path, extra=[INVALID], progress=False,
-                 kill_a_worker_after=3)
-    assert (tmp_path / "spread.csv").read_text() == (out_serial / "spread.csv").read_text()
+    spread.study(4, 3, SCENARIOS, True, "dask", workers=2, out=tmp_path, extra=[INVALID], progress=False,
+                 kill_a_worker_after=2)
+    header, *rows = (out_serial / "spread.csv").read_text().splitlines()
+    column = header.split(",").index("sample")
+    expected = [header] + [r for r in rows if int(r.split(",")[column]) < 4]
+    assert len(expected) == 1 + 5 * len(SCENARIOS)
+    assert (tmp_path / "spread.csv").read_text().splitlines() == expected
 
 
 # Sample 3 of seed 1, drawn on 2026-12-17 (numpy 2.4.6's PCG64 from default_rng([seed, index]); the
