@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all examples docs grip planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo docs-check ecu steady-sine test test-rust test-python bench error-budget tune model-descriptions memcheck memcheck-short mutants clean
+.PHONY: all examples docs grip planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo docs-check ecu steady-sine test test-rust test-python bench error-budget tune model-descriptions memcheck memcheck-short memcheck-run mutants clean
 
 all: demo
 
@@ -49,7 +49,13 @@ GRIP_SAMPLES ?= 40
 grip: fmus
 	$(PY) validation/grip.py --population $(GRIP_SAMPLES) --write-docs
 
-test: fmus test-rust memcheck-short test-python
+# valgrind runs on one core: the replay hosts of the platforms build on the other meanwhile (make
+# -j2, each target's output kept together; the memcheck host is built first, as cargo builds one
+# thing at a time in a target folder).
+test: fmus test-rust
+	$(CARGO) build --quiet --example memcheck_host $(TEST_FEATURES)
+	$(MAKE) --no-print-directory -j2 --output-sync=target memcheck-run MEMCHECK_CYCLES=50 platform-hosts examples
+	$(MAKE) --no-print-directory test-python
 
 # The full staleness check of the validation's and the ECU's tables: reruns `validation/run.py all`
 # (about 4 min) and `validation/ecu.py --check-docs` (about 2 min) and compares every generated
@@ -79,6 +85,10 @@ soak: fmus
 MEMCHECK_CYCLES ?= 1000
 memcheck: fmus
 	$(CARGO) build --quiet --example memcheck_host $(TEST_FEATURES)
+	$(MAKE) --no-print-directory memcheck-run
+
+# valgrind over the memcheck host as built (by `make memcheck`, or by make test's Rust tests).
+memcheck-run:
 	MEMCHECK_CYCLES=$(MEMCHECK_CYCLES) valgrind --quiet --error-exitcode=3 --leak-check=full \
 		--show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect target/tools/examples/memcheck_host
 

@@ -7,6 +7,9 @@ sys.path.insert(0, str(ROOT / "validation"))
 # The slowest tests (each over 5 s here; `make test` prints the ten slowest) run first, so that the
 # two pytest-xdist workers finish together instead of one starting a long test at the end.
 SLOW_FIRST = (
+    # test_ecu.py's group of the two Cortex-M7 tests (cold, with their builds, about 90 s).
+    "test_the_core_and_its_c_api_build_for_a_cortex_m_without_std",
+    "test_the_cortex_m7_core_is_bit_identical",
     "test_readme_validation_tables_are_current",
     "test_long_weave",
     "test_the_ecu_tables_of_the_readme_and_docs_are_current",

@@ -15,18 +15,20 @@ import ecu as ECU
 ROOT = Path(__file__).resolve().parents[2]
 
 
+# The two Cortex-M7 tests write the same library and programs (tools/ecu.sh m7): one xdist group,
+# one worker, one after the other.
+@pytest.mark.xdist_group("ecu_m7")
 def test_the_core_and_its_c_api_build_for_a_cortex_m_without_std():
     # thumbv7em-none-eabihf has no std: a use of std (or of an allocating crate) in rfo-core or
-    # rfo-ecu fails this build. It is tools/ecu.sh's build for the Cortex-M7 (its profile, CPU and
-    # target folder), so the two share what they compile.
-    out = subprocess.run(["cargo", "build", "--quiet", "-p", "rfo-core", "-p", "rfo-ecu", "--profile", "ecu",
-                          "--target", "thumbv7em-none-eabihf",
-                          "--target-dir", str(ROOT / "target" / "ecu" / "m7" / "cargo")],
-                         cwd=ROOT, capture_output=True, text=True,
-                         env=dict(os.environ, RUSTFLAGS="-C target-cpu=cortex-m7"))
+    # rfo-ecu fails this build. It is tools/ecu.sh's build for the Cortex-M7 (the static library in
+    # its profile, CPU and target folder, and the C program linked against it), the one the next
+    # test runs under qemu, so the two share what they compile.
+    out = subprocess.run([str(ROOT / "tools" / "ecu.sh"), "m7"], cwd=ROOT, capture_output=True, text=True)
     assert out.returncode == 0, out.stderr[-3000:]
+    assert (ROOT / "target" / "ecu" / "m7" / "run.elf").is_file()
 
 
+@pytest.mark.xdist_group("ecu_m7")
 def test_the_cortex_m7_core_is_bit_identical_with_linux64_and_the_fmu_and_the_m4f_f32_core_close_to_it():
     out = subprocess.run([sys.executable, str(ROOT / "validation" / "ecu.py"), "--short"], cwd=ROOT,
                          capture_output=True, text=True)

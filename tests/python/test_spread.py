@@ -1,4 +1,4 @@
-"""The parameter-spread study (validation/spread.py) in small: 8 samples, 2 short scenarios, on a
+"""The parameter-spread study (validation/spread.py) in small: 4 samples, 2 short scenarios, on a
 2-worker Dask LocalCluster and serially: the same figures bit for bit, the percentile table and the
 plots written, and a plant that refuses its parameters reported as a row, not a crash."""
 import math
@@ -11,14 +11,14 @@ SCENARIOS = ["bench_torque_sweep", "parking"]
 INVALID = {"m_r": -1.0}
 
 
-# The study both ways takes about 35 s: every test of it is one xdist group (`make test` runs
+# The study both ways takes about 20 s: every test of it is one xdist group (`make test` runs
 # `--dist loadgroup`), on one worker, one after another (conftest's order), so it is computed once.
 @pytest.fixture(scope="module")
 def both(tmp_path_factory):
     out_serial = tmp_path_factory.mktemp("serial")
     out_dask = tmp_path_factory.mktemp("dask")
-    serial = spread.study(8, 3, SCENARIOS, True, "serial", out=out_serial, extra=[INVALID], progress=False)
-    dask = spread.study(8, 3, SCENARIOS, True, "dask", workers=2, out=out_dask, extra=[INVALID], progress=False)
+    serial = spread.study(4, 3, SCENARIOS, True, "serial", out=out_serial, extra=[INVALID], progress=False)
+    dask = spread.study(4, 3, SCENARIOS, True, "dask", workers=2, out=out_dask, extra=[INVALID], progress=False)
     return (serial, out_serial), (dask, out_dask)
 
 
@@ -39,7 +39,7 @@ def test_a_refused_sample_is_a_row_with_the_plants_reason(both):
         assert r["status"] == "refused" and "m_r" in r["reason"], r
         assert math.isnan(r["rms_extended"])
     good = [r for r in rows if r["sample"] >= 0]
-    assert len(good) == 8 * len(SCENARIOS) and all(r["status"] == "ok" for r in good)
+    assert len(good) == 4 * len(SCENARIOS) and all(r["status"] == "ok" for r in good)
     assert all(0 < r["rms_extended"] < 1 and 0 < r["rms_paper"] < 1 for r in good)
 
 
@@ -68,18 +68,12 @@ def test_samples_are_drawn_within_their_tolerances_and_independently_of_order():
 
 @pytest.mark.xdist_group("spread_both")
 def test_a_killed_worker_s_tasks_are_rerun_and_the_table_stays_the_same(both, tmp_path):
-    # One of the two worker processes is killed (SIGKILL) after two of five tasks (a sample each)
-    # are done, while each worker runs one; its nanny restarts it and Dask re-runs what it held.
-    # The table: the serial study's rows of the same samples (a sample's draw depends on its index
-    # alone), the refused one's included.
+    # One of the two worker processes is killed (SIGKILL) after two of the five tasks (a sample
+    # each) are done, while each worker runs one; its nanny restarts it and Dask re-runs what it held.
     (_, out_serial), _ = both
     spread.study(4, 3, SCENARIOS, True, "dask", workers=2, out=tmp_path, extra=[INVALID], progress=False,
                  kill_a_worker_after=2)
-    header, *rows = (out_serial / "spread.csv").read_text().splitlines()
-    column = header.split(",").index("sample")
-    expected = [header] + [r for r in rows if int(r.split(",")[column]) < 4]
-    assert len(expected) == 1 + 5 * len(SCENARIOS)
-    assert (tmp_path / "spread.csv").read_text().splitlines() == expected
+    assert (tmp_path / "spread.csv").read_text() == (out_serial / "spread.csv").read_text()
 
 
 # Sample 3 of seed 1, drawn on 2026-12-17 (numpy 2.4.6's PCG64 from default_rng([seed, index]); the
