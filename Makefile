@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all examples docs grip planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo docs-check ecu steady-sine test test-rust test-python bench error-budget tune model-descriptions memcheck memcheck-short memcheck-run mutants clean
+.PHONY: all examples docs grip planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo docs-check ecu steady-sine test test-rust test-python bench error-budget tune model-descriptions memcheck memcheck-short memcheck-run pytest mutants clean
 
 all: demo
 
@@ -24,12 +24,16 @@ setup: system-deps $(VENV)/.installed
 PACKAGING := $(CARGO) run --profile tools --quiet -p packaging --features eps-fmu/panic-probe
 TEST_FEATURES := --profile tools --features eps-fmu/panic-probe
 
-# Builds the shared library in release mode and writes target/fmu/*.fmu.
-# The Python environment installs (mostly downloads) while cargo compiles: about half a minute
-# of a cold `make test`. The venv is there when this target is done.
+# Builds the FMUs' libraries and writes target/fmu/*.fmu. Three things at once, cold: the Python
+# environment installs (mostly downloads), fmu-libs (packaging/libs, a crate without dependencies,
+# in a target folder of its own) builds the libraries into their cache, and the packaging tool
+# compiles; then the tool packs the FMUs from the cache. The venv is there when this target is done.
 fmus: system-deps
 	$(MAKE) --no-print-directory $(VENV)/.installed & venv=$$!; \
-	$(PACKAGING); built=$$?; \
+	$(CARGO) run --profile tools --quiet --target-dir target/fmu-build/tool -p fmu-libs & libs=$$!; \
+	$(CARGO) build --profile tools --quiet -p packaging --features eps-fmu/panic-probe; tool=$$?; \
+	wait $$libs; libs=$$?; \
+	if [ $$tool = 0 ] && [ $$libs = 0 ]; then $(PACKAGING); built=$$?; else built=1; fi; \
 	wait $$venv && exit $$built
 
 # The replay host (tests/replay-host, a crate of its own that knows the FMUs through the C ABI alone) for each platform the FMUs carry, which the platform
@@ -55,7 +59,7 @@ grip: fmus
 test: fmus test-rust
 	$(CARGO) build --quiet --example memcheck_host $(TEST_FEATURES)
 	$(MAKE) --no-print-directory -j2 --output-sync=target memcheck-run MEMCHECK_CYCLES=50 platform-hosts examples
-	$(MAKE) --no-print-directory test-python
+	$(MAKE) --no-print-directory pytest
 
 # The full staleness check of the validation's and the ECU's tables: reruns `validation/run.py all`
 # (about 4 min) and `validation/ecu.py --check-docs` (about 2 min) and compares every generated
@@ -75,6 +79,10 @@ test-rust: setup
 # workers (pytest-xdist; the tests that share a costly fixture one group on one worker), the slowest
 # tests first (tests/python/conftest.py); the ten slowest are printed.
 test-python: fmus platform-hosts examples
+	$(MAKE) --no-print-directory pytest
+
+# The Python tests alone, on what is built (make test has built it just before).
+pytest:
 	EPS_SOAK_MINUTES=4 $(PY) -m pytest tests/python -q -n 2 --dist loadgroup --durations=10
 
 soak: fmus

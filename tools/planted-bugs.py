@@ -66,7 +66,8 @@ def run_test(test: str, kind: str) -> str:
 def rest_of_suite(kind: str) -> str | None:
     """The first failing part of the suite, or None when every test passes."""
     env = {"EPS_FMU_CARGO_LIBRARY": "1"} if kind == "lib" else {}
-    # make test-rust's command: the panic guard's tests need the test-only panic probe.
+    # make test-rust's features (the panic guard's tests need the test-only panic probe), in the
+    # dev profile: incremental, quicker than make test's tools profile for one patch at a time.
     if sh(["cargo", "test", "-q", "--workspace", "--features", "eps-fmu/panic-probe"], env).returncode != 0:
         return "cargo test --workspace --features eps-fmu/panic-probe"
     out = sh([PY, "-m", "pytest", "-q", "-n", "2", "tests/python", "--deselect", README_TEST,

@@ -25,10 +25,9 @@ use eps_fmu::model_description::{model_description_xml, model_description_xml3};
 mod cross_check;
 mod docs;
 mod documentation;
-mod platforms;
 mod ssp;
 
-use platforms::{Platform, PLATFORMS};
+use fmu_libs::platforms::{Platform, PLATFORMS};
 
 /// The FMUs this project ships (the library may hold test-only models besides).
 pub fn shipped() -> [&'static ModelInfo; 2] {
@@ -36,7 +35,7 @@ pub fn shipped() -> [&'static ModelInfo; 2] {
 }
 
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()
+    fmu_libs::root()
 }
 
 /// Where `fmu/` and `cross-check/` go: `EPS_FMU_OUT` if set (a test packages into a scratch
@@ -46,7 +45,7 @@ fn out_dir() -> PathBuf {
 }
 
 fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"))
+    fmu_libs::target_dir()
 }
 
 /// The FMI versions the FMUs are packaged for.
@@ -98,180 +97,18 @@ impl Fmi {
 
 pub const VERSIONS: [Fmi; 2] = [Fmi::V2, Fmi::V3];
 
-/// The cargo feature that holds a model's code.
-fn feature(info: &ModelInfo) -> &'static str {
-    match info.model_identifier {
-        "EpsPlant" => "eps-plant",
-        "RackForceObserver" => "rack-force-observer",
-        other => panic!("no feature for {other}"),
-    }
-}
-
-/// `cargo build <args>` for `platforms` (their target triples and toolchain environments, one
-/// `--target` each) in `target_dir`; `what` names the product in the error. With `targets` false
-/// the host is built without `--target` (into the folder of the workspace's own builds, whose
-/// dependencies the tests share); a cross platform always gets its `--target`.
-fn cargo_build(
-    platforms: &[&Platform],
-    targets: bool,
-    args: &[&str],
-    target_dir: &Path,
-    what: &str,
-) -> Result<(), String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let mut command = Command::new(cargo);
-    command.arg("build").args(args);
-    if targets || platforms.len() > 1 || platforms.iter().any(|p| p.cross) {
-        for platform in platforms {
-            command.args(["--target", platform.triple]);
-        }
-    }
-    platforms::write_linkers(platforms, &root(), &linkers_dir())?;
-    command.envs(platforms::merged_env(platforms, &linkers_dir()));
-    command.env("CARGO_TARGET_DIR", target_dir);
-    let status = command.current_dir(root()).status().map_err(|e| format!("cannot run cargo: {e}"))?;
-    let folders: Vec<&str> = platforms.iter().map(|p| p.folder).collect();
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("cargo build of {what} for {} failed", folders.join(", ")))
-    }
-}
-
-/// The folder of the FMU libraries' builds: their cache (`cache/`) and cargo's target folder
-/// (`cargo/`). It is not the workspace's: each library is built with one model's and one ABI's
-/// features, and cargo writes every feature set of a cdylib to the same file name, so in the
-/// workspace's folder each of these builds made cargo rebuild the default-feature library that
-/// this program and the tests link (about 20 s each time). Every platform builds in the same
-/// folder, by one invocation per library (`build_library`).
-fn library_build_dir() -> PathBuf {
-    target_dir().join("fmu-build")
-}
-
-/// The cross platforms' linker scripts (`platforms::write_linkers`).
-fn linkers_dir() -> PathBuf {
-    library_build_dir().join("linkers")
-}
-
-/// The files a library build reads: the crate's sources and those of each path dependency it is
-/// built from (the observers' core), the manifests, the lock file, the build script, the linker
-/// wrapper.
-fn build_inputs(root: &Path) -> Result<Vec<PathBuf>, String> {
-    fn files(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), String> {
-        for entry in fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))? {
-            let path = entry.map_err(|e| e.to_string())?.path();
-            if path.is_dir() {
-                files(&path, out)?;
-            } else {
-                out.push(path);
-            }
-        }
-        Ok(())
-    }
-    let mut inputs = Vec::new();
-    files(&root.join("src"), &mut inputs)?;
-    files(&root.join("rfo-core").join("src"), &mut inputs)?;
-    inputs.sort();
-    inputs.extend(
-        ["build.rs", "Cargo.toml", "Cargo.lock", "rfo-core/Cargo.toml", "tools/link-fmi-only"].map(|f| root.join(f)),
-    );
-    Ok(inputs)
-}
-
-/// What a library build reads, hashed: the crate's and rfo-core's sources, manifests, lock file
-/// and build script, the linker wrapper, the features, the platform's C compiler and toolchain
-/// environment, the compiler's version
-/// and the environment variables that change how cargo compiles. A library whose fingerprint is
-/// in the cache is taken from there instead of being built again (`make fmus` with nothing changed
-/// builds nothing; after a change every library is built again).
-fn fingerprint(features: &str, platform: &Platform) -> Result<String, String> {
-    use std::hash::{Hash, Hasher};
-    let root = root();
-    let inputs = build_inputs(&root)?;
-    let mut hasher = std::collections::hash_map::DefaultHasher::new();
-    for path in &inputs {
-        path.strip_prefix(&root).unwrap_or(path).hash(&mut hasher);
-        fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?.hash(&mut hasher);
-    }
-    (features, platform.folder, platform.cc, platform.cargo_env(&linkers_dir())).hash(&mut hasher);
-    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
-    let version = Command::new(&rustc).arg("-vV").output().map_err(|e| format!("cannot run {rustc}: {e}"))?;
-    version.stdout.hash(&mut hasher);
-    let mut env: Vec<(String, String)> = std::env::vars()
-        .filter(|(k, _)| k.contains("RUSTFLAGS") || k.starts_with("CARGO_PROFILE_") || k.starts_with("CARGO_TARGET_"))
-        .filter(|(k, _)| k != "CARGO_TARGET_DIR")
-        .collect();
-    env.sort();
-    env.hash(&mut hasher);
-    Ok(format!("{:016x}", hasher.finish()))
-}
-
-/// Builds the shared library with `info`'s model and `fmi`'s ABI alone (their cargo features, no
-/// default features) for each of `platforms`, so the FMU carries neither the other model's code
-/// nor its variable names nor the other version's functions, and strips it (`--strip-unneeded`
-/// keeps the exports: the dynamic symbol table of an ELF library, the export table of a DLL).
-/// The platforms whose library is not in the cache are built by one cargo invocation (one
-/// `--target` each: cargo builds them side by side and compiles the build scripts' dependencies
-/// once). Returns the stripped copies, `target/fmu/lib/<fmi>/<folder>/<Model>.<ext>`, in the
-/// order of `platforms`.
+/// Builds (or takes from the cache) `info`'s library with `fmi`'s ABI for each of `platforms`
+/// (`fmu_libs::build`) and copies it to `<out>/fmu/lib/<fmi>/<folder>/<Model>.<ext>`; returns
+/// the copies in the order of `platforms`.
 fn build_library(info: &ModelInfo, fmi: Fmi, platforms: &[&Platform]) -> Result<Vec<PathBuf>, String> {
-    let features = format!("{},{}", feature(info), fmi.feature());
-    let what = format!("the {} {} library", fmi.name(), info.model_identifier);
-    let mut cached = Vec::new();
-    let mut missing = Vec::new();
-    for platform in platforms {
-        let name = format!("{}.{}", info.model_identifier, platform.extension);
-        let path = library_build_dir().join("cache").join(fingerprint(&features, platform)?).join(&name);
-        if path.is_file() {
-            println!("{what} for {}: up to date", platform.folder);
-        } else {
-            missing.push((*platform, path.clone()));
-        }
-        cached.push(path);
-    }
-    if !missing.is_empty() {
-        let started = std::time::Instant::now();
-        // The fmu-lib profile (Cargo.toml): fat LTO, one codegen unit, no debug info (the library is
-        // stripped anyway).
-        let args = [
-            "--quiet",
-            "--profile",
-            "fmu-lib",
-            "--lib",
-            "-p",
-            "eps-fmu",
-            "--no-default-features",
-            "--features",
-            &features,
-        ];
-        let target = library_build_dir().join("cargo");
-        let to_build: Vec<&Platform> = missing.iter().map(|(p, _)| *p).collect();
-        // Every platform gets its own --target, the host's too (its folder beside the others).
-        cargo_build(&to_build, true, &args, &target, &what)?;
-        for (platform, path) in &missing {
-            let built = platform.built_path(&target);
-            let staging = path.with_extension("partial");
-            fs::create_dir_all(path.parent().unwrap()).map_err(|e| e.to_string())?;
-            fs::copy(&built, &staging).map_err(|e| format!("{}: {e}", built.display()))?;
-            let status = Command::new(platform.strip)
-                .arg("--strip-unneeded")
-                .arg(&staging)
-                .status()
-                .map_err(|e| format!("cannot run {} (binutils): {e}", platform.strip))?;
-            if !status.success() {
-                return Err(format!("{} {} failed", platform.strip, staging.display()));
-            }
-            // Renamed into place once complete, so that an interrupted build leaves no cache entry.
-            fs::rename(&staging, path).map_err(|e| e.to_string())?;
-        }
-        let folders: Vec<&str> = to_build.iter().map(|p| p.folder).collect();
-        println!("{what} for {}: built in {:.0} s", folders.join(", "), started.elapsed().as_secs_f64());
-    }
+    let lib = fmu_libs::library(info.model_identifier, fmi.feature())
+        .ok_or_else(|| format!("fmu-libs has no {} library of {}", fmi.name(), info.model_identifier))?;
+    let cached = fmu_libs::build(lib, platforms, true)?;
     let mut libraries = Vec::new();
     for (platform, path) in platforms.iter().zip(&cached) {
         let dir = out_dir().join("fmu").join("lib").join(fmi.feature()).join(platform.folder);
         fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-        let lib = dir.join(path.file_name().unwrap());
+        let lib = dir.join(path.file_name().expect("library file"));
         fs::copy(path, &lib).map_err(|e| format!("{}: {e}", path.display()))?;
         libraries.push(lib);
     }
@@ -366,7 +203,7 @@ fn build_platform_hosts() -> Result<(), String> {
     let (cross, host): (Vec<&Platform>, Vec<&Platform>) = available.iter().partition(|p| p.cross);
     for group in [host, cross] {
         if !group.is_empty() {
-            cargo_build(&group, false, &args, &target_dir(), "the replay host")?;
+            fmu_libs::cargo_build(&group, false, &args, &target_dir(), "the replay host")?;
         }
     }
     for platform in available {
@@ -413,22 +250,7 @@ fn run() -> Result<(), String> {
             xmls.push((fmi, info, check_model_description(info, fmi, write)?));
         }
     }
-    let mut platforms = Vec::new();
-    // EPS_FMU_PLATFORMS (a comma-separated list of folders, e.g. "linux64") builds only those:
-    // quick rebuilds of the host's binary (make planted-bugs); the platform tests need them all.
-    let only = std::env::var("EPS_FMU_PLATFORMS").ok();
-    for platform in &PLATFORMS {
-        if let Some(list) = &only {
-            if !list.split(',').any(|f| f.trim() == platform.folder) {
-                println!("skipped {}: not in EPS_FMU_PLATFORMS={list}", platform.folder);
-                continue;
-            }
-        }
-        match platform.available() {
-            Ok(()) => platforms.push(platform),
-            Err(why) => println!("skipped {}: {why} (`make setup` installs it on Debian)", platform.folder),
-        }
-    }
+    let platforms = fmu_libs::platforms_to_build();
     // One cargo invocation per library for all platforms (`build_library`): cargo builds the
     // platforms side by side (a library's build is mostly one link with fat LTO on one core).
     let mut libraries_of = Vec::new();
@@ -468,24 +290,18 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_library_cache_sees_every_path_dependency_of_the_fmu_crate() {
-        // A source of a path dependency (rfo-core) missing from the cache's fingerprint would let
-        // `make fmus` package a library built from its old code.
-        let root = root();
-        let manifest = fs::read_to_string(root.join("Cargo.toml")).unwrap();
-        let dependencies = manifest.split("[dependencies]").nth(1).unwrap().split("\n[").next().unwrap();
-        let paths: Vec<&str> = dependencies
-            .lines()
-            .filter_map(|l| l.split("path = \"").nth(1))
-            .map(|rest| rest.split('"').next().unwrap())
-            .collect();
-        assert!(!paths.is_empty(), "the FMU crate has no path dependency any more: update this test");
-        let inputs = build_inputs(&root).unwrap();
-        for path in paths {
-            let dir = root.join(path);
-            for needed in [dir.join("Cargo.toml"), dir.join("src").join("lib.rs")] {
-                assert!(inputs.contains(&needed), "{} is not in the library cache's fingerprint", needed.display());
+    fn fmu_libs_builds_a_library_for_every_fmu_packaged() {
+        // The shipped models and FMI versions, each with its library in fmu-libs' list, in the
+        // order make fmus builds them; and nothing in that list packaging does not ship.
+        let mut packaged = Vec::new();
+        for fmi in VERSIONS {
+            for info in shipped() {
+                let lib = fmu_libs::library(info.model_identifier, fmi.feature()).expect("a library");
+                assert_eq!(lib.fmi_name, fmi.name());
+                packaged.push((lib.model, lib.fmi_feature));
             }
         }
+        let listed: Vec<_> = fmu_libs::LIBRARIES.iter().map(|l| (l.model, l.fmi_feature)).collect();
+        assert_eq!(packaged, listed);
     }
 }
