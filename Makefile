@@ -21,8 +21,8 @@ setup: system-deps $(VENV)/.installed
 # The packaging tool, in the tools profile (Cargo.toml) with the Rust tests' features: the tests,
 # the memcheck host and this tool then share one build of the library crate and its dependencies
 # (the test-only panic probe it carries is never packaged: each FMU's library is built on its own).
-PACKAGING := $(CARGO) run --profile tools --quiet -p packaging --features eps-fmu/panic-probe
 TEST_FEATURES := --profile tools --features eps-fmu/panic-probe
+PACKAGING := $(CARGO) run --quiet -p packaging $(TEST_FEATURES)
 
 # Builds the FMUs' libraries and writes target/fmu/*.fmu. Three things at once, cold: the Python
 # environment installs (mostly downloads), fmu-libs (packaging/libs, a crate without dependencies,
@@ -31,7 +31,7 @@ TEST_FEATURES := --profile tools --features eps-fmu/panic-probe
 fmus: system-deps
 	$(MAKE) --no-print-directory $(VENV)/.installed & venv=$$!; \
 	$(CARGO) run --profile tools --quiet --target-dir target/fmu-build/tool -p fmu-libs & libs=$$!; \
-	$(CARGO) build --profile tools --quiet -p packaging --features eps-fmu/panic-probe; tool=$$?; \
+	$(CARGO) build --quiet -p packaging $(TEST_FEATURES); tool=$$?; \
 	wait $$libs; libs=$$?; \
 	if [ $$tool = 0 ] && [ $$libs = 0 ]; then $(PACKAGING); built=$$?; else built=1; fi; \
 	wait $$venv && exit $$built

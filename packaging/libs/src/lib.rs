@@ -150,30 +150,46 @@ pub fn build_inputs(root: &Path) -> Result<Vec<PathBuf>, String> {
 
 /// What a library build reads, hashed: the crate's and rfo-core's sources, manifests, lock file
 /// and build script, the linker wrapper, the features, the platform's C compiler and toolchain
-/// environment, the compiler's version
-/// and the environment variables that change how cargo compiles. A library whose fingerprint is
-/// in the cache is taken from there instead of being built again (`make fmus` with nothing changed
-/// builds nothing; after a change every library is built again).
-fn fingerprint(features: &str, platform: &Platform) -> Result<String, String> {
-    use std::hash::{Hash, Hasher};
-    let root = root();
-    let inputs = build_inputs(&root)?;
-    let mut hasher = std::collections::hash_map::DefaultHasher::new();
-    for path in &inputs {
-        path.strip_prefix(&root).unwrap_or(path).hash(&mut hasher);
-        fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?.hash(&mut hasher);
+/// environment, the compiler's version and the environment variables that change how cargo
+/// compiles. A library whose fingerprint is in the cache is taken from there instead of being
+/// built again (`make fmus` with nothing changed builds nothing; after a change every library is
+/// built again). What all platforms share is read and hashed once (`new`), then `of` adds a
+/// platform's part.
+struct Fingerprint {
+    sources: std::collections::hash_map::DefaultHasher,
+    rustc_version: Vec<u8>,
+    env: Vec<(String, String)>,
+}
+
+impl Fingerprint {
+    fn new() -> Result<Self, String> {
+        use std::hash::Hash;
+        let root = root();
+        let mut sources = std::collections::hash_map::DefaultHasher::new();
+        for path in &build_inputs(&root)? {
+            path.strip_prefix(&root).unwrap_or(path).hash(&mut sources);
+            fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?.hash(&mut sources);
+        }
+        let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+        let version = Command::new(&rustc).arg("-vV").output().map_err(|e| format!("cannot run {rustc}: {e}"))?;
+        let mut env: Vec<(String, String)> = std::env::vars()
+            .filter(|(k, _)| {
+                k.contains("RUSTFLAGS") || k.starts_with("CARGO_PROFILE_") || k.starts_with("CARGO_TARGET_")
+            })
+            .filter(|(k, _)| k != "CARGO_TARGET_DIR")
+            .collect();
+        env.sort();
+        Ok(Fingerprint { sources, rustc_version: version.stdout, env })
     }
-    (features, platform.folder, platform.cc, platform.cargo_env(&linkers_dir())).hash(&mut hasher);
-    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
-    let version = Command::new(&rustc).arg("-vV").output().map_err(|e| format!("cannot run {rustc}: {e}"))?;
-    version.stdout.hash(&mut hasher);
-    let mut env: Vec<(String, String)> = std::env::vars()
-        .filter(|(k, _)| k.contains("RUSTFLAGS") || k.starts_with("CARGO_PROFILE_") || k.starts_with("CARGO_TARGET_"))
-        .filter(|(k, _)| k != "CARGO_TARGET_DIR")
-        .collect();
-    env.sort();
-    env.hash(&mut hasher);
-    Ok(format!("{:016x}", hasher.finish()))
+
+    fn of(&self, features: &str, platform: &Platform) -> String {
+        use std::hash::{Hash, Hasher};
+        let mut hasher = self.sources.clone();
+        (features, platform.folder, platform.cc, platform.cargo_env(&linkers_dir())).hash(&mut hasher);
+        self.rustc_version.hash(&mut hasher);
+        self.env.hash(&mut hasher);
+        format!("{:016x}", hasher.finish())
+    }
 }
 
 /// Builds `lib` for each of `platforms`, so the FMU carries neither the other model's code nor its
@@ -186,11 +202,12 @@ fn fingerprint(features: &str, platform: &Platform) -> Result<String, String> {
 pub fn build(lib: &Library, platforms: &[&Platform], tell_cached: bool) -> Result<Vec<PathBuf>, String> {
     let features = format!("{},{}", lib.model_feature, lib.fmi_feature);
     let what = format!("the {} {} library", lib.fmi_name, lib.model);
+    let fingerprint = Fingerprint::new()?;
     let mut cached = Vec::new();
     let mut missing = Vec::new();
     for platform in platforms {
         let name = format!("{}.{}", lib.model, platform.extension);
-        let path = library_build_dir().join("cache").join(fingerprint(&features, platform)?).join(&name);
+        let path = library_build_dir().join("cache").join(fingerprint.of(&features, platform)).join(&name);
         if path.is_file() {
             if tell_cached {
                 println!("{what} for {}: up to date", platform.folder);
