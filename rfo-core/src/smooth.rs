@@ -32,7 +32,7 @@
 //! validation's nominal and worn gear in the car (docs/observer.md, "Where the rack
 //! stick-slips"), the population held out.
 
-use super::Real;
+use super::{math, Real};
 
 /// m/s: the bus's vehicle speed from which on the rack's force is a rolling car's.
 pub const CAR_SPEED: Real = 5.0;
@@ -78,11 +78,19 @@ pub struct State {
 }
 
 impl Design {
-    /// The stage for samples every `ts` (s), on if `on`. The factors are computed in f64 by
-    /// the design (the same bits on every target).
-    pub fn new(on: bool, factors: [Real; 4]) -> Design {
-        let [cutoff, corner, speed_rate, rattle_rate] = factors;
-        Design { on, cutoff, corner, speed_rate, rattle_rate }
+    /// The stage for samples every `ts` (s), on if `on`: the factors of its first-order
+    /// filters. The design calls it in f64 on every target and rounds it for the f32 step
+    /// (the same bits on the host and the ECU).
+    pub fn new(on: bool, ts: Real) -> Design {
+        let at = |hz: Real| -math::exp_m1(-2.0 * core::f64::consts::PI as Real * hz * ts);
+        let mean = |time: Real| -math::exp_m1(-ts / time);
+        Design {
+            on,
+            cutoff: at(CUTOFF),
+            corner: at(RATTLE_CORNER),
+            speed_rate: mean(SPEED_TIME),
+            rattle_rate: mean(RATTLE_TIME),
+        }
     }
 
     /// At rest at the estimate `f` (N).
@@ -134,11 +142,19 @@ mod tests {
     const TS: f64 = 1e-3;
 
     fn design() -> Design {
-        let rate = |hz: f64| 1.0 - (-2.0 * core::f64::consts::PI * hz * TS).exp();
-        Design::new(
-            true,
-            [rate(CUTOFF), rate(RATTLE_CORNER), 1.0 - (-TS / SPEED_TIME).exp(), 1.0 - (-TS / RATTLE_TIME).exp()],
-        )
+        Design::new(true, TS)
+    }
+
+    #[test]
+    fn the_factors_are_those_of_first_order_filters_at_the_corners() {
+        let d = design();
+        // A first-order low-pass's per-sample factor: 1 - exp(-T_s / tau), tau = 1 / (2 pi f).
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-15 * b;
+        assert!(close(d.cutoff, 1.0 - (-TS * 2.0 * core::f64::consts::PI * CUTOFF).exp()));
+        assert!(close(d.corner, 1.0 - (-TS * 2.0 * core::f64::consts::PI * RATTLE_CORNER).exp()));
+        assert!(close(d.speed_rate, 1.0 - (-TS / SPEED_TIME).exp()));
+        assert!(close(d.rattle_rate, 1.0 - (-TS / RATTLE_TIME).exp()));
+        assert!(d.on && !Design::new(false, TS).on);
     }
 
     /// The stage's output over `n` samples of f(t) at rack speed v(t) and vehicle speed v_x.

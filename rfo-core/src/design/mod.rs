@@ -366,16 +366,7 @@ fn extended_spec(v: &Params, i_apa: f64, ts: f64) -> Result<two_mass::Spec, Erro
     let learn_stiffness = v.learn_stiffness != 0.0 && learning.is_some();
     let stiffness_start = v.stiffness_scale_start;
     // The smoothing's first-order factors, in f64 here for every target (smooth.rs).
-    let rate = |hz: f64| -math::exp_m1(-2.0 * core::f64::consts::PI * hz * ts);
-    let smooth = smooth::Design::new(
-        v.stick_smoothing != 0.0,
-        [
-            rate(smooth::CUTOFF),
-            rate(smooth::RATTLE_CORNER),
-            -math::exp_m1(-ts / smooth::SPEED_TIME),
-            -math::exp_m1(-ts / smooth::RATTLE_TIME),
-        ],
-    );
+    let smooth = smooth::Design::new(v.stick_smoothing != 0.0, ts);
     Ok(two_mass::Spec { phys, weights, adapt, learning, mode, learn_stiffness, stiffness_start, smooth })
 }
 
