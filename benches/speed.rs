@@ -329,7 +329,9 @@ fn main() {
             grip: true,
             name: "default",
         };
-        println!("{:.0}", observer_step_ns(c, 2_000_000));
+        // BENCH_STEPS: fewer steps for an instruction-counting profiler (callgrind).
+        let steps = std::env::var("BENCH_STEPS").ok().and_then(|n| n.parse().ok()).unwrap_or(2_000_000);
+        println!("{:.0}", observer_step_ns(c, steps));
         return;
     }
     if std::env::var("BENCH_ONLY").as_deref() == Ok("observer") {
