@@ -13,7 +13,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 RECORD = ROOT / "docs" / "data" / "validation-sources.txt"
 # What decides a figure of the tables: the Rust of both FMUs (the crate, the observer's core,
-# the build script, the locked dependencies) and the harness with its data. The spread's
+# the build script, the locked dependencies: `contents`) and the harness with its data. The spread's
 # percentiles enter the targets table.
 PATTERNS = ("src/**/*.rs", "rfo-core/src/**/*.rs", "rfo-core/Cargo.toml", "build.rs", "Cargo.toml", "Cargo.lock",
             *(f"validation/{m}.py" for m in ("run", "cosim", "blocks", "faults", "figures", "scenarios", "stability")),
@@ -28,12 +28,71 @@ def files(root: Path = ROOT, patterns=None) -> list[Path]:
     return sorted(found, key=lambda p: p.relative_to(root).as_posix())
 
 
+# The workspace's manifest and lock file are read for what decides a figure, not whole: a new
+# workspace member, a profile of the tools or a tool's dependency changes no FMU and no core.
+# From the manifest: the FMU crate itself (its features, dependencies, build script) and the
+# profiles that build the FMUs' and the ECU's libraries (fmu-lib and ecu inherit release).
+MANIFEST_KEYS = ("package", "lib", "features", "dependencies", "build-dependencies", "target")
+FIGURE_PROFILES = ("release", "fmu-lib", "ecu")
+# From the lock file: the packages these crates reach (dependencies of every kind: the lock does not
+# tell them apart).
+LOCK_ROOTS = ("eps-fmu", "rfo-core", "rfo-ecu")
+
+
+def manifest_contents(text: str) -> bytes:
+    """The part of the workspace's Cargo.toml that decides a figure, canonical (sorted JSON)."""
+    import json
+    import tomllib
+    m = tomllib.loads(text)
+    kept = {k: m[k] for k in MANIFEST_KEYS if k in m}
+    kept["profile"] = {k: v for k, v in m.get("profile", {}).items() if k in FIGURE_PROFILES}
+    return json.dumps(kept, sort_keys=True).encode()
+
+
+def lock_contents(text: str) -> bytes:
+    """The packages of Cargo.lock that LOCK_ROOTS reach, each with its version, source and
+    checksum, canonical (sorted JSON)."""
+    import json
+    import tomllib
+    packages = tomllib.loads(text).get("package", [])
+    by_name: dict[str, list[dict]] = {}
+    for pkg in packages:
+        by_name.setdefault(pkg["name"], []).append(pkg)
+
+    def resolve(dep: str) -> dict:
+        # "name", "name version" or "name version (source)": the name alone when it is unique.
+        name, *rest = dep.split(" ")
+        candidates = by_name[name]
+        return next(p for p in candidates if not rest or p["version"] == rest[0])
+
+    reached, todo = {}, [p for name in LOCK_ROOTS for p in by_name.get(name, [])]
+    while todo:
+        pkg = todo.pop()
+        key = (pkg["name"], pkg["version"])
+        if key not in reached:
+            reached[key] = pkg
+            todo.extend(resolve(d) for d in pkg.get("dependencies", []))
+    return json.dumps([reached[k] for k in sorted(reached)], sort_keys=True).encode()
+
+
+def contents(root: Path, p: Path) -> bytes:
+    """What of file p goes into the fingerprint: the workspace's Cargo.toml and Cargo.lock in
+    part (manifest_contents, lock_contents), every other file whole."""
+    relative = p.relative_to(root).as_posix()
+    if relative == "Cargo.toml":
+        return manifest_contents(p.read_text())
+    if relative == "Cargo.lock":
+        return lock_contents(p.read_text())
+    return p.read_bytes()
+
+
 def fingerprint(root: Path = ROOT, patterns=None) -> str:
-    """SHA-256 over each file's path and contents (line endings as checked out, LF here)."""
+    """SHA-256 over each file's path and contents (line endings as checked out, LF here; the
+    workspace's manifest and lock file in the part that decides a figure, `contents`)."""
     h = hashlib.sha256()
     for p in files(root, patterns):
         h.update(p.relative_to(root).as_posix().encode() + b"\0")
-        h.update(hashlib.sha256(p.read_bytes()).hexdigest().encode() + b"\n")
+        h.update(hashlib.sha256(contents(root, p)).hexdigest().encode() + b"\n")
     return h.hexdigest()
 
 

@@ -163,6 +163,41 @@ def test_the_fingerprint_sees_a_change_in_the_observer(tmp_path):
     assert sources.fingerprint(tmp_path) != before, target
 
 
+def test_the_fingerprint_reads_the_manifest_and_lock_file_for_what_decides_a_figure(tmp_path):
+    # Cargo.toml and Cargo.lock count in part (sources.contents): a tool's change stales no table,
+    # a change to how the FMUs are built or what they link does.
+    import re
+    import sources
+    manifest, lock = (ROOT / "Cargo.toml").read_text(), (ROOT / "Cargo.lock").read_text()
+
+    def fingerprint(m: str, lk: str) -> str:
+        (tmp_path / "Cargo.toml").write_text(m)
+        (tmp_path / "Cargo.lock").write_text(lk)
+        return sources.fingerprint(tmp_path, ("Cargo.toml", "Cargo.lock"))
+
+    before = fingerprint(manifest, lock)
+    assert before == fingerprint(manifest + "\n# a comment\n", lock)
+    tool_package = '\n[[package]]\nname = "a-tool"\nversion = "0.1.0"\ndependencies = [\n "serde",\n]\n'
+    same = {
+        "a new workspace member": manifest.replace('members = [".",', 'members = [".", "tools/new",'),
+        "the tools' profile": manifest.replace("[profile.tools]", "[profile.tools]\nincremental = true"),
+        "a dev profile": manifest + "\n[profile.dev]\nopt-level = 1\n",
+    }
+    for what, m in same.items():
+        assert m != manifest and fingerprint(m, lock) == before, what
+    assert fingerprint(manifest, lock + tool_package) == before, "a package only a tool reaches"
+    nalgebra = re.search(r'name = "nalgebra"\nversion = "([^"]+)"', lock)
+    moved = {
+        "the release profile": (manifest.replace("[profile.release]", "[profile.release]\ndebug = 1"), lock),
+        "the FMU crate's dependencies": (manifest.replace('libc = "0.2"', 'libc = "0.2.100"'), lock),
+        "a feature": (manifest.replace("panic-probe = []", "panic-probe = []\nextra = []"), lock),
+        "nalgebra's locked version": (manifest, lock.replace(nalgebra.group(0),
+                                                              nalgebra.group(0).replace(nalgebra.group(1), "0.0.1"))),
+    }
+    for what, (m, lk) in moved.items():
+        assert (m, lk) != (manifest, lock) and fingerprint(m, lk) != before, what
+
+
 def test_the_fingerprint_covers_every_module_run_py_imports():
     import sources
     local, uncovered = sources.uncovered_imports("run")
