@@ -28,6 +28,8 @@ extern "C" {
 #define RFO_TABLES_F32_MAGIC 0x52464f5f54425331ull
 /* Bytes of the grip estimate's storage (rfo_grip_size() tells what this target uses). */
 #define RFO_GRIP_BYTES 1280
+/* Bytes of the f32 grip estimate's storage (rfo_grip_f32_size()). */
+#define RFO_GRIP_F32_BYTES 640
 
 #define RFO_OK (0) /* done */
 #define RFO_EVENT (1) /* rfo_step: a fault episode began or ended at this sample */
@@ -231,6 +233,17 @@ typedef struct rfo_grip_outputs {
     double trail_peak; /* 1: the tyre's trail ratio at its force's peak */
 } rfo_grip_outputs;
 
+/* The f32 grip estimate's outputs (rfo_grip_step_f32): the same fields in float. */
+typedef struct rfo_grip_outputs_f32 {
+    float grip_utilisation; /* 1: the front axle's friction utilisation */
+    float mu_est; /* 1: the road's friction coefficient estimate */
+    float grip_confidence; /* 1: how far mu is observable now */
+    float f_yf_est; /* N: the front axle's lateral force */
+    float trail_est; /* m: the total trail read */
+    float trail_scale; /* 1: the trail level learned */
+    float trail_peak; /* 1: the tyre's trail ratio at its force's peak */
+} rfo_grip_outputs_f32;
+
 /* An observer's storage, owned by the caller (static RAM on an ECU). */
 typedef struct rfo_observer {
     uint64_t words[RFO_OBSERVER_BYTES / 8];
@@ -292,6 +305,17 @@ int32_t rfo_grip_init(rfo_grip *storage, const rfo_grip_params *params, double t
                       size_t message_len);
 int32_t rfo_grip_step(rfo_grip *storage, const rfo_outputs *estimate, const rfo_inputs *inputs,
                       rfo_grip_outputs *outputs);
+
+/* The grip estimate in f32 (beside rfo_step_f32): designed in f64 at init and rounded. */
+typedef struct rfo_grip_f32 {
+    uint64_t words[RFO_GRIP_F32_BYTES / 8];
+} rfo_grip_f32;
+
+uint32_t rfo_grip_f32_size(void);
+int32_t rfo_grip_init_f32(rfo_grip_f32 *storage, const rfo_grip_params *params, double t_s, double i_li0,
+                          char *message, size_t message_len);
+int32_t rfo_grip_step_f32(rfo_grip_f32 *storage, const rfo_outputs_f32 *estimate, const rfo_inputs_f32 *inputs,
+                          rfo_grip_outputs_f32 *outputs);
 
 #ifdef __cplusplus
 }

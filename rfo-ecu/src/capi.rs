@@ -7,7 +7,7 @@ use core::mem::{align_of, size_of, MaybeUninit};
 use rfo_core::grip::{self, Grip, GripInputs, GripState};
 use rfo_core::learn::{Vehicle, K};
 use rfo_core::two_mass::Tables;
-use rfo_core::{single, GripParams, Inputs, Observer, Params};
+use rfo_core::{single, GripParams, Inputs, Observer, Params, ToPrecision};
 
 /// Bytes of an `rfo_observer` (the header's RFO_OBSERVER_BYTES); the build fails on a target
 /// where the observer does not fit.
@@ -89,6 +89,22 @@ struct GripEstimate {
 const _: () = assert!(size_of::<Slot<GripEstimate>>() <= GRIP_BYTES, "RFO_GRIP_BYTES is too small for this target");
 const _: () = assert!(align_of::<Slot<GripEstimate>>() <= 8);
 
+/// Bytes of an `rfo_grip_f32`: the f32 grip estimate (its design rounded from the f64 one).
+pub const GRIP_F32_BYTES: usize = 640;
+
+/// An `rfo_grip_f32`.
+pub type RfoGripF32 = Storage<GRIP_F32_BYTES>;
+
+/// What an `rfo_grip_f32` holds.
+struct GripEstimateF32 {
+    design: single::grip::Grip,
+    state: single::grip::GripState,
+}
+
+const _: () =
+    assert!(size_of::<Slot<GripEstimateF32>>() <= GRIP_F32_BYTES, "RFO_GRIP_F32_BYTES is too small for this target");
+const _: () = assert!(align_of::<Slot<GripEstimateF32>>() <= 8);
+
 /// What the grip estimate tells after a sample (rfo_grip_outputs), the FMU's outputs of the same
 /// names.
 #[repr(C)]
@@ -101,6 +117,35 @@ pub struct RfoGripOutputs {
     pub trail_est: f64,
     pub trail_scale: f64,
     pub trail_peak: f64,
+}
+
+/// rfo_grip_outputs in f32 (rfo_grip_outputs_f32).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RfoGripOutputsF32 {
+    pub grip_utilisation: f32,
+    pub mu_est: f32,
+    pub grip_confidence: f32,
+    pub f_yf_est: f32,
+    pub trail_est: f32,
+    pub trail_scale: f32,
+    pub trail_peak: f32,
+}
+
+/// A grip outputs struct of the C API from the core's grip state of its precision.
+macro_rules! grip_outputs {
+    ($t:ident, $s:expr) => {{
+        let s = $s;
+        $t {
+            grip_utilisation: s.utilisation,
+            mu_est: s.mu,
+            grip_confidence: s.confidence,
+            f_yf_est: s.f_yf,
+            trail_est: s.trail,
+            trail_scale: s.trail_scale,
+            trail_peak: s.trail_peak,
+        }
+    }};
 }
 
 /// Marks an `rfo_tables` (and its layout's version).
@@ -693,16 +738,86 @@ pub unsafe extern "C" fn rfo_grip_step(
         omega_z: u.omega_z,
     };
     grip::step(&g.design, &mut g.state, &seen);
-    let s = &g.state;
-    *out = RfoGripOutputs {
-        grip_utilisation: s.utilisation,
-        mu_est: s.mu,
-        grip_confidence: s.confidence,
-        f_yf_est: s.f_yf,
-        trail_est: s.trail,
-        trail_scale: s.trail_scale,
-        trail_peak: s.trail_peak,
+    *out = grip_outputs!(RfoGripOutputs, &g.state);
+    RFO_OK
+}
+
+/// Bytes the f32 grip estimate needs on this target (at most RFO_GRIP_F32_BYTES).
+#[no_mangle]
+pub extern "C" fn rfo_grip_f32_size() -> u32 {
+    size_of::<Slot<GripEstimateF32>>() as u32
+}
+
+/// rfo_grip_init for the f32 grip estimate: designed in f64 (once) and rounded to f32, the way
+/// the f32 observer's small parts are.
+///
+/// # Safety
+/// As rfo_grip_init, with an `rfo_grip_f32`.
+#[no_mangle]
+pub unsafe extern "C" fn rfo_grip_init_f32(
+    storage: *mut RfoGripF32,
+    params: *const GripParams,
+    t_s: f64,
+    i_li0: f64,
+    message: *mut u8,
+    message_len: usize,
+) -> i32 {
+    let (Some(storage), Some(params)) = (storage.as_mut(), params.as_ref()) else {
+        return RFO_NULL_POINTER;
     };
+    forget::<GripEstimateF32, GRIP_F32_BYTES>(storage);
+    if !(i_li0 > 0.0 && i_li0.is_finite()) {
+        tell(
+            message,
+            message_len,
+            format_args!("i_li0 (rad/m, rfo_params' linkage ratio) must be positive and finite"),
+        );
+        return RFO_BAD_PARAMETERS;
+    }
+    let empty = GripEstimateF32 { design: single::grip::Grip::default(), state: single::grip::GripState::default() };
+    init_in_place(
+        storage,
+        empty,
+        |g| {
+            g.design = rfo_core::design::grip(params, t_s, i_li0)?.to_precision();
+            g.state = single::grip::GripState::new(&g.design);
+            Ok(())
+        },
+        message,
+        message_len,
+    )
+}
+
+/// rfo_grip_step of the f32 grip estimate, after rfo_step_f32 on its outputs and inputs.
+///
+/// # Safety
+/// As rfo_grip_step, with an `rfo_grip_f32` and the f32 structs.
+#[no_mangle]
+pub unsafe extern "C" fn rfo_grip_step_f32(
+    storage: *mut RfoGripF32,
+    estimate: *const RfoOutputsF32,
+    inputs: *const RfoInputsF32,
+    outputs: *mut RfoGripOutputsF32,
+) -> i32 {
+    let (Some(storage), Some(e), Some(u), Some(out)) =
+        (storage.as_mut(), estimate.as_ref(), inputs.as_ref(), outputs.as_mut())
+    else {
+        return RFO_NULL_POINTER;
+    };
+    let Some(g) = initialised::<GripEstimateF32, GRIP_F32_BYTES>(storage) else {
+        return RFO_NOT_INITIALISED;
+    };
+    let seen = single::grip::GripInputs {
+        f_r: e.f_r_est,
+        x_r: e.x_r_est,
+        v_r: e.v_r_est,
+        valid: e.estimate_valid != 0,
+        v_x: u.v_x,
+        a_y: u.a_y,
+        omega_z: u.omega_z,
+    };
+    single::grip::step(&g.design, &mut g.state, &seen);
+    *out = grip_outputs!(RfoGripOutputsF32, &g.state);
     RFO_OK
 }
 
@@ -863,7 +978,9 @@ pub mod header {
         let _ = writeln!(h, "#define RFO_TABLES_F32_MAGIC 0x{TABLES_F32_MAGIC:016x}ull");
         let _ =
             writeln!(h, "/* Bytes of the grip estimate's storage (rfo_grip_size() tells what this target uses). */");
-        let _ = writeln!(h, "#define RFO_GRIP_BYTES {GRIP_BYTES}\n");
+        let _ = writeln!(h, "#define RFO_GRIP_BYTES {GRIP_BYTES}");
+        let _ = writeln!(h, "/* Bytes of the f32 grip estimate's storage (rfo_grip_f32_size()). */");
+        let _ = writeln!(h, "#define RFO_GRIP_F32_BYTES {GRIP_F32_BYTES}\n");
         for (name, value, doc) in [
             ("RFO_OK", RFO_OK, "done"),
             ("RFO_EVENT", RFO_EVENT, "rfo_step: a fault episode began or ended at this sample"),
@@ -907,25 +1024,22 @@ pub mod header {
         assert_eq!(offset_of!(RfoInputsF32, phi_ro_base), 4 * 7);
         fields(&mut h, "rfo_outputs_f32", "float", &outputs!(RfoOutputsF32), &FLAGS);
         assert_eq!(offset_of!(RfoOutputsF32, estimate_valid), 4 * (outputs!(RfoOutputsF32).len() + K - 1));
-        fields(
-            &mut h,
-            "rfo_grip_outputs",
-            "double",
-            &[
-                (
-                    "grip_utilisation",
-                    offset_of!(RfoGripOutputs, grip_utilisation),
-                    "1: the front axle's friction utilisation",
-                ),
-                ("mu_est", offset_of!(RfoGripOutputs, mu_est), "1: the road's friction coefficient estimate"),
-                ("grip_confidence", offset_of!(RfoGripOutputs, grip_confidence), "1: how far mu is observable now"),
-                ("f_yf_est", offset_of!(RfoGripOutputs, f_yf_est), "N: the front axle's lateral force"),
-                ("trail_est", offset_of!(RfoGripOutputs, trail_est), "m: the total trail read"),
-                ("trail_scale", offset_of!(RfoGripOutputs, trail_scale), "1: the trail level learned"),
-                ("trail_peak", offset_of!(RfoGripOutputs, trail_peak), "1: the tyre's trail ratio at its force's peak"),
-            ],
-            &[],
-        );
+        macro_rules! grip_fields {
+            ($t:ty) => {
+                [
+                    ("grip_utilisation", offset_of!($t, grip_utilisation), "1: the front axle's friction utilisation"),
+                    ("mu_est", offset_of!($t, mu_est), "1: the road's friction coefficient estimate"),
+                    ("grip_confidence", offset_of!($t, grip_confidence), "1: how far mu is observable now"),
+                    ("f_yf_est", offset_of!($t, f_yf_est), "N: the front axle's lateral force"),
+                    ("trail_est", offset_of!($t, trail_est), "m: the total trail read"),
+                    ("trail_scale", offset_of!($t, trail_scale), "1: the trail level learned"),
+                    ("trail_peak", offset_of!($t, trail_peak), "1: the tyre's trail ratio at its force's peak"),
+                ]
+            };
+        }
+        fields(&mut h, "rfo_grip_outputs", "double", &grip_fields!(RfoGripOutputs), &[]);
+        h.push_str("/* The f32 grip estimate's outputs (rfo_grip_step_f32): the same fields in float. */\n");
+        fields(&mut h, "rfo_grip_outputs_f32", "float", &grip_fields!(RfoGripOutputsF32), &[]);
         h.push_str("/* An observer's storage, owned by the caller (static RAM on an ECU). */\n");
         h.push_str("typedef struct rfo_observer {\n    uint64_t words[RFO_OBSERVER_BYTES / 8];\n} rfo_observer;\n\n");
         h.push_str("/* An observer whose gain tables are a constant (rfo_init_tables), owned by the caller. */\n");
@@ -971,6 +1085,13 @@ pub mod header {
              \x20                     size_t message_len);\n\
              int32_t rfo_grip_step(rfo_grip *storage, const rfo_outputs *estimate, const rfo_inputs *inputs,\n\
              \x20                     rfo_grip_outputs *outputs);\n\n\
+             /* The grip estimate in f32 (beside rfo_step_f32): designed in f64 at init and rounded. */\n\
+             typedef struct rfo_grip_f32 {\n    uint64_t words[RFO_GRIP_F32_BYTES / 8];\n} rfo_grip_f32;\n\n\
+             uint32_t rfo_grip_f32_size(void);\n\
+             int32_t rfo_grip_init_f32(rfo_grip_f32 *storage, const rfo_grip_params *params, double t_s, double i_li0,\n\
+             \x20                         char *message, size_t message_len);\n\
+             int32_t rfo_grip_step_f32(rfo_grip_f32 *storage, const rfo_outputs_f32 *estimate, const rfo_inputs_f32 *inputs,\n\
+             \x20                         rfo_grip_outputs_f32 *outputs);\n\n\
              #ifdef __cplusplus\n}\n#endif\n\n#endif /* RFO_H */\n",
         );
         h
@@ -1057,6 +1178,78 @@ mod tests {
             assert_eq!(out.trail_peak.to_bits(), core_state.trail_peak.to_bits(), "sample {k}");
         }
         assert!(out.grip_utilisation > 0.1 && out.f_yf_est > 1000.0, "{out:?}");
+    }
+
+    #[test]
+    fn the_f32_grip_estimate_through_the_api_is_the_cores_f32_step_and_refuses_what_it_must() {
+        // The same corner in f32: rfo_grip_step_f32 gives the core's f32 grip step on the f64
+        // design rounded, bit for bit, and stays within 1e-3 (utilisation) and 2e-3 (mu, 1.5 here)
+        // of the f64 API's on these inputs (rfo-core/tests/precision.rs holds a physical corner);
+        // null pointers, a storage never initialised and a bad parameter are refused.
+        let p = GripParams::NOMINAL;
+        let mut storage = Box::new(RfoGripF32::UNINIT);
+        let mut out = RfoGripOutputsF32::default();
+        let (estimate, inputs) = (RfoOutputsF32::default(), RfoInputsF32::default());
+        unsafe {
+            assert_eq!(rfo_grip_step_f32(&mut *storage, &estimate, &inputs, &mut out), RFO_NOT_INITIALISED);
+            assert_eq!(
+                rfo_grip_init_f32(core::ptr::null_mut(), &p, 1e-3, 8.6, core::ptr::null_mut(), 0),
+                RFO_NULL_POINTER
+            );
+            let mut message = [0u8; 120];
+            let mut bad = p;
+            bad.grip_filter = 1e-4;
+            let code = rfo_grip_init_f32(&mut *storage, &bad, 1e-3, 8.6, message.as_mut_ptr(), message.len());
+            assert_eq!(code, RFO_BAD_PARAMETERS);
+            let text = std::ffi::CStr::from_bytes_until_nul(&message).unwrap().to_str().unwrap();
+            assert!(text.contains("grip_filter"), "{text}");
+            assert_eq!(rfo_grip_init_f32(&mut *storage, &p, 1e-3, -1.0, core::ptr::null_mut(), 0), RFO_BAD_PARAMETERS);
+            assert_eq!(rfo_grip_step_f32(&mut *storage, &estimate, &inputs, &mut out), RFO_NOT_INITIALISED);
+            assert_eq!(rfo_grip_init_f32(&mut *storage, &p, 1e-3, 8.6, core::ptr::null_mut(), 0), RFO_OK);
+            assert_eq!(rfo_grip_step_f32(&mut *storage, &estimate, core::ptr::null(), &mut out), RFO_NULL_POINTER);
+        }
+        assert!(rfo_grip_f32_size() as usize <= GRIP_F32_BYTES && rfo_grip_f32_size() < rfo_grip_size());
+        let mut wide = Box::new(RfoGrip::UNINIT);
+        assert_eq!(unsafe { rfo_grip_init(&mut *wide, &p, 1e-3, 8.6, core::ptr::null_mut(), 0) }, RFO_OK);
+        let g: single::grip::Grip = rfo_core::design::grip(&p, 1e-3, 8.6).unwrap().to_precision();
+        let mut core_state = single::grip::GripState::new(&g);
+        let mut out64 = RfoGripOutputs::default();
+        let mut worst = [0.0f64; 2];
+        for k in 0..4000 {
+            let a_y = 8.0 * (k as f64 * 1e-3 / 3.0).min(1.0);
+            let (f_r, x_r, v_r) = (240.0 * a_y, 0.002 * a_y, 0.002 * a_y.min(8.0 - a_y));
+            let estimate = RfoOutputsF32 {
+                f_r_est: f_r as f32,
+                x_r_est: x_r as f32,
+                v_r_est: v_r as f32,
+                estimate_valid: 1,
+                ..Default::default()
+            };
+            let inputs =
+                RfoInputsF32 { v_x: 20.0, a_y: a_y as f32, omega_z: (a_y / 20.0) as f32, ..Default::default() };
+            assert_eq!(unsafe { rfo_grip_step_f32(&mut *storage, &estimate, &inputs, &mut out) }, RFO_OK);
+            let seen = single::grip::GripInputs {
+                f_r: estimate.f_r_est,
+                x_r: estimate.x_r_est,
+                v_r: estimate.v_r_est,
+                valid: true,
+                v_x: inputs.v_x,
+                a_y: inputs.a_y,
+                omega_z: inputs.omega_z,
+            };
+            single::grip::step(&g, &mut core_state, &seen);
+            assert_eq!(out.grip_utilisation.to_bits(), core_state.utilisation.to_bits(), "sample {k}");
+            assert_eq!(out.mu_est.to_bits(), core_state.mu.to_bits(), "sample {k}");
+            assert_eq!(out.trail_peak.to_bits(), core_state.trail_peak.to_bits(), "sample {k}");
+            let estimate =
+                RfoOutputs { f_r_est: f_r, x_r_est: x_r, v_r_est: v_r, estimate_valid: 1, ..Default::default() };
+            let inputs = RfoInputs { v_x: 20.0, a_y, omega_z: a_y / 20.0, ..Default::default() };
+            assert_eq!(unsafe { rfo_grip_step(&mut *wide, &estimate, &inputs, &mut out64) }, RFO_OK);
+            worst[0] = worst[0].max((out.grip_utilisation as f64 - out64.grip_utilisation).abs());
+            worst[1] = worst[1].max((out.mu_est as f64 - out64.mu_est).abs());
+        }
+        assert!(out.grip_utilisation > 0.3 && out.f_yf_est > 1000.0, "{out:?}");
+        assert!(worst[0] < 1e-3 && worst[1] < 2e-3, "f32 against f64: {worst:?}");
     }
 
     #[test]
