@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 
-.PHONY: all examples docs grip planted-bugs plant-family setup system-deps fmus platform-hosts spread spread-scaling soak demo docs-check ecu steady-sine test test-rust test-python bench error-budget tune model-descriptions memcheck memcheck-short memcheck-run pytest mutants clean
+.PHONY: all examples docs grip planted-bugs plant-family setup system-deps fmus platform-hosts platform-hosts-build spread spread-scaling soak demo docs-check ecu steady-sine test test-rust test-python bench error-budget tune model-descriptions memcheck memcheck-short memcheck-run pytest mutants clean
 
 all: demo
 
@@ -39,6 +39,12 @@ fmus: system-deps
 # The replay host (tests/replay-host, a crate of its own that knows the FMUs through the C ABI alone) for each platform the FMUs carry, which the platform
 # tests run natively, under Wine and under qemu-aarch64.
 platform-hosts: fmus
+	$(MAKE) --no-print-directory platform-hosts-build
+
+# The same without the FMUs as a prerequisite: make test runs it beside valgrind, which reads the
+# packaged FMUs; through `fmus` it re-packaged them there, rewriting the zips under the memcheck
+# host ("FMU is a zip: InvalidArchive", seen on a fresh clone 2026-12-25).
+platform-hosts-build:
 	$(PACKAGING) -- --platform-hosts
 
 # The coupled validation: every scenario, its table and plots under results/, then the grip runs.
@@ -58,7 +64,7 @@ grip: fmus
 # thing at a time in a target folder).
 test: fmus test-rust
 	$(CARGO) build --quiet --example memcheck_host $(TEST_FEATURES)
-	$(MAKE) --no-print-directory -j2 --output-sync=target memcheck-run MEMCHECK_CYCLES=50 platform-hosts examples
+	$(MAKE) --no-print-directory -j2 --output-sync=target memcheck-run MEMCHECK_CYCLES=50 platform-hosts-build examples
 	$(MAKE) --no-print-directory pytest
 
 # The full staleness check of the validation's and the ECU's tables: reruns `validation/run.py all`
