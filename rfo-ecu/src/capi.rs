@@ -81,6 +81,7 @@ pub const GRIP_BYTES: usize = 1280;
 pub type RfoGrip = Storage<GRIP_BYTES>;
 
 /// What an `rfo_grip` holds.
+#[derive(Default)]
 struct GripEstimate {
     design: Grip,
     state: GripState,
@@ -96,6 +97,7 @@ pub const GRIP_F32_BYTES: usize = 640;
 pub type RfoGripF32 = Storage<GRIP_F32_BYTES>;
 
 /// What an `rfo_grip_f32` holds.
+#[derive(Default)]
 struct GripEstimateF32 {
     design: single::grip::Grip,
     state: single::grip::GripState,
@@ -682,7 +684,27 @@ pub unsafe extern "C" fn rfo_grip_init(
     let (Some(storage), Some(params)) = (storage.as_mut(), params.as_ref()) else {
         return RFO_NULL_POINTER;
     };
-    forget::<GripEstimate, GRIP_BYTES>(storage);
+    init_grip(storage, params, t_s, i_li0, message, message_len, |design| GripEstimate {
+        state: GripState::new(&design),
+        design,
+    })
+}
+
+/// A grip estimate of either precision designed into `storage` (the f64 design, `from` makes
+/// the stored estimate of it), i_li0 checked first; the storage holds none until it succeeds.
+///
+/// # Safety
+/// `message` is null or points to `message_len` writable bytes.
+unsafe fn init_grip<O: Default, const N: usize>(
+    storage: &mut Storage<N>,
+    params: &GripParams,
+    t_s: f64,
+    i_li0: f64,
+    message: *mut u8,
+    message_len: usize,
+    from: impl FnOnce(Grip) -> O,
+) -> i32 {
+    forget::<O, N>(storage);
     if !(i_li0 > 0.0 && i_li0.is_finite()) {
         // A fixed text: core's float formatting would cost an ECU about 20 kB of flash.
         tell(
@@ -692,18 +714,32 @@ pub unsafe extern "C" fn rfo_grip_init(
         );
         return RFO_BAD_PARAMETERS;
     }
-    let empty = GripEstimate { design: Grip::default(), state: GripState::default() };
     init_in_place(
         storage,
-        empty,
+        O::default(),
         |g| {
-            g.design = rfo_core::design::grip(params, t_s, i_li0)?;
-            g.state = GripState::new(&g.design);
+            *g = from(rfo_core::design::grip(params, t_s, i_li0)?);
             Ok(())
         },
         message,
         message_len,
     )
+}
+
+/// The grip step's inputs of either precision from the observer's outputs `e` and inputs `u`.
+macro_rules! grip_inputs {
+    ($t:path, $e:expr, $u:expr) => {{
+        let (e, u) = ($e, $u);
+        $t {
+            f_r: e.f_r_est,
+            x_r: e.x_r_est,
+            v_r: e.v_r_est,
+            valid: e.estimate_valid != 0,
+            v_x: u.v_x,
+            a_y: u.a_y,
+            omega_z: u.omega_z,
+        }
+    }};
 }
 
 /// One sample of the grip estimate, after rfo_step: it reads that sample's estimate (`f_r_est`,
@@ -728,16 +764,7 @@ pub unsafe extern "C" fn rfo_grip_step(
     let Some(g) = initialised::<GripEstimate, GRIP_BYTES>(storage) else {
         return RFO_NOT_INITIALISED;
     };
-    let seen = GripInputs {
-        f_r: e.f_r_est,
-        x_r: e.x_r_est,
-        v_r: e.v_r_est,
-        valid: e.estimate_valid != 0,
-        v_x: u.v_x,
-        a_y: u.a_y,
-        omega_z: u.omega_z,
-    };
-    grip::step(&g.design, &mut g.state, &seen);
+    grip::step(&g.design, &mut g.state, &grip_inputs!(GripInputs, e, u));
     *out = grip_outputs!(RfoGripOutputs, &g.state);
     RFO_OK
 }
@@ -765,27 +792,10 @@ pub unsafe extern "C" fn rfo_grip_init_f32(
     let (Some(storage), Some(params)) = (storage.as_mut(), params.as_ref()) else {
         return RFO_NULL_POINTER;
     };
-    forget::<GripEstimateF32, GRIP_F32_BYTES>(storage);
-    if !(i_li0 > 0.0 && i_li0.is_finite()) {
-        tell(
-            message,
-            message_len,
-            format_args!("i_li0 (rad/m, rfo_params' linkage ratio) must be positive and finite"),
-        );
-        return RFO_BAD_PARAMETERS;
-    }
-    let empty = GripEstimateF32 { design: single::grip::Grip::default(), state: single::grip::GripState::default() };
-    init_in_place(
-        storage,
-        empty,
-        |g| {
-            g.design = rfo_core::design::grip(params, t_s, i_li0)?.to_precision();
-            g.state = single::grip::GripState::new(&g.design);
-            Ok(())
-        },
-        message,
-        message_len,
-    )
+    init_grip(storage, params, t_s, i_li0, message, message_len, |wide| {
+        let design: single::grip::Grip = wide.to_precision();
+        GripEstimateF32 { state: single::grip::GripState::new(&design), design }
+    })
 }
 
 /// rfo_grip_step of the f32 grip estimate, after rfo_step_f32 on its outputs and inputs.
@@ -807,16 +817,7 @@ pub unsafe extern "C" fn rfo_grip_step_f32(
     let Some(g) = initialised::<GripEstimateF32, GRIP_F32_BYTES>(storage) else {
         return RFO_NOT_INITIALISED;
     };
-    let seen = single::grip::GripInputs {
-        f_r: e.f_r_est,
-        x_r: e.x_r_est,
-        v_r: e.v_r_est,
-        valid: e.estimate_valid != 0,
-        v_x: u.v_x,
-        a_y: u.a_y,
-        omega_z: u.omega_z,
-    };
-    single::grip::step(&g.design, &mut g.state, &seen);
+    single::grip::step(&g.design, &mut g.state, &grip_inputs!(single::grip::GripInputs, e, u));
     *out = grip_outputs!(RfoGripOutputsF32, &g.state);
     RFO_OK
 }
